@@ -241,10 +241,15 @@ fn trace_line(entry: Trace, agent: &Agent, all: bool) -> Option<Line> {
         Trace::IntentionStarted(i) => format!("intention {i} started"),
         Trace::IntentionEnded(i) => format!("intention {i} ended"),
         Trace::GoalFailed { goal, reason } => format!("{goal} failed: {reason}"),
-        Trace::ActionFailed { action, reason } => format!("action {action} failed: {reason}"),
+        Trace::ActionFailed { action, reason, .. } => format!("action {action} failed: {reason}"),
         Trace::BeliefAdded(b) => format!("+{b}"),
         Trace::BeliefRemoved(b) => format!("-{b}"),
-        Trace::Action { .. } | Trace::IntentionDropped { .. } => return None,
+        Trace::Action { .. }
+        | Trace::IntentionDropped { .. }
+        | Trace::Event(_)
+        | Trace::ActionDone { .. }
+        | Trace::IntentionSuspended { .. }
+        | Trace::IntentionResumed(_) => return None,
     };
     Some(Line::Trace(text))
 }

@@ -52,6 +52,10 @@ pub trait Environment {
 /// What happened, for logs and replays.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Trace {
+    /// An event was generated: an external goal, a belief change some plan is relevant for,
+    /// a sub-goal (`!g`, `?g`), or a goal's failure when a failure plan is relevant for it.
+    /// Shown as a trigger: `+!go`, `+white_corn("c0")`, `-!grab("c1")`.
+    Event(String),
     /// A belief was added (by a plan, an action or perception).
     BeliefAdded(String),
     /// A belief was removed.
@@ -76,20 +80,44 @@ pub enum Trace {
         /// Why.
         reason: String,
     },
-    /// An action was issued.
+    /// An action was issued. Its outcome ([`Trace::ActionDone`], [`Trace::ActionFailed`])
+    /// follows in the same cycle, or, for a durative action, when [`Agent::finish_action`]
+    /// reports it (the intention is [`Trace::IntentionSuspended`] meanwhile).
     Action {
         /// The intention issuing it.
         intention: u64,
+        /// The request's [`ActionRequest::ticket`], which names the action in its outcome.
+        ticket: u64,
         /// The action, e.g. `reach_corn("c0")`.
         action: String,
     },
-    /// An action failed.
+    /// An action succeeded.
+    ActionDone {
+        /// The [`Trace::Action`] ticket.
+        ticket: u64,
+        /// The action, as in [`Trace::Action`].
+        action: String,
+    },
+    /// An action failed; the plan that issued it fails.
     ActionFailed {
-        /// The action.
+        /// The [`Trace::Action`] ticket.
+        ticket: u64,
+        /// The action, as in [`Trace::Action`].
         action: String,
         /// Why.
         reason: String,
     },
+    /// An intention waits for a durative action (its outcome was [`Outcome::Pending`]).
+    IntentionSuspended {
+        /// The intention.
+        intention: u64,
+        /// What it waits for: the action, as in [`Trace::Action`], e.g. `go_to(1200,800)`.
+        reason: String,
+    },
+    /// An intention suspended for a durative action goes on, now that
+    /// [`Agent::finish_action`] reported the action's end (on a failure, failure handling
+    /// follows).
+    IntentionResumed(u64),
     /// A goal failed and a `-!g` plan takes over.
     GoalFailed {
         /// The goal.
@@ -99,6 +127,44 @@ pub enum Trace {
     },
     /// Something the strategy's author should know (e.g. an external goal with no plan).
     Warning(String),
+}
+
+/// A read-only view of an intention, from [`Agent::intentions`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct IntentionView {
+    /// The intention's id, as in [`Trace`].
+    pub id: u64,
+    /// Whether it can run, or what it waits for.
+    pub state: IntentionStatus,
+    /// Its plan instances, the bottom one (the plan for the event that started it) first and
+    /// the running one last. Empty for a moment when a tail call replaced the only plan and
+    /// its event is not yet handled.
+    pub stack: Vec<FrameView>,
+}
+
+/// Whether an intention can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntentionStatus {
+    /// It can run its next step.
+    Runnable,
+    /// It waits for a plan for the event it posted (a sub-goal, or a belief change its plan
+    /// made, handled on top of it).
+    AwaitingPlan,
+    /// It waits for a durative action to end ([`Agent::finish_action`]).
+    AwaitingAction,
+}
+
+/// One plan instance on an intention's stack.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FrameView {
+    /// The plan's index in source order (in [`Program::plans`]).
+    pub plan: usize,
+    /// The plan's trigger with the instance's bindings, e.g. `+!grab_corn("c0")`.
+    pub event: String,
+    /// Index of the body step it is at (0 is the first): the one running (a pending action,
+    /// or a sub-goal or belief change being handled by the plans above), or else the next to
+    /// run. Equal to the body's length when no step is left (an empty plan about to end).
+    pub step: usize,
 }
 
 /// Limits on what one agent may use, so a runaway program is stopped with a message instead
@@ -223,7 +289,8 @@ pub struct Agent {
     events: VecDeque<Event>,
     intentions: BTreeMap<u64, Intention>,
     runnable: VecDeque<u64>,
-    pending_actions: BTreeMap<u64, u64>,
+    /// Durative actions under way: ticket -> (intention, the action as traced).
+    pending_actions: BTreeMap<u64, (u64, String)>,
     next_id: u64,
     cycles: u64,
     trace: Vec<Trace>,
@@ -304,6 +371,40 @@ impl Agent {
         std::mem::take(&mut self.trace)
     }
 
+    /// The live intentions, in id order: what each one is doing, plan by plan. Formats every
+    /// frame's event: meant for keyframes and inspection, not for every cycle.
+    pub fn intentions(&self) -> Vec<IntentionView> {
+        let frame = |frame: &Frame| {
+            let plan = &self.program.plans[frame.plan as usize];
+            let trigger = instantiate(&plan.trigger, &frame.env);
+            FrameView {
+                plan: frame.plan as usize,
+                event: self.show_event(plan.op, plan.kind, &trigger),
+                // `pc` stays on a running step (a pending action, a posted goal, a belief
+                // change whose plan runs on top) until it is done: see `advance`.
+                step: frame.pc,
+            }
+        };
+        self.intentions
+            .iter()
+            .map(|(id, intention)| IntentionView {
+                id: *id,
+                state: match intention.state {
+                    State::Runnable => IntentionStatus::Runnable,
+                    State::AwaitingPlan => IntentionStatus::AwaitingPlan,
+                    State::AwaitingAction(_) => IntentionStatus::AwaitingAction,
+                },
+                stack: intention.frames.iter().map(frame).collect(),
+            })
+            .collect()
+    }
+
+    /// The tickets of the durative actions under way (issued with [`Outcome::Pending`] and not
+    /// yet reported to [`Agent::finish_action`]), in ascending order.
+    pub fn pending_tickets(&self) -> Vec<u64> {
+        self.pending_actions.keys().copied().collect()
+    }
+
     /// Whether there is nothing to do now: no event and no runnable intention (intentions
     /// may still wait for durative actions; see [`Agent::is_finished`]).
     pub fn is_idle(&self) -> bool {
@@ -320,6 +421,7 @@ impl Agent {
     pub fn post_goal(&mut self, goal: Term) {
         let (atom, links) = compact(&goal);
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
+        self.trace.push(Trace::Event(self.show_event(op, kind, &atom)));
         self.events.push_back(Event { op, kind, atom, links, intention: None, result: None });
     }
 
@@ -342,16 +444,18 @@ impl Agent {
         result: Result<(), String>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let Some(id) = self.pending_actions.remove(&ticket) else {
+        let Some((id, action)) = self.pending_actions.remove(&ticket) else {
             return Ok(());
         };
         match result {
-            Ok(()) => self.advance(id, env),
+            Ok(()) => {
+                self.trace.push(Trace::ActionDone { ticket, action });
+                self.trace.push(Trace::IntentionResumed(id));
+                self.advance(id, env)
+            }
             Err(reason) => {
-                self.trace.push(Trace::ActionFailed {
-                    action: format!("ticket {ticket}"),
-                    reason: reason.clone(),
-                });
+                self.trace.push(Trace::ActionFailed { ticket, action, reason: reason.clone() });
+                self.trace.push(Trace::IntentionResumed(id));
                 self.fail(id, reason, None, env)
             }
         }
@@ -426,15 +530,20 @@ impl Agent {
         let mut waits = false;
         for (op, belief) in self.knowledge.take_changes() {
             let shown = belief.show(&self.knowledge.symbols).to_string();
+            // As in Jason, an event no plan could handle is not queued at all.
+            let relevant = signature(&belief).is_some_and(|sig| {
+                !self.program.relevant(&(op, TriggerKind::Belief, sig)).is_empty()
+            });
+            let event = relevant.then(|| match op {
+                TriggerOp::Add => format!("+{shown}"),
+                TriggerOp::Del => format!("-{shown}"),
+            });
             self.trace.push(match op {
                 TriggerOp::Add => Trace::BeliefAdded(shown),
                 TriggerOp::Del => Trace::BeliefRemoved(shown),
             });
-            // As in Jason, an event no plan could handle is not queued at all.
-            let Some(sig) = signature(&belief) else { continue };
-            if self.program.relevant(&(op, TriggerKind::Belief, sig)).is_empty() {
-                continue;
-            }
+            let Some(event) = event else { continue };
+            self.trace.push(Trace::Event(event));
             let intention = if waits { None } else { focus };
             if let Some(id) = intention {
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingPlan;
@@ -698,22 +807,26 @@ impl Agent {
         let decl = &self.program.actions[action as usize];
         let call = Term::structure(self.knowledge.symbols.intern(&decl.name), args.clone());
         let shown = call.show(&self.knowledge.symbols).to_string();
-        self.trace.push(Trace::Action { intention: id, action: shown.clone() });
         let ticket = self.next_id;
         self.next_id += 1;
+        self.trace.push(Trace::Action { intention: id, ticket, action: shown.clone() });
         let request = ActionRequest { id: action, decl, args: &args, ticket };
         let outcome = env.act(&mut self.knowledge, request)?;
         self.raise_belief_events();
         self.check_quotas(&format!(" in action {}", self.program.actions[action as usize].name))?;
         match outcome {
-            Outcome::Done => self.advance(id, env)?,
+            Outcome::Done => {
+                self.trace.push(Trace::ActionDone { ticket, action: shown });
+                self.advance(id, env)?;
+            }
             Outcome::Failed(reason) => {
-                self.trace
-                    .push(Trace::ActionFailed { action: shown.clone(), reason: reason.clone() });
-                self.fail(id, format!("action {shown} failed: {reason}"), None, env)?;
+                let why = format!("action {shown} failed: {reason}");
+                self.trace.push(Trace::ActionFailed { ticket, action: shown, reason });
+                self.fail(id, why, None, env)?;
             }
             Outcome::Pending => {
-                self.pending_actions.insert(ticket, id);
+                self.trace.push(Trace::IntentionSuspended { intention: id, reason: shown.clone() });
+                self.pending_actions.insert(ticket, (id, shown));
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingAction(ticket);
             }
         }
@@ -763,6 +876,8 @@ impl Agent {
             };
         }
         intention.state = State::AwaitingPlan;
+        let shown = self.show_event(event.op, event.kind, &event.atom);
+        self.trace.push(Trace::Event(shown));
         self.events.push_back(event);
         Ok(())
     }
@@ -861,6 +976,7 @@ impl Agent {
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
                     self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
                     let event = self.show_event(TriggerOp::Del, f.kind, &f.goal);
+                    self.trace.push(Trace::Event(event.clone()));
                     let plan = frame.plan as usize;
                     self.trace.push(Trace::PlanSelected { event, plan, intention: id });
                     self.push_frame(id, frame);
@@ -869,6 +985,7 @@ impl Agent {
                 if relevant {
                     let shown = self.show_event(TriggerOp::Del, f.kind, &f.goal);
                     reason = format!("{reason}; no failure plan for {shown} applies");
+                    self.trace.push(Trace::Event(shown));
                     break;
                 }
             }
@@ -890,7 +1007,7 @@ impl Agent {
         }
         self.intentions.remove(&id);
         self.runnable.retain(|i| *i != id);
-        self.pending_actions.retain(|_, i| *i != id);
+        self.pending_actions.retain(|_, (i, _)| *i != id);
         let message = format!("intention {id} dropped: {reason}");
         self.trace.push(Trace::Warning(message.clone()));
         self.trace.push(Trace::IntentionDropped { intention: id, reason });

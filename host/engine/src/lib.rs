@@ -18,7 +18,10 @@ pub mod symbol;
 pub mod term;
 pub mod unify;
 
-pub use agent::{ActionRequest, Agent, Environment, Fault, Outcome, ProgramError, Quotas, Trace};
+pub use agent::{
+    ActionRequest, Agent, Environment, Fault, FrameView, IntentionStatus, IntentionView, Outcome,
+    ProgramError, Quotas, Trace,
+};
 pub use belief_base::BeliefBase;
 pub use knowledge::Knowledge;
 pub use program::Program;

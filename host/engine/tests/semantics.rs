@@ -1,7 +1,10 @@
 //! AgentSpeak(L) semantics as Jason defines them, checked on small programs written with the
 //! SDK's builder and run by the engine against a recording environment.
 
-use profeta_engine::{ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Term, Trace};
+use profeta_engine::{
+    ActionRequest, Agent, Environment, Fault, FrameView, IntentionStatus, IntentionView, Knowledge,
+    Outcome, Term, Trace,
+};
 use profeta_sdk::prelude::*;
 
 profeta_sdk::declare! {
@@ -290,6 +293,152 @@ fn a_failed_durative_action_runs_the_failure_plan() {
     agent.finish_action(ticket, Err("blocked".into()), &mut world).unwrap();
     while agent.cycle(&mut world).unwrap() {}
     assert_eq!(world.log, ["slow(1)", "recover()"]);
+}
+
+#[test]
+fn a_durative_action_is_traced_from_issue_to_end() {
+    let s = Strategy::new().goal(a()).plan(!a() >> (slow(1), report("done")));
+    let (mut agent, mut world) = execute(s);
+    let ticket = world.pending[0];
+    let slow = || "slow(1)".to_string();
+    assert_eq!(
+        agent.take_trace(),
+        [
+            Trace::Event("+!a".into()),
+            Trace::IntentionStarted(1),
+            Trace::PlanSelected { event: "+!a".into(), plan: 0, intention: 1 },
+            Trace::Action { intention: 1, ticket, action: slow() },
+            Trace::IntentionSuspended { intention: 1, reason: slow() },
+        ]
+    );
+    assert_eq!(agent.pending_tickets(), [ticket]);
+    agent.finish_action(ticket, Ok(()), &mut world).unwrap();
+    assert_eq!(
+        agent.take_trace(),
+        [Trace::ActionDone { ticket, action: slow() }, Trace::IntentionResumed(1)]
+    );
+    assert!(agent.pending_tickets().is_empty());
+    // An action done at once is traced done at once, under its own ticket.
+    while agent.cycle(&mut world).unwrap() {}
+    let report = "report(\"done\")".to_string();
+    let trace = agent.take_trace();
+    let Trace::Action { ticket: next, .. } = trace[0] else { panic!("{trace:?}") };
+    assert_ne!(next, ticket);
+    assert_eq!(
+        trace,
+        [
+            Trace::Action { intention: 1, ticket: next, action: report.clone() },
+            Trace::ActionDone { ticket: next, action: report },
+            Trace::IntentionEnded(1),
+        ]
+    );
+    // A ticket already reported is ignored.
+    agent.finish_action(ticket, Ok(()), &mut world).unwrap();
+    assert!(agent.take_trace().is_empty());
+}
+
+#[test]
+fn a_failed_durative_action_is_traced_with_its_text() {
+    let s =
+        Strategy::new().goal(a()).plan(!a() >> (slow(1), report("no"))).plan(-!a() >> (recover(),));
+    let (mut agent, mut world) = execute(s);
+    let ticket = world.pending[0];
+    agent.take_trace();
+    agent.finish_action(ticket, Err("blocked".into()), &mut world).unwrap();
+    assert_eq!(
+        agent.take_trace(),
+        [
+            Trace::ActionFailed { ticket, action: "slow(1)".into(), reason: "blocked".into() },
+            Trace::IntentionResumed(1),
+            Trace::GoalFailed { goal: "+!a".into(), reason: "blocked".into() },
+            Trace::Event("-!a".into()),
+            Trace::PlanSelected { event: "-!a".into(), plan: 1, intention: 1 },
+        ]
+    );
+    assert!(agent.pending_tickets().is_empty());
+}
+
+#[test]
+fn an_action_that_fails_at_once_is_traced_with_its_ticket() {
+    let s = Strategy::new().goal(a()).plan(!a() >> (fails(),));
+    let (mut agent, _) = execute(s);
+    let trace = agent.take_trace();
+    let issued = trace.iter().find_map(|t| match t {
+        Trace::Action { ticket, .. } => Some(*ticket),
+        _ => None,
+    });
+    let failed = trace.iter().find_map(|t| match t {
+        Trace::ActionFailed { ticket, action, reason } => Some((*ticket, action, reason)),
+        _ => None,
+    });
+    let (ticket, action, reason) = failed.expect("traced");
+    assert_eq!((Some(ticket), action.as_str(), reason.as_str()), (issued, "fails", "told to"));
+}
+
+#[test]
+fn queued_events_are_traced() {
+    let x = var("X");
+    let s = Strategy::new()
+        .goal(start())
+        .plan(!start() >> (seen(1), flag(), !go(2), test(value(x))))
+        .plan(seen(x) >> ())
+        .plan(!go(x) >> (fails(),))
+        .plan(-!go(x) >> ())
+        .plan(test(value(x)) >> (x.unify(3),));
+    let (mut agent, _) = execute(s);
+    let events: Vec<String> = agent
+        .take_trace()
+        .into_iter()
+        .filter_map(|t| if let Trace::Event(e) = t { Some(e) } else { None })
+        .collect();
+    // No plan is relevant for +flag: no event. `?value(X)` shows its unbound variable.
+    assert_eq!(events.len(), 5, "{events:?}");
+    assert_eq!(events[..4], ["+!start", "+seen(1)", "+!go(2)", "-!go(2)"]);
+    assert!(events[4].starts_with("+?value(_"), "{events:?}");
+}
+
+#[test]
+fn intentions_show_each_plan_and_the_step_it_is_at() {
+    let x = var("X");
+    let s = Strategy::new()
+        .goal(start())
+        .plan(!a() >> ())
+        .plan(!start() >> (report("a"), !go(7), after()))
+        .plan(!go(x) >> (report(x), slow(x), done(x)));
+    let mut agent = Agent::new(&s.compile().program).unwrap();
+    let mut world = World::default();
+    let view = |state, stack: &[(usize, &str, usize)]| {
+        let stack = stack
+            .iter()
+            .map(|&(plan, event, step)| FrameView { plan, event: event.into(), step })
+            .collect();
+        vec![IntentionView { id: 1, state, stack }]
+    };
+    use IntentionStatus::*;
+    assert!(agent.intentions().is_empty());
+    // report("a") done: the next step is !go(7).
+    agent.cycle(&mut world).unwrap();
+    assert_eq!(agent.intentions(), view(Runnable, &[(1, "+!start", 1)]));
+    // !go(7) posted: the intention waits for a plan, still at that step.
+    agent.cycle(&mut world).unwrap();
+    assert_eq!(agent.intentions(), view(AwaitingPlan, &[(1, "+!start", 1)]));
+    // The +!go(X) plan runs on top, with X bound.
+    agent.cycle(&mut world).unwrap();
+    let both = |top| [(1, "+!start", 1), (2, "+!go(7)", top)];
+    assert_eq!(agent.intentions(), view(Runnable, &both(1)));
+    // slow(7) is under way: both plans are at their running step.
+    agent.cycle(&mut world).unwrap();
+    assert_eq!(agent.intentions(), view(AwaitingAction, &both(1)));
+    assert!(!agent.cycle(&mut world).unwrap());
+    assert_eq!(agent.intentions(), view(AwaitingAction, &both(1)));
+    agent.finish_action(world.pending[0], Ok(()), &mut world).unwrap();
+    assert_eq!(agent.intentions(), view(Runnable, &both(2)));
+    // done(7) ends the sub-plan: the caller moves past !go(7).
+    agent.cycle(&mut world).unwrap();
+    assert_eq!(agent.intentions(), view(Runnable, &[(1, "+!start", 2)]));
+    agent.cycle(&mut world).unwrap();
+    assert!(agent.intentions().is_empty() && agent.is_finished());
+    assert_eq!(world.log, ["report(\"a\")", "report(7)", "slow(7)", "done(7)", "after()"]);
 }
 
 #[test]
