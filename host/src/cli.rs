@@ -55,6 +55,53 @@ enum Command {
         #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
         limits: Vec<(String, u64)>,
     },
+    /// Play a 90 s Eurobot 2010 match between two strategies on the simulated table and print
+    /// the score and the winner.
+    ///
+    /// Each strategy drives one robot through the actuator actions and perception beliefs of
+    /// docs/robot.md, and sees the table as blue does (the host mirrors yellow's view). The same
+    /// components, configuration, seed and settings always give the same match, byte for byte.
+    /// Exit code 0, or 1 if a strategy faulted (its robot stopped and the match went on), 2 on
+    /// bad input.
+    Match {
+        /// The blue team's strategy component (.wasm).
+        #[arg(long, value_name = "WASM")]
+        blue: PathBuf,
+        /// The yellow team's strategy component (.wasm).
+        #[arg(long, value_name = "WASM")]
+        yellow: PathBuf,
+        /// The field configuration SIDE:CENTRE: the side card (1-9) and the centre card (1-4)
+        /// that choose which ears of corn are fake.
+        #[arg(long, default_value = "1:1", value_parser = parse_config)]
+        config: profeta_sim::FieldConfig,
+        /// Seed of the sensor noise (recorded in the replay).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Add Gaussian noise to the sensors: standard deviation of positions in mm.
+        #[arg(long, value_name = "MM", value_parser = parse_noise)]
+        noise: Option<f64>,
+        /// Reasoning cycles each robot runs per 10 ms physics step.
+        #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1000))]
+        cycles_per_step: u32,
+        /// Write the replay (JSON, docs/replay.md) to this file.
+        #[arg(long, value_name = "FILE")]
+        replay: Option<PathBuf>,
+        /// Write a self-contained HTML page that plays the match to this file.
+        #[arg(long, value_name = "FILE")]
+        html: Option<PathBuf>,
+        /// Change a resource limit of both strategies, as NAME=VALUE (see `profeta run --help`).
+        #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
+        limits: Vec<(String, u64)>,
+    },
+    /// Turn a match replay (JSON) into a self-contained HTML page that plays it: the table on
+    /// a canvas, a timeline to scrub, and each robot's beliefs and intentions at that time.
+    Replay {
+        /// The replay, as `profeta match --replay` wrote it.
+        replay: PathBuf,
+        /// Where to write the page.
+        #[arg(long, short, value_name = "FILE")]
+        output: PathBuf,
+    },
     /// Load a strategy without running it and report its world version, its plans, and
     /// warnings: goals posted with no plan, plans whose trigger nothing produces, actions only
     /// an environment script provides, beliefs tested but never added. Exit code 0 (even with
@@ -119,6 +166,24 @@ pub fn main(
             let options = Options { max_cycles, trace, stop: None };
             run_command(&strategy, &scenario, &options, &limits, out)
         }
+        Command::Match {
+            blue,
+            yellow,
+            config,
+            seed,
+            noise,
+            cycles_per_step,
+            replay,
+            html,
+            limits,
+        } => {
+            let mut settings = crate::arena::Settings::new(config);
+            (settings.seed, settings.noise_mm, settings.cycles_per_step) =
+                (seed, noise, cycles_per_step);
+            let files = crate::matches::Files { blue, yellow, replay, html };
+            crate::matches::match_command(&files, &settings, &limits_with(&limits), out)
+        }
+        Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),
         Command::Plans { strategy } => plans_command(&strategy, out),
         Command::Check { strategy } => check_command(&strategy, out),
         Command::Serve { watch, cache, limits } => serve_command(watch, cache, &limits),
@@ -242,8 +307,19 @@ fn parse_limit(text: &str) -> Result<(String, u64), String> {
     Ok((name.to_string(), value))
 }
 
+fn parse_config(text: &str) -> Result<profeta_sim::FieldConfig, String> {
+    text.parse().map_err(|e: profeta_sim::FieldConfigError| e.to_string())
+}
+
+fn parse_noise(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(mm) if mm.is_finite() && mm >= 0.0 => Ok(mm),
+        _ => Err(format!("`{text}` is not a distance in mm (a number, 0 or more)")),
+    }
+}
+
 /// The default limits with `--limit` changes applied.
-fn limits_with(changes: &[(String, u64)]) -> Limits {
+pub(crate) fn limits_with(changes: &[(String, u64)]) -> Limits {
     let mut limits = Limits::default();
     for (name, value) in changes {
         if let Some((_, set)) = LIMITS.iter().find(|(n, _)| n == name) {

@@ -1,15 +1,19 @@
 //! The profeta host: it loads strategy components, runs their AgentSpeak engine, and owns the
 //! world they act in.
 //!
+//! - [`arena`]: a Eurobot 2010 match between two strategies on the simulated table.
 //! - [`sandbox`]: wasmtime, the host side of the WIT world, guarded calls into a guest.
 //! - [`scenario`]: a scripted world, read from JSON, for `profeta run`.
 //! - [`run`]: one strategy against one scenario, reasoning cycle by cycle.
 //! - [`serve`]: a long-running host that swaps strategies between matches.
 //! - [`check`]: static checks of a program (`profeta check`).
+//! - [`matches`]: `profeta match` and `profeta replay`.
 //! - [`cli`]: the `profeta` command line.
 
+pub mod arena;
 pub mod check;
 pub mod cli;
+pub mod matches;
 pub mod run;
 pub mod sandbox;
 pub mod scenario;

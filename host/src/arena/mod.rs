@@ -1,0 +1,213 @@
+//! A Eurobot 2010 match: two strategies, each driving one robot on the simulated table.
+//!
+//! [`play`] runs the whole match, one step at a time; read it top-down. Each step, for blue
+//! then yellow ([`think`]):
+//!
+//! 1. **Completions.** The robot's finished commands end the durative actions waiting for them
+//!    ([`Agent::finish_action`]): the intention goes on, or its plan fails and `-!g` runs.
+//! 2. **Perception.** The sensor readings become beliefs ([`perception`]), in the strategy's
+//!    own frame ([`frame`]).
+//! 3. **Reasoning.** A fixed number of reasoning cycles. Actuator actions become robot
+//!    commands ([`actuators`]); they start at the next physics step.
+//!
+//! Then one physics step of the table, and the replay records the step ([`record`]).
+//!
+//! Nothing here reads a clock or draws an unseeded number: the match time is the step count,
+//! the only randomness is the table's sensor noise from the match seed, and both sides are
+//! handled in a fixed order, so the same inputs give the same replay, byte for byte.
+//!
+//! A strategy that faults (a trap, a budget, a quota) stops thinking: its robot is told to
+//! stop, so it halts within the next physics step, and the match goes on without it.
+
+pub mod actuators;
+pub mod frame;
+pub mod perception;
+pub mod record;
+
+use std::collections::BTreeMap;
+
+use profeta_engine::{Agent, Fault, Quotas};
+use profeta_replay::{MindEvent, Replay, ReplayWriter};
+use profeta_sim::{
+    CommandId, FieldConfig, MATCH_STEPS, Outcome, Robot, Scores, SensorNoise, Table, TableOptions,
+    Team,
+};
+
+use crate::sandbox::Guest;
+use actuators::Body;
+use frame::OwnFrame;
+
+/// A strategy entered in a match: its component and the agent running its program.
+pub struct Contender {
+    /// The component (Rust guards and actions).
+    pub guest: Guest,
+    /// The engine running the program.
+    pub agent: Agent,
+}
+
+impl Contender {
+    /// Enters `guest` with an agent within `quotas`. Refused if the program needs an action
+    /// that is neither in Rust nor one of the robot's actuators.
+    pub fn new(guest: Guest, quotas: Quotas) -> Result<Contender, String> {
+        let name = guest.name().to_string();
+        let program = guest.program();
+        if let Some(a) =
+            program.actions.iter().find(|a| !a.rust && !actuators::is_actuator(&a.name, a.arity))
+        {
+            let known: Vec<String> =
+                actuators::ACTUATORS.iter().map(|(n, k)| format!("{n}/{k}")).collect();
+            return Err(format!(
+                "strategy `{name}`: action `{}/{}` is neither a Rust action nor one of the robot's actuators ({})",
+                a.name,
+                a.arity,
+                known.join(", ")
+            ));
+        }
+        let agent = Agent::with_quotas(&name, program, quotas)
+            .map_err(|e| format!("strategy `{name}`: {e}"))?;
+        Ok(Contender { guest, agent })
+    }
+}
+
+/// How to play a match.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    /// The field configuration (which ears are fake).
+    pub config: FieldConfig,
+    /// Seeds the sensor noise (and is recorded in the replay).
+    pub seed: u64,
+    /// Standard deviation of reported positions, in mm; `None` for exact sensors.
+    pub noise_mm: Option<f64>,
+    /// Reasoning cycles each robot runs per 10 ms physics step.
+    pub cycles_per_step: u32,
+    /// Steps to play (9000 for the full 90 s).
+    pub steps: u32,
+}
+
+impl Settings {
+    /// A full match on `config`: exact sensors, seed 0, 4 cycles per step.
+    pub fn new(config: FieldConfig) -> Settings {
+        Settings { config, seed: 0, noise_mm: None, cycles_per_step: 4, steps: MATCH_STEPS }
+    }
+
+    fn table_options(&self) -> TableOptions {
+        let noise = self.noise_mm.map(|sigma| SensorNoise {
+            seed: self.seed,
+            position_sigma_mm: sigma,
+            // A position error of 5 mm comes with about 0.5 degrees of heading error.
+            heading_sigma_rad: sigma * 0.0017,
+        });
+        TableOptions { noise }
+    }
+}
+
+/// How a match ended.
+#[derive(Clone, Debug)]
+pub struct Outcomes {
+    /// The final scores, in grams.
+    pub scores: Scores,
+    /// For each team (blue first), the fault that stopped its strategy, with the match time.
+    pub faults: [Option<(u32, String)>; 2],
+    /// The replay.
+    pub replay: Replay,
+}
+
+impl Outcomes {
+    /// The winner, or `None` for a draw.
+    pub fn winner(&self) -> Option<Team> {
+        let (blue, yellow) = (self.scores.blue, self.scores.yellow);
+        (blue != yellow).then_some(if blue > yellow { Team::Blue } else { Team::Yellow })
+    }
+}
+
+/// One side during the match.
+struct Side<'a> {
+    contender: &'a mut Contender,
+    frame: OwnFrame,
+    /// Robot commands under way, with the engine ticket of the action waiting for each.
+    pending: BTreeMap<CommandId, u64>,
+    fault: Option<(u32, String)>,
+    /// What happened in the mind during the current step.
+    mind: Vec<MindEvent>,
+}
+
+/// Plays a match between `blue` and `yellow`.
+pub fn play(
+    blue: &mut Contender,
+    yellow: &mut Contender,
+    settings: &Settings,
+) -> Result<Outcomes, String> {
+    let names = [blue.guest.name().to_string(), yellow.guest.name().to_string()];
+    let header =
+        record::header(&settings.config.to_string(), settings.seed, [&names[0], &names[1]]);
+    let mut writer = ReplayWriter::new(header).map_err(|e| e.to_string())?;
+    let mut table = Table::with_options(settings.config, settings.table_options());
+    let side = |contender, team| Side {
+        contender,
+        frame: OwnFrame::of(team),
+        pending: BTreeMap::new(),
+        fault: None,
+        mind: Vec::new(),
+    };
+    let mut sides = [side(blue, Team::Blue), side(yellow, Team::Yellow)];
+    for _ in 0..settings.steps.min(MATCH_STEPS) {
+        for side in &mut sides {
+            think(side, &mut table, settings.cycles_per_step);
+        }
+        let report = table.step();
+        let snapshot = table.snapshot();
+        let [b, y] = &mut sides;
+        let minds = [std::mem::take(&mut b.mind), std::mem::take(&mut y.mind)];
+        let agents = [&b.contender.agent, &y.contender.agent];
+        record::step(&mut writer, agents, minds, &snapshot, &report.scored)?;
+    }
+    let [b, y] = sides;
+    Ok(Outcomes { scores: table.scores(), faults: [b.fault, y.fault], replay: writer.finish() })
+}
+
+/// One side's turn in a step: completions, perception, reasoning.
+fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
+    let time_ms = table.time_ms();
+    let score = table.score(side.frame.team());
+    let mut robot = table.robot(side.frame.team());
+    let report = robot.poll();
+    if side.fault.is_some() {
+        return;
+    }
+    let Contender { guest, agent } = &mut *side.contender;
+    let mut log = Vec::new();
+    let mut body = Body {
+        guest,
+        robot: &mut robot,
+        frame: side.frame,
+        pending: &mut side.pending,
+        log: &mut log,
+    };
+    let result = (|| -> Result<(), Fault> {
+        for done in report.completions {
+            let Some(ticket) = body.pending.remove(&done.id) else { continue };
+            let result = match done.outcome {
+                Outcome::Done => Ok(()),
+                Outcome::Failed(reason) => Err(reason.name().to_string()),
+            };
+            agent.finish_action(ticket, result, &mut body)?;
+        }
+        let reading = perception::Reading { sensors: &report.sensors, score };
+        let now = perception::beliefs(&reading, side.frame, &mut agent.knowledge.symbols);
+        perception::update(agent, &now);
+        for _ in 0..cycles {
+            body.guest.start_cycle(u64::from(time_ms), agent.cycles());
+            agent.cycle(&mut body)?;
+        }
+        Ok(())
+    })();
+    let trace = agent.take_trace();
+    side.mind.extend(trace.into_iter().map(|t| record::mind_event(t, agent)));
+    side.mind.extend(log.into_iter().map(record::log_event));
+    if let Err(fault) = result {
+        side.mind.push(MindEvent::Fault { message: fault.0.clone() });
+        side.fault = Some((time_ms, fault.0));
+        // Safe stop: the robot brakes from the next physics step on.
+        robot.stop();
+    }
+}

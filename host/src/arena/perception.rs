@@ -1,0 +1,195 @@
+//! Perception: the robot's sensor readings turned into beliefs (`docs/robot.md` lists them).
+//!
+//! As in Jason, perception is a set: before each step's reasoning the host compares what the
+//! sensors say with what the belief base holds for each perception functor, removes what is
+//! no longer perceived and adds what is new, so an unchanged reading raises no event. Values
+//! are rounded to whole millimetres, degrees and seconds, so a robot at rest stays quiet.
+
+use profeta_engine::{Agent, Sym, Symbols, Term};
+use profeta_sim::Sensors;
+
+use super::frame::OwnFrame;
+
+/// The perception functors and their arities, in the order beliefs are updated.
+const FUNCTORS: [(&str, usize); 9] = [
+    ("team", 1),
+    ("pose", 3),
+    ("seen", 4),
+    ("opponent", 2),
+    ("contact", 0),
+    ("blocked", 0),
+    ("tank", 1),
+    ("score", 1),
+    ("time_left", 1),
+];
+
+/// What one robot perceives at one instant.
+pub struct Reading<'a> {
+    /// The sensors.
+    pub sensors: &'a Sensors,
+    /// Our score, in grams.
+    pub score: u32,
+}
+
+/// The perception beliefs for `reading`, seen in `frame`, in [`FUNCTORS`] order.
+pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) -> Vec<Term> {
+    let s = reading.sensors;
+    let mm = |v: f64| Term::Int(v.round() as i64);
+    let (at, degrees) = frame.pose(&s.pose);
+    let mut out = Vec::new();
+    let team = Term::Atom(symbols.intern(frame.team().name()));
+    let mut put = |name: &str, args: Vec<Term>, symbols: &mut Symbols| {
+        let f = symbols.intern(name);
+        out.push(if args.is_empty() { Term::Atom(f) } else { Term::structure(f, args) });
+    };
+    put("team", vec![team], symbols);
+    put("pose", vec![mm(at.x), mm(at.y), Term::Int(whole_degrees(degrees))], symbols);
+    let mut seen: Vec<_> = s.seen.iter().map(|e| (frame.element(e.element), e)).collect();
+    seen.sort_by_key(|(id, _)| *id);
+    for (id, e) in seen {
+        let p = frame.point(e.position);
+        let (kind, name) = (symbols.intern(e.kind.name()), symbols.intern(&id.name()));
+        put("seen", vec![Term::Atom(kind), Term::Atom(name), mm(p.x), mm(p.y)], symbols);
+    }
+    if let Some(o) = s.opponent {
+        let o = frame.point(o);
+        put("opponent", vec![mm(o.x), mm(o.y)], symbols);
+    }
+    if s.contact {
+        put("contact", vec![], symbols);
+    }
+    if s.blocked {
+        put("blocked", vec![], symbols);
+    }
+    put("tank", vec![Term::Int(s.tank.len() as i64)], symbols);
+    put("score", vec![Term::Int(i64::from(reading.score))], symbols);
+    put("time_left", vec![Term::Int(i64::from(s.time_left_ms.div_ceil(1000)))], symbols);
+    out
+}
+
+/// Degrees rounded into (-180, 180].
+fn whole_degrees(degrees: f64) -> i64 {
+    let d = degrees.round() as i64;
+    if d <= -180 { d + 360 } else { d }
+}
+
+/// Brings `agent`'s perception beliefs in line with `now`: for each perception functor,
+/// beliefs not perceived any more go first, then new ones are added (each raising its event).
+pub fn update(agent: &mut Agent, now: &[Term]) {
+    for (name, arity) in FUNCTORS {
+        let f = agent.knowledge.symbols.intern(name);
+        let held = agent.knowledge.query_all(&pattern(f, arity));
+        let perceived: Vec<&Term> = now.iter().filter(|t| is(t, f, arity)).collect();
+        for old in held.iter().filter(|b| !perceived.contains(b)) {
+            agent.forget(old);
+        }
+        for new in perceived.into_iter().filter(|p| !held.contains(p)) {
+            agent.perceive(new.clone());
+        }
+    }
+}
+
+fn pattern(f: Sym, arity: usize) -> Term {
+    if arity == 0 {
+        return Term::Atom(f);
+    }
+    Term::structure(f, (0..arity as u32).map(Term::Var).collect())
+}
+
+fn is(term: &Term, f: Sym, arity: usize) -> bool {
+    match term {
+        Term::Atom(a) => arity == 0 && *a == f,
+        _ => term.signature() == Some((f, arity)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Isometry2, Point2, Vector2};
+    use profeta_sim::{ElementId, ElementKind, Seen, Team};
+
+    fn sensors(x: f64, heading: f64) -> Sensors {
+        Sensors {
+            time_ms: 1500,
+            time_left_ms: 88_500,
+            pose: Isometry2::new(Vector2::new(x, 1850.0), heading),
+            seen: vec![Seen {
+                element: ElementId(3),
+                kind: ElementKind::WhiteCorn,
+                position: Point2::new(600.0, 128.0),
+            }],
+            opponent: Some(Point2::new(2750.0, 1850.0)),
+            contact: false,
+            blocked: true,
+            tank: vec![ElementKind::Tomato],
+        }
+    }
+
+    fn shown(agent: &Agent) -> Vec<String> {
+        agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols)
+    }
+
+    fn empty_agent() -> Agent {
+        Agent::new(&profeta_syntax::Agent::default()).unwrap()
+    }
+
+    #[test]
+    fn blue_perceives_the_field_as_it_is() {
+        let mut agent = empty_agent();
+        let s = sensors(250.4, -std::f64::consts::FRAC_PI_2);
+        let now = beliefs(&Reading { sensors: &s, score: 150 }, OwnFrame::of(Team::Blue), {
+            &mut agent.knowledge.symbols
+        });
+        update(&mut agent, &now);
+        let mut got = shown(&agent);
+        got.sort();
+        assert_eq!(
+            got,
+            [
+                "blocked",
+                "opponent(2750,1850)",
+                "pose(250,1850,-90)",
+                "score(150)",
+                "seen(white_corn,c3,600,128)",
+                "tank(1)",
+                "team(blue)",
+                "time_left(89)"
+            ]
+        );
+    }
+
+    #[test]
+    fn yellow_perceives_the_mirror_image() {
+        let mut agent = empty_agent();
+        let s = sensors(2750.0, std::f64::consts::PI);
+        let frame = OwnFrame::of(Team::Yellow);
+        let now = beliefs(&Reading { sensors: &s, score: 0 }, frame, &mut agent.knowledge.symbols);
+        update(&mut agent, &now);
+        let got = shown(&agent);
+        assert!(got.contains(&"pose(250,1850,0)".to_string()), "{got:?}");
+        assert!(got.contains(&"opponent(250,1850)".to_string()), "{got:?}");
+        let c = profeta_sim::field::mirror_element(ElementId(3)).name();
+        assert!(got.contains(&format!("seen(white_corn,{c},2400,128)")), "{got:?}");
+    }
+
+    #[test]
+    fn only_changes_reach_the_belief_base() {
+        let mut agent = empty_agent();
+        let frame = OwnFrame::of(Team::Blue);
+        let first = sensors(250.0, 0.0);
+        let now = beliefs(&Reading { sensors: &first, score: 0 }, frame, {
+            &mut agent.knowledge.symbols
+        });
+        update(&mut agent, &now);
+        agent.take_trace();
+        let mut moved = sensors(250.3, 0.0); // rounds to the same millimetre
+        moved.blocked = false;
+        let now = beliefs(&Reading { sensors: &moved, score: 0 }, frame, {
+            &mut agent.knowledge.symbols
+        });
+        update(&mut agent, &now);
+        let trace: Vec<String> = agent.take_trace().iter().map(|t| format!("{t:?}")).collect();
+        assert_eq!(trace, [r#"BeliefRemoved("blocked")"#]);
+    }
+}

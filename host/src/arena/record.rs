@@ -1,0 +1,190 @@
+//! The match as a replay: the table after every step and what went on in each robot's mind,
+//! handed to a [`ReplayWriter`] (the format is `docs/replay.md`).
+
+use profeta_engine::{Agent, IntentionStatus, Trace};
+use profeta_replay as replay;
+use profeta_replay::{MindEvent, ReplayWriter, RobotInput, StepInput};
+use profeta_sim::field::{self, Rect};
+use profeta_sim::{ElementKind, Place, Scored, Snapshot, Team};
+
+use crate::sandbox::LogLine;
+
+/// The replay's header for a match on `config` between `names` (blue's strategy, yellow's).
+pub fn header(config: &str, seed: u64, names: [&str; 2]) -> replay::Header {
+    let area = |team: Team, r: Rect| replay::Area {
+        team: team.name().to_string(),
+        x: r.x_min,
+        y: r.y_min,
+        width: r.x_max - r.x_min,
+        height: r.y_max - r.y_min,
+    };
+    let diameter = 2.0 * profeta_sim::model::ROBOT_RADIUS;
+    let team = |team: Team, colour: &str| replay::Team {
+        id: team.name().to_string(),
+        colour: colour.to_string(),
+        strategy: names[team.index()].to_string(),
+        robot: replay::RobotShape { width: diameter, length: diameter },
+    };
+    let elements = field::elements(config.parse().expect("a checked configuration"))
+        .into_iter()
+        .map(|e| replay::ElementInfo {
+            id: e.id.name(),
+            kind: kind(e.kind),
+            radius: e.kind.radius(),
+        })
+        .collect();
+    replay::Header {
+        table: replay::Table {
+            width: field::TABLE_LENGTH,
+            height: field::TABLE_WIDTH,
+            start_areas: Team::ALL.map(|t| area(t, field::start_area(t))).to_vec(),
+            bins: Team::ALL.map(|t| area(t, field::bin(t))).to_vec(),
+        },
+        config: config.to_string(),
+        seed,
+        step_ms: field::STEP_MS,
+        keyframe_every: 100,
+        teams: vec![team(Team::Blue, "#1f5fbf"), team(Team::Yellow, "#e0b000")],
+        elements,
+    }
+}
+
+fn kind(kind: ElementKind) -> replay::ElementKind {
+    match kind {
+        ElementKind::WhiteCorn => replay::ElementKind::CornWhite,
+        ElementKind::BlackCorn => replay::ElementKind::CornBlack,
+        ElementKind::Tomato => replay::ElementKind::Tomato,
+        ElementKind::Orange => replay::ElementKind::Orange,
+    }
+}
+
+/// A mind event for each engine trace entry worth replaying.
+pub fn mind_event(entry: Trace, agent: &Agent) -> MindEvent {
+    match entry {
+        Trace::Event(event) => MindEvent::Event { event },
+        Trace::BeliefAdded(belief) => MindEvent::BeliefAdded { belief },
+        Trace::BeliefRemoved(belief) => MindEvent::BeliefRemoved { belief },
+        Trace::PlanSelected { event, plan, intention } => {
+            let source = agent.program().plans[plan].source.clone();
+            MindEvent::PlanSelected { event, plan: plan as u32, source, intention }
+        }
+        Trace::IntentionStarted(intention) => MindEvent::IntentionStarted { intention },
+        Trace::IntentionSuspended { intention, reason } => {
+            MindEvent::IntentionSuspended { intention, reason }
+        }
+        Trace::IntentionResumed(intention) => MindEvent::IntentionResumed { intention },
+        Trace::IntentionEnded(intention) => MindEvent::IntentionEnded { intention },
+        Trace::IntentionDropped { intention, reason } => {
+            MindEvent::IntentionDropped { intention, reason }
+        }
+        Trace::Action { intention, ticket, action } => {
+            MindEvent::ActionIssued { id: ticket, intention, action }
+        }
+        Trace::ActionDone { ticket, action } => MindEvent::ActionDone { id: ticket, action },
+        Trace::ActionFailed { ticket, action, reason } => {
+            MindEvent::ActionFailed { id: ticket, action, reason }
+        }
+        Trace::GoalFailed { goal, reason } => MindEvent::GoalFailed { goal, reason },
+        Trace::Warning(message) => MindEvent::Warning { message },
+    }
+}
+
+/// A strategy's log line as a mind event.
+pub fn log_event(line: LogLine) -> MindEvent {
+    MindEvent::Log { message: format!("[{}] {}", line.level, line.message) }
+}
+
+/// One robot's part of a step.
+pub fn robot(agent: &Agent, team: Team, snapshot: &Snapshot, keyframe: bool) -> RobotInput {
+    let pose = &snapshot.robots[team.index()].pose;
+    let at = pose.translation.vector;
+    let mut input = RobotInput::new(
+        team.name(),
+        replay::Pose { x: at.x, y: at.y, theta: pose.rotation.angle() },
+    );
+    input.intentions = intentions(agent);
+    if keyframe {
+        let mut beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols);
+        beliefs.sort();
+        input.beliefs = Some(beliefs);
+    }
+    input
+}
+
+fn intentions(agent: &Agent) -> Vec<replay::Intention> {
+    let plans = &agent.program().plans;
+    agent
+        .intentions()
+        .into_iter()
+        .map(|i| replay::Intention {
+            id: i.id,
+            state: match i.state {
+                IntentionStatus::Runnable => replay::IntentionState::Runnable,
+                IntentionStatus::AwaitingPlan => replay::IntentionState::AwaitingPlan,
+                IntentionStatus::AwaitingAction => replay::IntentionState::AwaitingAction,
+            },
+            stack: i
+                .stack
+                .into_iter()
+                .map(|f| replay::PlanInstance {
+                    plan: f.plan as u32,
+                    source: plans[f.plan].source.clone(),
+                    event: f.event,
+                    step: f.step as u32,
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+/// Every element's state after a step.
+pub fn elements(snapshot: &Snapshot) -> Vec<replay::ElementState> {
+    let robot_at = |team: Team| snapshot.robots[team.index()].pose.translation.vector;
+    snapshot
+        .elements
+        .iter()
+        .map(|e| {
+            let (x, y, place) = match e.place {
+                Place::Table { position } => (position.x, position.y, replay::Place::Table),
+                Place::Tank { team } => {
+                    let at = robot_at(team);
+                    (at.x, at.y, replay::Place::CarriedBy(team.name().to_string()))
+                }
+                Place::Bin { team } => {
+                    let c = field::bin(team).centre();
+                    (c.x, c.y, replay::Place::InBin(team.name().to_string()))
+                }
+            };
+            replay::ElementState { id: e.id.name(), x, y, place }
+        })
+        .collect()
+}
+
+/// A score change for the team whose bin `s` went into.
+pub fn score_change(s: &Scored) -> replay::ScoreChange {
+    let what = s.kind.name();
+    replay::ScoreChange {
+        points: i64::from(s.grams),
+        reason: format!("{what} {} in the bin", s.element),
+    }
+}
+
+/// Records one step: `minds` holds each team's mind events of the step, blue's first.
+pub fn step(
+    writer: &mut ReplayWriter,
+    agents: [&Agent; 2],
+    minds: [Vec<MindEvent>; 2],
+    snapshot: &Snapshot,
+    scored: &[Scored],
+) -> Result<(), String> {
+    let keyframe = writer.is_keyframe();
+    let mut robots = Vec::new();
+    for (team, mind) in Team::ALL.into_iter().zip(minds) {
+        let mut input = robot(agents[team.index()], team, snapshot, keyframe);
+        input.mind = mind;
+        input.scored = scored.iter().filter(|s| s.team == team).map(score_change).collect();
+        robots.push(input);
+    }
+    let input = StepInput { robots, elements: elements(snapshot) };
+    writer.record(input).map_err(|e| e.to_string())
+}
