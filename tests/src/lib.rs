@@ -32,6 +32,8 @@ const GUESTS: &[&str] = &[
     "hostile-sleep",
     "hostile-spin",
     "hostile-wrong-version",
+    "probe-crash",
+    "probe-wall",
 ];
 
 /// The workspace root.
