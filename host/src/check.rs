@@ -65,6 +65,11 @@ pub fn check(program: &Agent) -> Vec<Warning> {
 type Sig<'a> = (&'a str, usize);
 
 /// `name/arity`.
+/// Whether the host keeps beliefs `sig` up to date from the robot's sensors in a match.
+fn perceived(sig: Sig) -> bool {
+    crate::arena::perception::PERCEPTS.contains(&sig)
+}
+
 fn show((name, arity): Sig) -> String {
     format!("{name}/{arity}")
 }
@@ -194,7 +199,7 @@ impl<'a> Facts<'a> {
 
     /// Whether the program itself can make `sig` a belief.
     fn believed(&self, sig: Sig) -> bool {
-        self.initial.contains(&sig) || self.added.contains(&sig)
+        self.initial.contains(&sig) || self.added.contains(&sig) || perceived(sig)
     }
 
     /// Who besides the program's plans can change beliefs; `call` is the host function.
@@ -249,6 +254,7 @@ impl<'a> Facts<'a> {
                 "goal `{name}` is never posted by the program, so unless it is posted from outside \
                  (e.g. by a scenario) nothing triggers {at}"
             ),
+            (TriggerKind::Belief, _) if perceived(sig) => return None,
             (TriggerKind::Belief, TriggerOp::Add) if !self.added.contains(&sig) => {
                 let note = if initial { " (an initial belief raises no `+` event)" } else { "" };
                 let who = self.outsiders("add_belief");
@@ -282,10 +288,11 @@ impl<'a> Facts<'a> {
                     format!("{what} `{name}` is declared but no plan performs it"),
                 ));
             }
-            if !a.rust {
+            if !a.rust && !crate::arena::actuators::is_actuator(&a.name, a.arity) {
                 let message = format!(
-                    "`{name}` is performed by the environment; in `profeta run` only the \
-                     scenario's script provides it"
+                    "`{name}` is neither a Rust action nor one of the robot's actuators \
+                     (docs/robot.md), so `profeta match` refuses the strategy; in `profeta run` \
+                     only the scenario's script provides it"
                 );
                 out.extend(warning(ENVIRONMENT_ACTION, message));
             }
@@ -385,10 +392,28 @@ mod tests {
     }
 
     #[test]
+    fn robot_actuators_and_percepts_need_no_script() {
+        let mut program = Agent {
+            actions: vec![action("go_to", 2, false)],
+            plans: vec![plan(
+                "+",
+                t("pose", vec![X, X, X]),
+                vec![Literal::Belief(t("seen", vec![X, X, X, X]))],
+                vec![act(0, vec![X, X])],
+            )],
+            ..Agent::default()
+        };
+        assert!(check(&program).is_empty(), "{:?}", check(&program));
+        program.actions[0].name = "goto".into();
+        assert_eq!(kinds(&check(&program)), [ENVIRONMENT_ACTION]);
+    }
+
+    #[test]
     fn a_clean_program_only_hears_about_environment_actions() {
         let warnings = check(&clean());
-        let expected = "`move/1` is performed by the environment; in `profeta run` only the \
-                        scenario's script provides it";
+        let expected = "`move/1` is neither a Rust action nor one of the robot's actuators \
+                        (docs/robot.md), so `profeta match` refuses the strategy; in `profeta \
+                        run` only the scenario's script provides it";
         assert_eq!(warnings, vec![Warning { kind: ENVIRONMENT_ACTION, message: expected.into() }]);
         assert!(check(&Agent::default()).is_empty());
     }
@@ -536,13 +561,13 @@ mod tests {
             warnings[2].message,
             "guard `never/1` is declared but no plan's context uses it"
         );
-        assert!(warnings[3].message.starts_with("`far/0` is performed by the environment"));
+        assert!(warnings[3].message.starts_with("`far/0` is neither a Rust action nor"));
     }
 
     #[test]
     fn warnings_are_grouped_by_kind_in_source_order() {
         let program = Agent {
-            actions: vec![action("go_to", 2, false)],
+            actions: vec![action("goto", 2, false)],
             ..agent(
                 vec![],
                 vec![a("missing")],

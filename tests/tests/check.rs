@@ -22,8 +22,9 @@ fn warnings(out: &Outcome) -> Vec<&str> {
 /// `warning[environment-action]` for `action`.
 fn environment(action: &str) -> String {
     format!(
-        "warning[environment-action]: `{action}` is performed by the environment; in `profeta \
-         run` only the scenario's script provides it"
+        "warning[environment-action]: `{action}` is neither a Rust action nor one of the robot's \
+         actuators (docs/robot.md), so `profeta match` refuses the strategy; in `profeta run` \
+         only the scenario's script provides it"
     )
 }
 

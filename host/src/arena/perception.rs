@@ -11,7 +11,7 @@ use profeta_sim::Sensors;
 use super::frame::OwnFrame;
 
 /// The perception functors and their arities, in the order beliefs are updated.
-const FUNCTORS: [(&str, usize); 9] = [
+pub const PERCEPTS: [(&str, usize); 9] = [
     ("team", 1),
     ("pose", 3),
     ("seen", 4),
@@ -31,7 +31,7 @@ pub struct Reading<'a> {
     pub score: u32,
 }
 
-/// The perception beliefs for `reading`, seen in `frame`, in [`FUNCTORS`] order.
+/// The perception beliefs for `reading`, seen in `frame`, in [`PERCEPTS`] order.
 pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) -> Vec<Term> {
     let s = reading.sensors;
     let mm = |v: f64| Term::Int(v.round() as i64);
@@ -76,7 +76,7 @@ fn whole_degrees(degrees: f64) -> i64 {
 /// Brings `agent`'s perception beliefs in line with `now`: for each perception functor,
 /// beliefs not perceived any more go first, then new ones are added (each raising its event).
 pub fn update(agent: &mut Agent, now: &[Term]) {
-    for (name, arity) in FUNCTORS {
+    for (name, arity) in PERCEPTS {
         let f = agent.knowledge.symbols.intern(name);
         let held = agent.knowledge.query_all(&pattern(f, arity));
         let perceived: Vec<&Term> = now.iter().filter(|t| is(t, f, arity)).collect();
