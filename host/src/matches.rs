@@ -55,7 +55,7 @@ pub fn match_command(
 }
 
 /// What `profeta match` prints: both scores, faults, the winner.
-fn summary(outcomes: &Outcomes, names: [&str; 2], settings: &Settings) -> String {
+pub fn summary(outcomes: &Outcomes, names: [&str; 2], settings: &Settings) -> String {
     let mut text = format!("match on {} (seed {}):\n", settings.config, settings.seed);
     for team in Team::ALL {
         let name = names[team.index()];

@@ -8,6 +8,8 @@
 //! load NAME PATH         compile (or fetch from the cache) the component at PATH as NAME
 //! unload NAME            forget NAME
 //! start NAME SCENARIO    run a match of NAME against the scenario file, in the background
+//! match BLUE YELLOW [SIDE:CENTRE [SEED]]
+//!                        play a match on the simulated table, in the background
 //! stop                   stop the running match between two cycles
 //! status                 the loaded strategies and the running match
 //! help                   this list
@@ -136,6 +138,9 @@ impl Server {
                 None => self.say(&format!("error unload: no strategy named `{name}`")),
             },
             ["start", name, scenario] => self.start(name, Path::new(scenario)),
+            ["match", blue, yellow, rest @ ..] if rest.len() <= 2 => {
+                self.start_match(blue, yellow, rest)
+            }
             ["stop"] => match &self.running {
                 Some(r) => {
                     r.stop.store(true, Ordering::Relaxed);
@@ -212,22 +217,9 @@ impl Server {
         self.say(&format!("ok start {name} on {} (ready in {ms:.2} ms)", scenario.name));
         let stop = Arc::new(AtomicBool::new(false));
         let options = Options { stop: Some(stop.clone()), ..Options::default() };
-        let (out, events, strategy) = (self.out.clone(), self.events.clone(), name.to_string());
-        // A big stack: the engine walks terms recursively (their depth is bounded by quota).
-        let thread = std::thread::Builder::new().stack_size(64 << 20).spawn(move || {
-            // Tells the server the match is over however the thread ends, even by a panic.
-            let _ended = Ended(events);
-            let played = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                run::run(&mut agent, &mut guest, &scenario, &options)
-            }));
-            let Ok(report) = played else {
-                let mut out = out.lock().expect("output lock");
-                let _ = writeln!(
-                    out,
-                    "error match {strategy}: the host failed (a bug; please report it)"
-                );
-                return;
-            };
+        let (out, strategy) = (self.out.clone(), name.to_string());
+        self.spawn(name.to_string(), stop, move || {
+            let report = run::run(&mut agent, &mut guest, &scenario, &options);
             let text = report.render(&strategy, &scenario);
             let mut out = out.lock().expect("output lock");
             text.lines().for_each(|line| {
@@ -236,11 +228,83 @@ impl Server {
             let _ = writeln!(out, "ok match {strategy} ended");
             let _ = out.flush();
         });
-        let thread = match thread {
-            Ok(thread) => thread,
-            Err(e) => return self.say(&format!("error start: cannot start a match thread: {e}")),
+    }
+
+    /// `match BLUE YELLOW [CONFIG [SEED]]`: both strategies instantiated fresh from their
+    /// compiled components, then a whole match on the simulated table in the background.
+    fn start_match(&mut self, blue: &str, yellow: &str, rest: &[&str]) {
+        if let Some(r) = &self.running {
+            let name = &r.name;
+            return self
+                .say(&format!("error match: the match of {name} is still running (`stop` it)"));
+        }
+        let started = Instant::now();
+        let config = rest.first().copied().unwrap_or("1:1");
+        let mut settings = match config.parse() {
+            Ok(config) => crate::arena::Settings::new(config),
+            Err(e) => return self.say(&format!("error match: {e}")),
         };
-        self.running = Some(Running { name: name.to_string(), stop, thread });
+        if let Some(seed) = rest.get(1) {
+            match seed.parse() {
+                Ok(seed) => settings.seed = seed,
+                Err(_) => {
+                    return self.say(&format!("error match: seed `{seed}` is not a whole number"));
+                }
+            }
+        }
+        let enter = |name: &str| -> Result<crate::arena::Contender, String> {
+            let loaded = self
+                .strategies
+                .get(name)
+                .ok_or(format!("no strategy named `{name}` (`load` it first)"))?;
+            let guest =
+                self.runtime.instantiate(name, &loaded.component).map_err(|e| e.to_string())?;
+            crate::arena::Contender::new(guest, self.runtime.limits().quotas.clone())
+        };
+        let (mut b, mut y) = match (enter(blue), enter(yellow)) {
+            (Ok(b), Ok(y)) => (b, y),
+            (Err(e), _) | (_, Err(e)) => return self.say(&format!("error match: {e}")),
+        };
+        let ms = started.elapsed().as_secs_f64() * 1e3;
+        let title = format!("{blue} vs {yellow}");
+        self.say(&format!("ok match {title} on {config} (ready in {ms:.2} ms)"));
+        let stop = Arc::new(AtomicBool::new(false));
+        settings.stop = Some(stop.clone());
+        let out = self.out.clone();
+        let ended = title.clone();
+        self.spawn(title, stop, move || {
+            let text = match crate::arena::play(&mut b, &mut y, &settings) {
+                Ok(outcomes) => {
+                    crate::matches::summary(&outcomes, [b.guest.name(), y.guest.name()], &settings)
+                }
+                Err(e) => format!("error: {e}\n"),
+            };
+            let mut out = out.lock().expect("output lock");
+            text.lines().for_each(|line| {
+                let _ = writeln!(out, "| {line}");
+            });
+            let _ = writeln!(out, "ok match {ended} ended");
+            let _ = out.flush();
+        });
+    }
+
+    /// Runs `play` on a match thread, the server told when it ends however it ends.
+    fn spawn(&mut self, name: String, stop: Arc<AtomicBool>, play: impl FnOnce() + Send + 'static) {
+        let (out, events, what) = (self.out.clone(), self.events.clone(), name.clone());
+        // A big stack: the engine walks terms recursively (their depth is bounded by quota).
+        let thread = std::thread::Builder::new().stack_size(64 << 20).spawn(move || {
+            // Tells the server the match is over however the thread ends, even by a panic.
+            let _ended = Ended(events);
+            if std::panic::catch_unwind(std::panic::AssertUnwindSafe(play)).is_err() {
+                let mut out = out.lock().expect("output lock");
+                let _ =
+                    writeln!(out, "error match {what}: the host failed (a bug; please report it)");
+            }
+        });
+        match thread {
+            Ok(thread) => self.running = Some(Running { name, stop, thread }),
+            Err(e) => self.say(&format!("error start: cannot start a match thread: {e}")),
+        }
     }
 
     fn match_ended(&mut self) {
@@ -286,8 +350,16 @@ fn usage(verb: &str) -> Option<&'static str> {
 }
 
 /// The commands, for `help` and usage errors.
-const COMMANDS: &[&str] =
-    &["load NAME PATH", "unload NAME", "start NAME SCENARIO", "stop", "status", "help", "quit"];
+const COMMANDS: &[&str] = &[
+    "load NAME PATH",
+    "unload NAME",
+    "start NAME SCENARIO",
+    "match BLUE YELLOW [SIDE:CENTRE [SEED]]",
+    "stop",
+    "status",
+    "help",
+    "quit",
+];
 
 fn spawn_reader(input: impl BufRead + Send + 'static, events: Sender<Message>) {
     std::thread::spawn(move || {

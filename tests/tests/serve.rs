@@ -318,7 +318,40 @@ fn a_strategy_is_swapped_between_matches() {
             format!("ok   corn {second} {}", path(&arms)),
         ]
     );
-    assert_eq!(server.ask("help").split("; ").count(), 7);
+    assert_eq!(server.ask("help").split("; ").count(), 8);
+}
+
+#[test]
+fn two_strategies_are_swapped_in_for_a_match_on_the_table() {
+    let temp = TempDir::new("table");
+    let (wall, crash) = (component("probe-wall"), component("probe-crash"));
+    let mut server = Server::start(&temp.0, None);
+    loaded(&server.ask(&format!("load a {}", path(&wall))), "load", "a", "compiled");
+    loaded(&server.ask(&format!("load b {}", path(&crash))), "load", "b", "compiled");
+    let line = server.expect("match a b 4:2 7", "ok match a vs b on 4:2 (ready in ");
+    let ms: f64 = line.split("ready in ").nth(1).unwrap().trim_end_matches(" ms)").parse().unwrap();
+    assert!(ms.is_finite(), "{line}");
+    // Stopped at once: the match ends between two steps.
+    server.expect("stop", "ok stopping the match of a vs b");
+    let report = server.wait("the end of the match", |l| l == "ok match a vs b ended");
+    assert_eq!(report[0], "| match on 4:2 (seed 7):");
+
+    // Swapped in again, fresh, for a whole match: b's robot faults mid-match and stops.
+    server.expect("match b a 4:2", "ok match b vs a on 4:2");
+    server.send("status");
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while !server.lines().iter().any(|l| l == "ok match b vs a ended") {
+        assert!(Instant::now() < deadline, "the match did not end:\n{}", server.text());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    server.seen = server.lines().len();
+    let text = server.text();
+    assert!(text.contains("ok status: 2 strategy(ies), running: b vs a"), "{text}");
+    assert!(text.contains("|   blue stopped at 1.13 s: strategy `b` trapped"), "{text}");
+    assert!(text.contains("| draw, 0 g each"), "{text}");
+    let line = server.ask("match a nobody");
+    assert_eq!(line, "error match: no strategy named `nobody` (`load` it first)");
+    assert!(server.ask("match a b 12:1").starts_with("error match: side card `12`"));
 }
 
 #[test]
