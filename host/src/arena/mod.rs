@@ -25,6 +25,8 @@ pub mod perception;
 pub mod record;
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use profeta_engine::{Agent, Fault, Quotas};
 use profeta_replay::{MindEvent, Replay, ReplayWriter};
@@ -82,12 +84,16 @@ pub struct Settings {
     pub cycles_per_step: u32,
     /// Steps to play (9000 for the full 90 s).
     pub steps: u32,
+    /// Set from another thread to end the match early, between two steps (`profeta serve`'s
+    /// `stop`); the replay then ends there.
+    pub stop: Option<Arc<AtomicBool>>,
 }
 
 impl Settings {
     /// A full match on `config`: exact sensors, seed 0, 4 cycles per step.
     pub fn new(config: FieldConfig) -> Settings {
-        Settings { config, seed: 0, noise_mm: None, cycles_per_step: 4, steps: MATCH_STEPS }
+        let steps = MATCH_STEPS;
+        Settings { config, seed: 0, noise_mm: None, cycles_per_step: 4, steps, stop: None }
     }
 
     fn table_options(&self) -> TableOptions {
@@ -151,6 +157,9 @@ pub fn play(
     };
     let mut sides = [side(blue, Team::Blue), side(yellow, Team::Yellow)];
     for _ in 0..settings.steps.min(MATCH_STEPS) {
+        if settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed)) {
+            break;
+        }
         for side in &mut sides {
             think(side, &mut table, settings.cycles_per_step);
         }
