@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what the replay viewer's browser test (host/replay/tests/viewer.rs) needs: Debian's
+# Installs what the replay viewer's browser test (tests/tests/viewer.rs) needs: Debian's
 # `chromium` package, which provides /usr/bin/chromium. Does nothing when it is already there,
 # so CI can call it on every run:
 #

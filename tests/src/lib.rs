@@ -1,6 +1,8 @@
 //! Helpers for the end-to-end tests: build the strategy components once per test run and run
 //! the real `profeta` command line in-process.
 
+pub mod browser;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -10,6 +12,7 @@ const GUESTS: &[&str] = &[
     "arms",
     "bench-guards",
     "corn2010",
+    "figure6",
     "hostile-action-loop",
     "hostile-bad-action",
     "hostile-bad-term",
@@ -32,8 +35,11 @@ const GUESTS: &[&str] = &[
     "hostile-sleep",
     "hostile-spin",
     "hostile-wrong-version",
+    "idle",
     "probe-crash",
+    "probe-rust-drive",
     "probe-wall",
+    "tomato2010",
 ];
 
 /// The workspace root.

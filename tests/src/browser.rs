@@ -1,11 +1,8 @@
-//! The viewer in a real browser: Debian's headless Chromium loads the page of the demo match
-//! at `#t=1.50` and we read what it shows from the DOM it dumps.
+//! Headless Chromium for the viewer tests: Debian's `chromium` loads a replay page and we read
+//! what it shows from the DOM it dumps.
 //!
-//! Chromium must be installed (`tests/replay-viewer/setup.sh` installs it); without it this
-//! test fails and says so. `PROFETA_CHROMIUM` overrides `/usr/bin/chromium`. Set
-//! `PROFETA_REPLAY_SCREENSHOT=/tmp/replay.png` to also save a 1200x800 screenshot.
-
-mod demo;
+//! Chromium must be installed (`tests/replay-viewer/setup.sh` installs it); without it a test
+//! fails and says so. `PROFETA_CHROMIUM` overrides `/usr/bin/chromium`.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -13,7 +10,8 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 const DEFAULT_CHROMIUM: &str = "/usr/bin/chromium";
 
-fn chromium() -> PathBuf {
+/// The Chromium binary: `PROFETA_CHROMIUM`, or Debian's; fails the test if it is missing.
+pub fn chromium() -> PathBuf {
     let path = std::env::var_os("PROFETA_CHROMIUM").map_or(DEFAULT_CHROMIUM.into(), PathBuf::from);
     assert!(
         path.is_file(),
@@ -26,10 +24,17 @@ fn chromium() -> PathBuf {
 }
 
 /// A fresh directory for one browser run, removed when the test passes.
-struct Scratch(PathBuf);
+pub struct Scratch(pub PathBuf);
+
+impl Default for Scratch {
+    fn default() -> Scratch {
+        Scratch::new()
+    }
+}
 
 impl Scratch {
-    fn new() -> Scratch {
+    /// A new directory under the system's temporary directory.
+    pub fn new() -> Scratch {
         let nanos = SystemTime::now().duration_since(UNIX_EPOCH).unwrap().as_nanos();
         let dir = std::env::temp_dir()
             .join(format!("profeta-replay-viewer-{}-{nanos}", std::process::id()));
@@ -49,7 +54,7 @@ impl Drop for Scratch {
 }
 
 /// Runs headless Chromium on `url` with `extra` arguments, with a deadline.
-fn run_chromium(scratch: &Path, url: &str, extra: &[&str]) -> Output {
+pub fn run_chromium(scratch: &Path, url: &str, extra: &[&str]) -> Output {
     let profile = scratch.join(format!("profile-{}", extra.len()));
     let mut child = Command::new(chromium())
         .args([
@@ -109,7 +114,7 @@ fn run_chromium(scratch: &Path, url: &str, extra: &[&str]) -> Output {
 }
 
 /// The outer HTML of the element with `id` (same-name nesting counted).
-fn by_id<'a>(dom: &'a str, id: &str) -> &'a str {
+pub fn by_id<'a>(dom: &'a str, id: &str) -> &'a str {
     let attr = format!("id=\"{id}\"");
     let at = dom.find(&attr).unwrap_or_else(|| panic!("no #{id} in the page"));
     let start = dom[..at].rfind('<').unwrap();
@@ -140,7 +145,7 @@ fn by_id<'a>(dom: &'a str, id: &str) -> &'a str {
 }
 
 /// The text of an HTML fragment: tags dropped, the serializer's escapes undone.
-fn text(html: &str) -> String {
+pub fn text(html: &str) -> String {
     let mut out = String::new();
     let mut in_tag = false;
     for c in html.chars() {
@@ -155,7 +160,7 @@ fn text(html: &str) -> String {
 }
 
 /// The `<li>` elements of a list (not nested), as (opening tag, inner HTML).
-fn items(list: &str) -> Vec<(&str, &str)> {
+pub fn items(list: &str) -> Vec<(&str, &str)> {
     let mut found = Vec::new();
     let mut rest = list;
     while let Some(start) = rest.find("<li") {
@@ -165,74 +170,4 @@ fn items(list: &str) -> Vec<(&str, &str)> {
         rest = &rest[close + 5..];
     }
     found
-}
-
-#[test]
-fn the_viewer_shows_the_state_at_the_time_in_the_fragment() {
-    let scratch = Scratch::new();
-    let page = scratch.0.join("replay.html");
-    std::fs::write(&page, demo::replay().to_html()).unwrap();
-    let url = format!("file://{}#t=1.50", page.display());
-
-    let started = Instant::now();
-    let output = run_chromium(&scratch.0, &url, &["--dump-dom"]);
-    eprintln!("chromium --dump-dom took {:.2} s", started.elapsed().as_secs_f64());
-    let dom = String::from_utf8(output.stdout).unwrap();
-    std::fs::write(scratch.0.join("dom.html"), &dom).unwrap();
-    assert!(dom.contains("<canvas"), "no page in chromium's output:\n{dom}");
-
-    assert_eq!(text(by_id(&dom, "time")), "t = 1.50 s");
-    assert!(dom.contains("<title>profeta replay: blue corn2010 vs yellow tomatoes</title>"));
-
-    // Beliefs at 1.50 s, sorted. `at_start` went at 0.20 s (before the 1.00 s keyframe),
-    // `corns_in_robot(1)` at 1.20 s (it is in the keyframe), `late` comes at 2.00 s.
-    let beliefs = by_id(&dom, "beliefs-blue");
-    assert!(beliefs.starts_with(r#"<ul class="beliefs" id="beliefs-blue" data-team="blue">"#));
-    let shown: Vec<String> = items(beliefs).iter().map(|(_, inner)| text(inner)).collect();
-    let mut expected =
-        vec![r#"corn_in_bin("c3")"#, demo::HOSTILE_BELIEF, "side(blue)", r#"white_corn("c3")"#];
-    expected.sort();
-    assert_eq!(shown, expected);
-    let yellow: Vec<String> =
-        items(by_id(&dom, "beliefs-yellow")).iter().map(|(_, inner)| text(inner)).collect();
-    assert_eq!(yellow, ["opponent_at(600,1128)", "side(yellow)"]);
-
-    // Blue's intentions: 1 ended at 1.20 s; 2 waits on its go_to, its running plan on top.
-    let intentions = by_id(&dom, "intentions-blue");
-    assert_eq!(intentions.matches(r#"class="stack""#).count(), 1, "{intentions}");
-    assert!(!intentions.contains("intention-blue-1"));
-    let stack = by_id(intentions, "intention-blue-2");
-    assert!(stack.contains(r#"data-state="awaiting_action""#), "{stack}");
-    let frames = items(stack);
-    assert_eq!(frames.len(), 2, "{stack}");
-    assert!(frames[0].0.contains(r#"data-plan="4""#) && frames[0].0.contains(r#"data-step="0""#));
-    assert!(text(frames[0].1).contains(demo::PATROL), "{}", frames[0].1);
-    assert!(frames[0].1.contains(r#"<mark class="current">go_to(X,Y)</mark>"#), "{}", frames[0].1);
-    assert!(text(frames[1].1).contains(demo::EXPLORE), "{}", frames[1].1);
-    assert!(by_id(&dom, "intentions-yellow").ends_with("></div>"), "yellow has no intentions");
-
-    assert_eq!(text(by_id(&dom, "score-blue")), "250");
-    assert_eq!(text(by_id(&dom, "score-yellow")), "150");
-
-    // Last actions, newest first, with their outcome at 1.50 s.
-    let actions: Vec<(String, String)> = items(by_id(&dom, "actions-blue"))
-        .iter()
-        .map(|(open, inner)| (open.to_string(), text(inner)))
-        .collect();
-    assert_eq!(actions.len(), 5);
-    assert!(actions[0].0.contains("action pending"), "{actions:?}");
-    assert_eq!(actions[0].1, "1.21go_to(1200,1000)pending");
-    assert_eq!(actions[1].1, "1.20open_tankdone");
-    let yellow_actions: Vec<String> =
-        items(by_id(&dom, "actions-yellow")).iter().map(|(_, inner)| text(inner)).collect();
-    assert!(
-        yellow_actions.contains(&"0.60go_to(2750,175)failed: blocked by the opponent".to_string()),
-        "{yellow_actions:?}"
-    );
-
-    if let Some(png) = std::env::var_os("PROFETA_REPLAY_SCREENSHOT") {
-        let shot = format!("--screenshot={}", Path::new(&png).display());
-        run_chromium(&scratch.0, &url, &[&shot, "--window-size=1200,800"]);
-        eprintln!("screenshot in {}", Path::new(&png).display());
-    }
 }
