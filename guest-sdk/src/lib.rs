@@ -27,6 +27,7 @@
 //! answers calls to Rust guards and Rust actions.
 
 pub mod plan;
+pub mod robot;
 mod strategy;
 mod term;
 

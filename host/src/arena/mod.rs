@@ -31,8 +31,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use profeta_engine::{Agent, Fault, Quotas};
 use profeta_replay::{MindEvent, Replay, ReplayWriter};
 use profeta_sim::{
-    CommandId, FieldConfig, MATCH_STEPS, Outcome, Robot, Scores, SensorNoise, Table, TableOptions,
-    Team,
+    CommandId, FieldConfig, MATCH_STEPS, Robot, Scores, SensorNoise, Table, TableOptions, Team,
 };
 
 use crate::sandbox::Guest;
@@ -193,12 +192,10 @@ fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
         log: &mut log,
     };
     let result = (|| -> Result<(), Fault> {
-        for done in report.completions {
-            let Some(ticket) = body.pending.remove(&done.id) else { continue };
-            let result = match done.outcome {
-                Outcome::Done => Ok(()),
-                Outcome::Failed(reason) => Err(reason.name().to_string()),
-            };
+        // The readings Rust actions see (`perception`), before anything runs this step.
+        body.guest.set_readings(actuators::readings(&report.sensors, score, side.frame));
+        for done in &report.completions {
+            let Some((ticket, result)) = actuators::complete(body.pending, done) else { continue };
             agent.finish_action(ticket, result, &mut body)?;
         }
         let reading = perception::Reading { sensors: &report.sensors, score };

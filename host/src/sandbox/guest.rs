@@ -4,7 +4,10 @@ use profeta_engine::{Fault, Knowledge, Term};
 use profeta_syntax as syntax;
 use wasmtime::Store;
 
+use profeta_sim::Command;
+
 use super::bindings::{self, profeta::strategy::types};
+use super::robot::{Call, Misuse, Readings};
 use super::state::{GuestState, LogLine};
 use super::{Limits, convert};
 
@@ -13,7 +16,7 @@ use super::{Limits, convert};
 pub struct Guest {
     pub(super) name: String,
     pub(super) store: Store<GuestState>,
-    pub(super) bindings: bindings::Strategy,
+    pub(super) bindings: bindings::RobotStrategy,
     pub(super) program: syntax::Agent,
     pub(super) limits: Limits,
     /// Fuel left for the current reasoning cycle.
@@ -46,6 +49,21 @@ impl Guest {
         self.cycle_fuel = self.limits.fuel_per_cycle;
     }
 
+    /// Attaches the robot, or gives its latest readings (in the strategy's own frame): what
+    /// `motion.current-pose` and `perception.read-sensors` return until the next call of this.
+    /// A match sets them each step before reasoning. Without readings there is no robot, and
+    /// the robot's imports trap (`profeta run`).
+    pub fn set_readings(&mut self, readings: Readings) {
+        self.store.data_mut().robot.readings = Some(readings);
+    }
+
+    /// Takes the robot commands the last [`Guest::act`] issued, in order, in the strategy's own
+    /// frame; empty unless that action returned `Ok`. The caller sends them to the robot, and
+    /// the action lasts until they have all completed.
+    pub fn take_commands(&mut self) -> Vec<Command> {
+        std::mem::take(&mut self.store.data_mut().robot.commands)
+    }
+
     /// Takes the lines logged since the last call (including captured stdout/stderr).
     pub fn take_log(&mut self) -> Vec<LogLine> {
         std::mem::take(&mut self.store.data_mut().log)
@@ -58,11 +76,14 @@ impl Guest {
             None => format!("guard #{id}"),
         };
         let args = wit_args(args, kb);
+        self.store.data_mut().robot.call = Call::Guard;
         self.call(kb, &what, |b, s| b.profeta_strategy_agent().call_guard(s, id, &args))
     }
 
     /// Runs Rust action `id` in the guest: `Ok(Err(reason))` is an ordinary action failure
-    /// (its reason cut to [`MAX_REASON`] bytes: it ends up in warnings and reports).
+    /// (its reason cut to [`MAX_REASON`] bytes: it ends up in warnings and reports). Robot
+    /// commands the action issued wait in [`Guest::take_commands`] if it returned `Ok`; on a
+    /// failure or a fault they are dropped.
     pub fn act(
         &mut self,
         kb: &mut Knowledge,
@@ -74,9 +95,12 @@ impl Guest {
             None => format!("action #{id}"),
         };
         let args = wit_args(args, kb);
-        let result =
-            self.call(kb, &what, |b, s| b.profeta_strategy_agent().call_act(s, id, &args))?;
-        Ok(result.map_err(shorten))
+        self.store.data_mut().robot.call = Call::Action;
+        let result = self.call(kb, &what, |b, s| b.profeta_strategy_agent().call_act(s, id, &args));
+        if !matches!(result, Ok(Ok(()))) {
+            self.store.data_mut().robot.commands.clear();
+        }
+        Ok(result?.map_err(shorten))
     }
 
     /// `agent.load`: the guest's program, as WIT records, built on the load budget.
@@ -84,7 +108,8 @@ impl Guest {
         let per_call = self.limits.fuel_per_call;
         self.limits.fuel_per_call = self.limits.fuel_for_load;
         self.cycle_fuel = self.limits.fuel_for_load;
-        let load = |b: &bindings::Strategy, s: &mut Store<GuestState>| {
+        self.store.data_mut().robot.call = Call::Load;
+        let load = |b: &bindings::RobotStrategy, s: &mut Store<GuestState>| {
             b.profeta_strategy_agent().call_load(s)
         };
         let program = self.call(&mut Knowledge::default(), "load", load);
@@ -99,7 +124,7 @@ impl Guest {
         &mut self,
         kb: &mut Knowledge,
         what: &str,
-        f: impl FnOnce(&bindings::Strategy, &mut Store<GuestState>) -> wasmtime::Result<R>,
+        f: impl FnOnce(&bindings::RobotStrategy, &mut Store<GuestState>) -> wasmtime::Result<R>,
     ) -> Result<R, Fault> {
         if let Some(fault) = &self.fault {
             return Err(fault.clone());
@@ -109,6 +134,7 @@ impl Guest {
         std::mem::swap(kb, &mut self.store.data_mut().knowledge);
         let state = self.store.data_mut();
         (state.host_work, state.host_work_cap) = (0, self.limits.host_work_per_call);
+        state.robot.commands.clear();
         self.store.set_epoch_deadline(self.limits.wall_clock_ticks());
         let metered = self.limits.metered;
         let budget = if metered { self.store.set_fuel(fuel) } else { Ok(()) };
@@ -128,6 +154,10 @@ impl Guest {
     /// The fault for a trap: which limit, or what the guest did, plus its panic message.
     fn explain(&self, what: &str, error: wasmtime::Error, by_cycle: bool) -> Fault {
         let l = &self.limits;
+        let name = &self.name;
+        if let Some(misuse) = error.downcast_ref::<Misuse>() {
+            return Fault(format!("strategy `{name}` in {what}: {misuse}"));
+        }
         let loading = what == "load";
         let cause = match error.downcast_ref::<wasmtime::Trap>() {
             // A full stdout/stderr pipe makes std's print! panic: that is the log budget.
@@ -162,7 +192,6 @@ impl Guest {
         };
         let log = &self.store.data().log;
         let panic = log.iter().rev().find(|l| l.message.starts_with("strategy panicked"));
-        let name = &self.name;
         match panic {
             Some(p) => Fault(format!("strategy `{name}` {cause} in {what}: {}", p.message)),
             None => Fault(format!("strategy `{name}` {cause} in {what}")),

@@ -1,15 +1,17 @@
 //! Strategy components in wasmtime: loading, the host side of the WIT world, and guarded calls
 //! into a guest.
 //!
-//! A strategy can reach only what the `profeta:strategy` world offers plus a deny-by-default
-//! WASI (no files, no network, no environment, stdout/stderr captured, clocks frozen at zero,
-//! seeded randomness), so that std Rust guests instantiate and run deterministically. Every
-//! call into a guest gets a fuel budget and a memory cap; a trap becomes a [`Fault`] that names
-//! the strategy and the call, and the instance is never entered again.
+//! A strategy can reach only what the `profeta:strategy` world `robot-strategy` offers (the
+//! `strategy` world plus the robot's interfaces) plus a deny-by-default WASI (no files, no
+//! network, no environment, stdout/stderr captured, clocks frozen at zero, seeded randomness),
+//! so that std Rust guests instantiate and run deterministically. Every call into a guest gets
+//! a fuel budget and a memory cap; a trap becomes a [`Fault`] that names the strategy and the
+//! call, and the instance is never entered again.
 
 mod cache;
 mod convert;
 mod guest;
+mod robot;
 mod state;
 
 use std::path::Path;
@@ -25,12 +27,15 @@ use wasmtime_wasi::p2::pipe::MemoryOutputPipe;
 pub use cache::{ComponentCache, Source};
 pub use convert::MAX_TERM_DEPTH;
 pub use guest::Guest;
+pub use robot::{Readings, Sighting};
 pub use state::{GuestState, LogLine};
 
 #[allow(missing_docs, clippy::all)]
 mod bindings {
     wasmtime::component::bindgen!({
-        world: "strategy",
+        // The bigger world: the linker then provides the robot's interfaces too, and a
+        // component built for `strategy` (which imports less) instantiates as well.
+        world: "robot-strategy",
         path: "../wit",
         imports: { default: trappable },
     });
@@ -49,8 +54,11 @@ pub struct Limits {
     pub fuel_per_cycle: u64,
     /// Fuel for building the program at load (a large plan library is costly to hand over).
     pub fuel_for_load: u64,
-    /// Belief-base operations (beliefs looked at or added) the host does for one call.
+    /// Belief-base operations (beliefs looked at or added) the host does for one call; the
+    /// robot's imports count too (one each, plus one per element a reading lists).
     pub host_work_per_call: u64,
+    /// Robot commands (`motion`, `manipulators`) one Rust action may issue.
+    pub robot_commands_per_call: u32,
     /// Linear memory the guest may grow to, in bytes.
     pub memory_bytes: usize,
     /// The guest's wasm stack, in bytes.
@@ -74,6 +82,7 @@ impl Default for Limits {
             fuel_per_cycle: 200_000_000,
             fuel_for_load: 1_000_000_000,
             host_work_per_call: 1_000_000,
+            robot_commands_per_call: 16,
             memory_bytes: 64 << 20,
             stack_bytes: 512 << 10,
             log_bytes: 1 << 20,
@@ -168,7 +177,8 @@ impl Runtime {
         let setup = |e: wasmtime::Error| LoadError::Engine(e.to_string());
         wasmtime_wasi::p2::add_to_linker_sync(&mut linker).map_err(setup)?;
         forbid_sleeping(&mut linker).map_err(setup)?;
-        bindings::Strategy::add_to_linker::<_, HasSelf<_>>(&mut linker, |s| s).map_err(setup)?;
+        bindings::RobotStrategy::add_to_linker::<_, HasSelf<_>>(&mut linker, |s| s)
+            .map_err(setup)?;
         let ticker = start_ticker(&engine);
         Ok(Runtime { engine, linker, limits, ticker })
     }
@@ -232,7 +242,7 @@ impl Runtime {
             message: format!("{e:#}"),
         };
         let pre = self.linker.instantiate_pre(component).map_err(wrong_world)?;
-        let pre = bindings::StrategyPre::new(pre).map_err(wrong_world)?;
+        let pre = bindings::RobotStrategyPre::new(pre).map_err(wrong_world)?;
         let mut store = Store::new(&self.engine, self.state());
         store.limiter(|s| &mut s.limits);
         if self.limits.metered {
@@ -300,6 +310,7 @@ impl Runtime {
             .build();
         let mut state = GuestState::new(wasi.build(), limits, self.limits.log_bytes, pipes);
         state.set_term_limit(self.limits.quotas.term_nodes);
+        state.robot.command_cap = self.limits.robot_commands_per_call;
         state
     }
 }

@@ -1,4 +1,5 @@
-//! A store's data and the host side of the profeta imports (`knowledge`, `log`, `clock`).
+//! A store's data and the host side of the profeta imports (`knowledge`, `log`, `clock`; the
+//! robot's are in `robot.rs`).
 
 use profeta_engine::{Knowledge, Term};
 use wasmtime::StoreLimits;
@@ -8,6 +9,7 @@ use wasmtime_wasi::{WasiCtx, WasiCtxView, WasiView};
 
 use super::bindings::profeta::strategy::{clock, knowledge, log, types};
 use super::convert;
+use super::robot::RobotLink;
 
 /// One line a strategy logged (through `profeta:strategy/log`, or on stdout/stderr).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -37,6 +39,8 @@ pub struct GuestState {
     pub(super) host_work_cap: u64,
     /// The most nodes a term from the guest may have.
     term_nodes: usize,
+    /// The robot as the guest reaches it: the latest readings and the commands queued.
+    pub(super) robot: RobotLink,
 }
 
 impl GuestState {
@@ -61,6 +65,7 @@ impl GuestState {
             host_work: 0,
             host_work_cap: u64::MAX,
             term_nodes: usize::MAX,
+            robot: RobotLink::default(),
         }
     }
 
@@ -104,7 +109,7 @@ impl GuestState {
 
     /// Charges `units` of host work to the current call; traps past the budget, so a guest
     /// cannot spend unmetered host time (fuel counts only wasm instructions).
-    fn charge(&mut self, units: usize) -> wasmtime::Result<()> {
+    pub(super) fn charge(&mut self, units: usize) -> wasmtime::Result<()> {
         self.host_work += units as u64 + 1;
         if self.host_work > self.host_work_cap {
             let cap = self.host_work_cap;
