@@ -1,10 +1,11 @@
-//! The paper's Figure 6 (corn2010), built to a component and run in the host.
+//! The paper's Figure 6 (`strategies/figure6`), built to a component and run in the host on its
+//! scripted scenarios.
 
 use profeta_tests::{component, profeta, scenario};
 
 fn run(file: &str) -> profeta_tests::Outcome {
-    let wasm = component("corn2010");
-    let out = profeta(&["run", wasm.to_str().unwrap(), "--scenario", &scenario("corn2010", file)]);
+    let wasm = component("figure6");
+    let out = profeta(&["run", wasm.to_str().unwrap(), "--scenario", &scenario("figure6", file)]);
     assert_eq!(out.code, 0, "stdout:\n{}\nstderr:\n{}", out.stdout, out.stderr);
     out
 }
@@ -41,7 +42,7 @@ fn c3_and_c6_white_deposit_at_once() {
 
 #[test]
 fn the_program_crosses_intact() {
-    let wasm = component("corn2010");
+    let wasm = component("figure6");
     let out = profeta(&["plans", wasm.to_str().unwrap()]);
     assert_eq!(out.code, 0, "{}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();

@@ -1,89 +1,330 @@
-//! The Eurobot 2010 strategy of the PROFETA paper (its Figure 6), written with the operator
-//! builder, the paper's own method.
+//! Corn on the simulated Eurobot 2010 table: the paper's Figure 6 strategy
+//! (`strategies/figure6`, for scripted scenarios) ported to the robot's own vocabulary
+//! (`docs/robot.md`), still written with the operator builder.
 //!
-//! Ears c0, c3 and c6 lie near the start area and at least two of them are black in every
-//! field configuration, so after trying them the robot deposits only if it holds more than one
-//! ear; otherwise it fetches c11, c12 and c13 first. The second part of the game, which the
-//! paper leaves out, sweeps the remaining white ears on our half of the table (positions from
-//! [`EARS`]) and unloads once more.
+//! # How the robot gets around
+//!
+//! The ears stand on a checkerboard (`docs/table.md`): along a column they are 250 mm apart
+//! with a tomato between each two, so the 300 mm robot cannot slip between the rows. It drives
+//! instead along the six free corridors between the grid columns (x = 375 + 450 k, 350 mm
+//! wide between tomatoes), and from one corridor to another along a lane across the top of the
+//! grid (y = [`LANE_Y`], between the highest ears and the raised zone's wall). Every ear is
+//! picked from a point in a corridor beside it, facing it ([`EARS`]): 215 mm from its centre,
+//! so 40 mm from the robot's edge, inside the 60 mm reach. The bin is at the bottom of the
+//! rightmost corridor ([`BIN`]).
+//!
+//! # Figure 6 on the table
+//!
+//! The structure is the paper's: `!go` grabs the ears along the start corridor, then
+//! `!deposit_corns` unloads if the robot holds more than one ear (it always does here: three to
+//! four of those six are white), and otherwise, or after unloading, fetches a second batch (the
+//! corridor by the bin and the centre corridor) before depositing again; the second part of
+//! the game sweeps the ears left while there is time to bring them back. `reach_corn(C)` and
+//! `reach_deposit_zone` are sub-goals that drive; `pick_corn` and `unload` are the robot's.
+//!
+//! There is no `detect_configuration`: the camera tells white ears from black ones, and
+//! `+seen(black_corn, C, ..)` remembers a fake ear so the robot never drives to it. A fake it
+//! only sees once it faces it makes `pick_corn` fail with `nothing_to_pick`; `-!grab_corn`
+//! carries on with the next ear. A blocked `go_to` makes the route back off and try again,
+//! twice at most; an ear whose pick still fails is tried once more in the sweep, then left.
 
 use profeta_sdk::prelude::*;
 
-/// Ear codes and positions in millimetres (x along the 3 m side, y from the back wall).
-pub const EARS: [(&str, i32, i32); 18] = [
-    ("c0", 150, 128),
-    ("c1", 150, 378),
-    ("c2", 150, 628),
-    ("c3", 600, 128),
-    ("c4", 600, 378),
-    ("c5", 600, 628),
-    ("c6", 1050, 128),
-    ("c7", 1050, 378),
-    ("c8", 1050, 628),
-    ("c9", 1500, 128),
-    ("c10", 1500, 378),
-    ("c11", 1500, 628),
-    ("c12", 1950, 128),
-    ("c13", 1950, 378),
-    ("c14", 1950, 628),
-    ("c15", 2400, 128),
-    ("c16", 2400, 378),
-    ("c17", 2400, 628),
+/// One ear of corn: its id (as perception names it), its centre, and where the robot stands
+/// to pick it (centre, in mm) facing it (heading, in degrees).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Ear {
+    /// `c0`..`c17`.
+    pub id: &'static str,
+    /// The ear's centre, in mm.
+    pub at: (i32, i32),
+    /// Where the robot's centre stands to pick it, in mm.
+    pub from: (i32, i32),
+    /// The heading that faces the ear from there, in degrees.
+    pub heading: i32,
+}
+
+const fn ear(id: &'static str, at: (i32, i32), from: (i32, i32), heading: i32) -> Ear {
+    Ear { id, at, from, heading }
+}
+
+/// Every ear, in id order (the grid's column then row), with its pick point. Ears of the
+/// front row are picked from y = 170, as far down as the robot goes, at a slant.
+pub const EARS: [Ear; 18] = [
+    ear("c0", (150, 378), (365, 378), 180),
+    ear("c1", (150, 878), (365, 878), 180),
+    ear("c2", (150, 1378), (365, 1378), 180),
+    ear("c3", (600, 128), (385, 170), -11),
+    ear("c4", (600, 628), (385, 628), 0),
+    ear("c5", (600, 1128), (385, 1128), 0),
+    ear("c6", (1050, 378), (1265, 378), 180),
+    ear("c7", (1050, 878), (1265, 878), 180),
+    ear("c8", (1500, 128), (1715, 170), -169),
+    ear("c9", (1500, 628), (1715, 628), 180),
+    ear("c10", (1950, 378), (1735, 378), 0),
+    ear("c11", (1950, 878), (1735, 878), 0),
+    ear("c12", (2400, 128), (2615, 170), -169),
+    ear("c13", (2400, 628), (2615, 628), 180),
+    ear("c14", (2400, 1128), (2615, 1128), 180),
+    ear("c15", (2850, 378), (2635, 378), 0),
+    ear("c16", (2850, 878), (2635, 878), 0),
+    ear("c17", (2850, 1378), (2635, 1378), 0),
 ];
 
-/// Our half of the table: x below the centre line.
-pub fn on_our_half(ear: String) -> bool {
-    EARS.iter().any(|(code, x, _)| *code == ear && *x < 1500)
+/// The first part: the ears on both sides of the start corridor, from the top down.
+pub const FIRST_BATCH: [&str; 6] = ["c2", "c5", "c1", "c4", "c0", "c3"];
+
+/// The second batch, fetched after the first deposit: up the corridor by the bin, then down
+/// the centre corridor.
+pub const SECOND_BATCH: [&str; 10] =
+    ["c12", "c15", "c13", "c16", "c14", "c17", "c11", "c9", "c10", "c8"];
+
+/// Where the robot unloads: the bottom of the rightmost corridor, above the bin (its edge is
+/// 30 mm from the front edge; `unload` allows 60).
+pub const BIN: (i32, i32) = (2625, 180);
+
+/// The lane across the top of the grid: the robot's centre at this y clears the highest ears
+/// (1153 mm) and the raised zone's wall (1578 mm) by 50 and 78 mm.
+pub const LANE_Y: i32 = 1350;
+
+/// Below this y the robot is in front of the lane; above it, it is still in its start area.
+pub const BEHIND_LANE_Y: i32 = 1500;
+
+/// Where the robot leaves the start area: the top of the start corridor.
+pub const START_EXIT: (i32, i32) = (375, 1450);
+
+/// The corridors' x, left to right.
+pub const CORRIDORS: [i32; 6] = [375, 825, 1275, 1725, 2175, 2625];
+
+/// Where a robot waits in a corridor for the other to pass along the lane: its top edge
+/// 200 mm below the other's bottom edge, and clear of the ears on both sides.
+pub const LAY_BY_Y: i32 = 1000;
+
+/// The opponent's centre closer than this to ours (mm) is what blocked us, or still in the way.
+pub const NEAR_MM: f64 = 500.0;
+
+/// Two x closer than this are in the same corridor (corridors are 450 mm apart).
+pub const SAME_CORRIDOR_MM: i32 = 150;
+
+/// How long a leg of a route takes beyond driving: turning to face it, speeding up and
+/// braking, in ms (measured on the simulator: a 90° turn and a 250 mm leg take 1.7 s).
+pub const LEG_MS: f64 = 1000.0;
+/// The speed the robot averages along a leg, in mm/s (its top speed is 500).
+pub const SPEED_MM_S: f64 = 450.0;
+/// Turning to face an ear and picking it, in ms.
+pub const PICK_MS: f64 = 1300.0;
+/// Unloading, in ms.
+pub const UNLOAD_MS: f64 = 1000.0;
+/// What the estimate keeps in hand, in ms: the reasoning between actions, and `time_left`
+/// being rounded up to whole seconds.
+pub const MARGIN_MS: f64 = 2500.0;
+
+/// The waypoints the route plans drive through from `from` to `to`, in order: straight along
+/// a corridor, else up to the lane, across and down; from the start area, first out of it.
+pub fn waypoints(from: (f64, f64), to: (f64, f64)) -> Vec<(f64, f64)> {
+    let lane = f64::from(LANE_Y);
+    if from.1 >= f64::from(BEHIND_LANE_Y) {
+        let exit = (f64::from(START_EXIT.0), f64::from(START_EXIT.1));
+        let mut legs = vec![exit];
+        legs.extend(waypoints(exit, to));
+        return legs;
+    }
+    if (from.0 - to.0).abs() < f64::from(SAME_CORRIDOR_MM) {
+        return vec![to];
+    }
+    vec![(from.0, lane), (to.0, lane), to]
+}
+
+/// How long driving the route from `from` to `to` takes, in ms.
+pub fn route_ms(from: (f64, f64), to: (f64, f64)) -> f64 {
+    let mut at = from;
+    let mut total = 0.0;
+    for next in waypoints(from, to) {
+        total += LEG_MS + (next.0 - at.0).hypot(next.1 - at.1) / SPEED_MM_S * 1000.0;
+        at = next;
+    }
+    total
+}
+
+/// Whether, standing at (`px`, `py`) with `seconds` left, the robot can still pick the ear
+/// picked from (`x`, `y`) and bring it to the bin before the end.
+pub fn worth_the_trip(px: f64, py: f64, x: f64, y: f64, seconds: f64) -> bool {
+    let bin = (f64::from(BIN.0), f64::from(BIN.1));
+    let need = route_ms((px, py), (x, y)) + PICK_MS + route_ms((x, y), bin) + UNLOAD_MS;
+    need + MARGIN_MS <= seconds * 1000.0
+}
+
+/// Whether the opponent at (`ox`, `oy`) is within [`NEAR_MM`] of (`px`, `py`).
+pub fn close_to(px: f64, py: f64, ox: f64, oy: f64) -> bool {
+    (ox - px).hypot(oy - py) < NEAR_MM
+}
+
+/// Whether corridor `lx` is the nearest one to `px` on the side away from the opponent's `ox`
+/// (or under the robot): where to give way.
+pub fn behind_from(px: f64, ox: f64, lx: f64) -> bool {
+    let d = lx - px;
+    let spacing = 450.0;
+    if ox > px { d <= 0.0 && d > -spacing } else { d >= 0.0 && d < spacing }
 }
 
 profeta_sdk::declare! {
-    belief white_corn(c);
-    belief black_corn(c);
+    // Perception (docs/robot.md).
+    belief team(t);
+    belief pose(x, y, d);
+    belief opponent(x, y);
+    belief seen(kind, element, x, y);
+    belief time_left(s);
+    // The strategy's own beliefs.
+    belief ear_at(c, x, y, d);
     belief corns_in_robot(n);
-    belief no_more_corns;
+    belief black(c);
     belief picked(c);
+    belief given_up(c);
+    belief abandoned(c);
+    belief no_more_corns;
+    belief lay_by(x);
     goal go;
     goal grab_corn(c);
+    goal reach_corn(c);
     goal deposit_corns;
+    goal reach_deposit_zone;
     goal sweep;
-    action detect_configuration;
-    action reach_corn(c);
+    goal travel(x, y);
+    goal route(x, y, k);
+    goal back_off;
+    goal give_way(x);
+    goal wait_lane(x, n);
+    goal wait_near(n);
+    // The robot's actuators.
+    action go_to(x, y);
+    action rotate_to(d);
     action pick_corn;
-    action reach_deposit_zone;
-    action open_tank;
-    guard ours(c: String) => on_our_half;
+    action unload;
+    action stop;
+    guard near(px: f64, py: f64, ox: f64, oy: f64) => close_to;
+    guard away_from(px: f64, ox: f64, lx: f64) => behind_from;
+    guard affordable(px: f64, py: f64, x: f64, y: f64, s: f64) => worth_the_trip;
 }
 
-/// The strategy: Figure 6, plus the second part of the game.
+/// The strategy: Figure 6 on the simulated table, with its second part.
 pub fn strategy() -> Strategy {
-    let (x, c) = (var("X"), var("C"));
-    Strategy::new().belief(corns_in_robot(0)).goal(go()).plans([
-        !go()
+    let (c, n, s, k) = (var("C"), var("N"), var("S"), var("K"));
+    let (x, y, d) = (var("X"), var("Y"), var("D"));
+    let (px, py, pd) = (var("PX"), var("PY"), var("PD"));
+    let (ex, ey) = (var("EX"), var("EY"));
+    let (ox, oy, lx, ly) = (var("OX"), var("OY"), var("LX"), var("LY"));
+    let grab = |id: &str| !grab_corn(atom(id));
+    let [f0, f1, f2, f3, f4, f5] = FIRST_BATCH.map(grab);
+    let [s0, s1, s2, s3, s4, s5, s6, s7, s8, s9] = SECOND_BATCH.map(grab);
+    let (lane, bin) = (LANE_Y, BIN);
+    // An ear worth fetching now: known, not fake, not in the tank, with time to bring it back.
+    let fetchable = |c| {
+        ear_at(c, x, y, d)
+            & corns_in_robot(n)
+            & n.lt(8)
+            & pose(px, py, pd)
+            & time_left(s)
+            & affordable(px, py, x, y, s)
+    };
+    let mut strategy = Strategy::new().belief(corns_in_robot(0));
+    for e in EARS {
+        strategy = strategy.belief(ear_at(atom(e.id), e.from.0, e.from.1, e.heading));
+    }
+    for x in CORRIDORS {
+        strategy = strategy.belief(lay_by(x));
+    }
+    strategy.goal(go()).plans([
+        // Figure 6: the ears near the start, then deposit.
+        !go() >> (f0, f1, f2, f3, f4, f5, !deposit_corns()),
+        (!grab_corn(c) | black(c)) >> (),
+        (!grab_corn(c) | not(picked(c)) & fetchable(c))
+            >> (!reach_corn(c), pick_corn(), picked(c), -corns_in_robot(n), corns_in_robot(n + 1)),
+        // Picked already, the tank full, or no time left to bring it back.
+        !grab_corn(c) >> (),
+        // The pick failed: a fake seen only once faced, or the robot is not where it should be.
+        (-!grab_corn(c) | black(c)) >> (),
+        (-!grab_corn(c) | given_up(c)) >> (abandoned(c),),
+        -!grab_corn(c) >> (given_up(c),),
+        (!reach_corn(c) | ear_at(c, x, y, d)) >> (!travel(x, y), rotate_to(d)),
+        (!deposit_corns() | corns_in_robot(n) & n.gt(1))
             >> (
-                detect_configuration(),
-                !grab_corn("c0"),
-                !grab_corn("c3"),
-                !grab_corn("c6"),
+                !reach_deposit_zone(),
+                unload(),
+                -corns_in_robot(n),
+                corns_in_robot(0),
                 !deposit_corns(),
             ),
-        (!grab_corn(x) | white_corn(x) & not(picked(x))) >> (reach_corn(x), pick_corn(), picked(x)),
-        (!grab_corn(x) | white_corn(x)) >> (),
-        (!grab_corn(x) | black_corn(x)) >> (),
-        (!deposit_corns() | corns_in_robot(x) & x.gt(1))
-            >> (reach_deposit_zone(), open_tank(), !deposit_corns()),
-        (!deposit_corns() | corns_in_robot(x) & x.le(1) & no_more_corns()) >> (!sweep(),),
-        (!deposit_corns() | corns_in_robot(x) & x.le(1))
-            >> (
-                !grab_corn("c11"),
-                !grab_corn("c12"),
-                !grab_corn("c13"),
-                no_more_corns(),
-                !deposit_corns(),
-            ),
-        // The second part: every white ear left on our half, then unload what we hold.
-        (!sweep() | white_corn(c) & not(picked(c)) & ours(c)) >> (!grab_corn(c), !sweep()),
-        (!sweep() | corns_in_robot(x) & x.gt(0)) >> (reach_deposit_zone(), open_tank()),
+        (!deposit_corns() | corns_in_robot(n) & n.le(1) & no_more_corns()) >> (!sweep(),),
+        (!deposit_corns() | corns_in_robot(n) & n.le(1))
+            >> (s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, no_more_corns(), !deposit_corns()),
+        // The unload failed (the robot never reached the bin): try again while there is time.
+        (-!deposit_corns() | time_left(s) & s.gt(3)) >> (!deposit_corns(),),
+        -!deposit_corns() >> (),
+        // The second part: every ear left that can still be brought back, then unload.
+        // (`fetchable` first: it binds C, which `not` needs.)
+        (!sweep() | fetchable(c) & not(picked(c)) & not(black(c)) & not(abandoned(c)))
+            >> (!grab_corn(c), !sweep()),
+        (!sweep() | corns_in_robot(n) & n.gt(0))
+            >> (!reach_deposit_zone(), unload(), -corns_in_robot(n), corns_in_robot(0), !sweep()),
         !sweep() >> (),
+        (-!sweep() | time_left(s) & s.gt(3)) >> (!sweep(),),
+        -!sweep() >> (),
+        !reach_deposit_zone() >> (!travel(bin.0, bin.1),),
+        // Routes: along a corridor, or up to the lane, across and down (`waypoints()` in Rust
+        // estimates the same legs' time).
+        !travel(x, y) >> (!route(x, y, 0),),
+        (!route(x, y, k)
+            | pose(px, py, pd)
+                & py.lt(BEHIND_LANE_Y)
+                & (px - x).lt(SAME_CORRIDOR_MM)
+                & (x - px).lt(SAME_CORRIDOR_MM))
+            >> (go_to(x, y),),
+        (!route(x, y, k) | pose(px, py, pd) & py.lt(BEHIND_LANE_Y))
+            >> (go_to(px, lane), go_to(x, lane), go_to(x, y)),
+        !route(x, y, k) >> (go_to(START_EXIT.0, START_EXIT.1), !route(x, y, k)),
+        // Blocked by the opponent on the lane, head on: one of the two must leave the lane, and
+        // a mirror match has no other way to choose than the colours. Yellow gives way in the
+        // nearest corridor behind it; blue backs off and waits for the way to clear.
+        (-!route(x, y, k)
+            | k.lt(3)
+                & team(atom("yellow"))
+                & pose(px, py, pd)
+                & py.gt(LANE_Y - 100)
+                & py.lt(LANE_Y + 100)
+                & opponent(ox, oy)
+                & near(px, py, ox, oy)
+                & lay_by(lx)
+                & away_from(px, ox, lx))
+            >> (!give_way(lx), !route(x, y, k + 1)),
+        (-!route(x, y, k) | k.lt(3) & pose(px, py, pd) & opponent(ox, oy) & near(px, py, ox, oy))
+            >> (!back_off(), !wait_near(0), !route(x, y, k + 1)),
+        // Blocked by something else (a tomato wedged against an ear): back off, try again.
+        (-!route(x, y, k) | k.lt(2)) >> (!back_off(), !route(x, y, k + 1)),
+        -!route(x, y, k) >> (),
+        // Leave the lane for the corridor, down to where the opponent passes clear above, and
+        // wait there while it is near the corridor's end.
+        (!give_way(lx) | pose(px, py, pd))
+            >> (go_to(lx, py), go_to(lx, LAY_BY_Y), !wait_lane(lx, 0)),
+        -!give_way(lx) >> (),
+        (!wait_lane(lx, n)
+            | n.lt(400) & ly.unify(LANE_Y) & opponent(ox, oy) & near(lx, ly, ox, oy))
+            >> (stop(), !wait_lane(lx, n + 1)),
+        !wait_lane(lx, n) >> (),
+        -!wait_lane(lx, n) >> (),
+        // Polls with `stop` (it ends at once when the robot stands still) while the opponent
+        // is near, 1.5 s at most.
+        (!wait_near(n) | n.lt(150) & pose(px, py, pd) & opponent(ox, oy) & near(px, py, ox, oy))
+            >> (stop(), !wait_near(n + 1)),
+        !wait_near(n) >> (),
+        -!wait_near(n) >> (),
+        // Back off 120 mm the way the robot came: its heading is along a corridor or the lane.
+        (!back_off() | pose(px, py, d) & d.gt(-45) & d.le(45)) >> (go_to(px - 120, py),),
+        (!back_off() | pose(px, py, d) & d.gt(45) & d.le(135)) >> (go_to(px, py - 120),),
+        (!back_off() | pose(px, py, d) & d.gt(-135) & d.le(-45)) >> (go_to(px, py + 120),),
+        (!back_off() | pose(px, py, d)) >> (go_to(px + 120, py),),
+        -!back_off() >> (),
+        // The camera replaces detect_configuration: remember every fake ear it shows.
+        seen(atom("black_corn"), c, ex, ey) >> (black(c),),
     ])
 }
 
@@ -93,44 +334,110 @@ profeta_sdk::export_strategy!(strategy);
 mod tests {
     use super::*;
 
+    /// The table's grid (`docs/table.md`): column i, row j.
+    fn grid(i: i32, j: i32) -> (i32, i32) {
+        (150 + 450 * i, 128 + 250 * j)
+    }
+
     #[test]
-    fn the_program_reads_as_figure_6() {
+    fn the_ears_stand_on_the_tables_corn_points() {
+        let points = [
+            (0, 1),
+            (0, 3),
+            (0, 5),
+            (1, 0),
+            (1, 2),
+            (1, 4),
+            (2, 1),
+            (2, 3),
+            (3, 0),
+            (3, 2),
+            (4, 1),
+            (4, 3),
+            (5, 0),
+            (5, 2),
+            (5, 4),
+            (6, 1),
+            (6, 3),
+            (6, 5),
+        ];
+        for (n, (e, (i, j))) in EARS.iter().zip(points).enumerate() {
+            assert_eq!(e.id, format!("c{n}"));
+            assert_eq!(e.at, grid(i, j), "{}", e.id);
+        }
+    }
+
+    #[test]
+    fn every_ear_is_in_reach_from_its_pick_point() {
+        for e in EARS {
+            let (dx, dy) = (f64::from(e.at.0 - e.from.0), f64::from(e.at.1 - e.from.1));
+            // Robot radius 150, ear radius 25, reach 60 mm beyond the robot's edge.
+            let gap = dx.hypot(dy) - 150.0 - 25.0;
+            assert!((0.0..=60.0).contains(&gap), "{}: gap {gap}", e.id);
+            let bearing = dy.atan2(dx).to_degrees();
+            let off = (bearing - f64::from(e.heading) + 540.0) % 360.0 - 180.0;
+            assert!(off.abs() < 35.0, "{}: {off}° off the heading", e.id);
+            // The pick point is in a corridor, and the robot stays above the front edge.
+            let corridor = (e.from.0 - 375).rem_euclid(450);
+            assert!(corridor <= 10 || corridor >= 440, "{}", e.id);
+            assert!(e.from.1 >= 150, "{}", e.id);
+        }
+    }
+
+    #[test]
+    fn both_batches_name_every_ear_once_but_the_centre_corridors_two() {
+        let mut named: Vec<&str> = FIRST_BATCH.iter().chain(&SECOND_BATCH).copied().collect();
+        named.sort();
+        named.dedup();
+        assert_eq!(named.len(), 16);
+        let missing: Vec<&str> = EARS.iter().map(|e| e.id).filter(|c| !named.contains(c)).collect();
+        assert_eq!(missing, ["c6", "c7"], "left to the sweep");
+    }
+
+    #[test]
+    fn routes_go_along_a_corridor_or_over_the_lane() {
+        assert_eq!(waypoints((365.0, 1378.0), (385.0, 170.0)), [(385.0, 170.0)]);
+        assert_eq!(
+            waypoints((385.0, 170.0), (2625.0, 180.0)),
+            [(385.0, 1350.0), (2625.0, 1350.0), (2625.0, 180.0)]
+        );
+        // Out of the start area first.
+        assert_eq!(waypoints((250.0, 1850.0), (365.0, 1378.0)), [(375.0, 1450.0), (365.0, 1378.0)]);
+        let ms = route_ms((385.0, 170.0), (2625.0, 180.0));
+        assert!((10_000.0..14_000.0).contains(&ms), "{ms}");
+    }
+
+    #[test]
+    fn an_ear_is_worth_the_trip_only_with_time_to_bring_it_back() {
+        // From the bin to the far centre ear and back takes about 25 s.
+        let (c6x, c6y) = (1265.0, 378.0);
+        assert!(worth_the_trip(2625.0, 180.0, c6x, c6y, 30.0));
+        assert!(!worth_the_trip(2625.0, 180.0, c6x, c6y, 20.0));
+        // The ear picked at the bin itself costs a few seconds.
+        assert!(worth_the_trip(2625.0, 180.0, 2615.0, 170.0, 8.0));
+    }
+
+    #[test]
+    fn the_program_keeps_figure_6s_shape() {
         let source = strategy().compile().to_source();
-        let first = "+!go <- detect_configuration; !grab_corn(\"c0\"); !grab_corn(\"c3\"); \
-                     !grab_corn(\"c6\"); !deposit_corns.";
+        let first = "+!go <- !grab_corn(c2); !grab_corn(c5); !grab_corn(c1); !grab_corn(c4); \
+                     !grab_corn(c0); !grab_corn(c3); !deposit_corns.";
         assert!(source.contains(first), "{source}");
-        assert!(source.contains("+!deposit_corns : corns_in_robot(X) & X > 1 <- reach_deposit_zone; open_tank; !deposit_corns."));
-        assert_eq!(source.lines().count(), 12); // one belief, one goal, ten plans
-    }
-
-    #[test]
-    fn the_macro_form_is_the_same_program() {
-        let written = profeta_sdk::agentspeak! {
-            corns_in_robot(0).
-            !go.
-            +!go <- detect_configuration; !grab_corn("c0"); !grab_corn("c3"); !grab_corn("c6"); !deposit_corns.
-            +!grab_corn(X) : white_corn(X) & not picked(X) <- reach_corn(X); pick_corn; +picked(X).
-            +!grab_corn(X) : white_corn(X) <- true.
-            +!grab_corn(X) : black_corn(X) <- true.
-            +!deposit_corns : corns_in_robot(X) & X > 1 <- reach_deposit_zone; open_tank; !deposit_corns.
-            +!deposit_corns : corns_in_robot(X) & X <= 1 & no_more_corns <- !sweep.
-            +!deposit_corns : corns_in_robot(X) & X <= 1
-                <- !grab_corn("c11"); !grab_corn("c12"); !grab_corn("c13"); +no_more_corns; !deposit_corns.
-            +!sweep : white_corn(C) & not picked(C) & ours(C) <- !grab_corn(C); !sweep.
-            +!sweep : corns_in_robot(X) & X > 0 <- reach_deposit_zone; open_tank.
-            +!sweep <- true.
-        };
-        let (written, built) = (written.compile(), strategy().compile());
-        assert_eq!(written.program, built.program);
-        // The guard tables match too, so the same id runs the same code.
-        assert!(written.guard(0, &[profeta_sdk::syntax::Term::Str("c4".into())]));
-        assert!(!built.guard(0, &[profeta_sdk::syntax::Term::Str("c9".into())]));
-    }
-
-    #[test]
-    fn only_ears_left_of_the_centre_line_are_ours() {
-        assert!(on_our_half("c8".into()));
-        assert!(!on_our_half("c9".into()));
-        assert!(!on_our_half("c99".into()));
+        assert!(source.contains(
+            "+!deposit_corns : corns_in_robot(N) & N > 1 <- !reach_deposit_zone; unload; \
+             -corns_in_robot(N); +corns_in_robot(0); !deposit_corns."
+        ));
+        assert!(
+            source.contains(
+                "+!deposit_corns : corns_in_robot(N) & N <= 1 & no_more_corns <- !sweep."
+            )
+        );
+        assert!(source.contains("+seen(black_corn,C,EX,EY) <- +black(C)."), "{source}");
+        let compiled = strategy().compile();
+        let mut actions: Vec<&str> =
+            compiled.program.actions.iter().map(|a| a.name.as_str()).collect();
+        actions.sort();
+        assert_eq!(actions, ["go_to", "pick_corn", "rotate_to", "stop", "unload"]);
+        assert!(compiled.program.actions.iter().all(|a| !a.rust), "all are the robot's");
     }
 }

@@ -1,5 +1,8 @@
 //! The Eurobot 2010 strategy of the PROFETA paper (its Figure 6), written with the operator
-//! builder, the paper's own method.
+//! builder, the paper's own method, for scripted scenarios (`profeta run --scenario`): its
+//! actions (`detect_configuration`, `reach_corn(C)`, `open_tank`, ..) are the paper's, and a
+//! scenario file says what each one does to the beliefs. `strategies/corn2010` is the same
+//! strategy ported to the simulated table's robot vocabulary (`docs/robot.md`).
 //!
 //! Ears c0, c3 and c6 lie near the start area and at least two of them are black in every
 //! field configuration, so after trying them the robot deposits only if it holds more than one
@@ -9,7 +12,9 @@
 
 use profeta_sdk::prelude::*;
 
-/// Ear codes and positions in millimetres (x along the 3 m side, y from the back wall).
+/// Ear codes and positions in millimetres, in the scripted scenarios' own numbering (x along
+/// the 3 m side); only x matters here, to tell our half of the table. The simulated table's
+/// grid differs: see `corn2010`.
 pub const EARS: [(&str, i32, i32); 18] = [
     ("c0", 150, 128),
     ("c1", 150, 378),
