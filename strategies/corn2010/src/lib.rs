@@ -17,7 +17,7 @@
 //!
 //! The structure is the paper's: `!go` grabs the ears along the start corridor, then
 //! `!deposit_corns` unloads if the robot holds more than one ear (it always does here: three to
-//! four of those six are white), and otherwise, or after unloading, fetches a second batch (the
+//! five of those six are white), and otherwise, or after unloading, fetches a second batch (the
 //! corridor by the bin and the centre corridor) before depositing again; the second part of
 //! the game sweeps the ears left while there is time to bring them back. `reach_corn(C)` and
 //! `reach_deposit_zone` are sub-goals that drive; `pick_corn` and `unload` are the robot's.
@@ -26,7 +26,10 @@
 //! `+seen(black_corn, C, ..)` remembers a fake ear so the robot never drives to it. A fake it
 //! only sees once it faces it makes `pick_corn` fail with `nothing_to_pick`; `-!grab_corn`
 //! carries on with the next ear. A blocked `go_to` makes the route back off and try again,
-//! twice at most; an ear whose pick still fails is tried once more in the sweep, then left.
+//! twice at most, waiting first while the opponent is near; head on in the lane, yellow
+//! gives way in the nearest corridor (two copies of this strategy meet there at the mirror
+//! line at the same moment, and only the colour tells them apart). An ear whose pick still
+//! fails is tried once more in the sweep, then left.
 
 use profeta_sdk::prelude::*;
 
@@ -99,6 +102,10 @@ pub const CORRIDORS: [i32; 6] = [375, 825, 1275, 1725, 2175, 2625];
 /// Where a robot waits in a corridor for the other to pass along the lane: its top edge
 /// 200 mm below the other's bottom edge, and clear of the ears on both sides.
 pub const LAY_BY_Y: i32 = 1000;
+
+/// Where a robot gives way from the start corridor instead: back in its start area. The
+/// start corridor leads to the opponent's bin, where the opponent is likely going.
+pub const START_LAY_BY: (i32, i32) = (250, 1750);
 
 /// The opponent's centre closer than this to ours (mm) is what blocked us, or still in the way.
 pub const NEAR_MM: f64 = 500.0;
@@ -182,7 +189,7 @@ profeta_sdk::declare! {
     belief given_up(c);
     belief abandoned(c);
     belief no_more_corns;
-    belief lay_by(x);
+    belief lay_by(x, wx, wy);
     goal go;
     goal grab_corn(c);
     goal reach_corn(c);
@@ -192,7 +199,7 @@ profeta_sdk::declare! {
     goal travel(x, y);
     goal route(x, y, k);
     goal back_off;
-    goal give_way(x);
+    goal give_way(x, wx, wy);
     goal wait_lane(x, n);
     goal wait_near(n);
     // The robot's actuators.
@@ -213,6 +220,7 @@ pub fn strategy() -> Strategy {
     let (px, py, pd) = (var("PX"), var("PY"), var("PD"));
     let (ex, ey) = (var("EX"), var("EY"));
     let (ox, oy, lx, ly) = (var("OX"), var("OY"), var("LX"), var("LY"));
+    let (wx, wy) = (var("WX"), var("WY"));
     let grab = |id: &str| !grab_corn(atom(id));
     let [f0, f1, f2, f3, f4, f5] = FIRST_BATCH.map(grab);
     let [s0, s1, s2, s3, s4, s5, s6, s7, s8, s9] = SECOND_BATCH.map(grab);
@@ -231,7 +239,8 @@ pub fn strategy() -> Strategy {
         strategy = strategy.belief(ear_at(atom(e.id), e.from.0, e.from.1, e.heading));
     }
     for x in CORRIDORS {
-        strategy = strategy.belief(lay_by(x));
+        let (wx, wy) = if x == START_EXIT.0 { START_LAY_BY } else { (x, LAY_BY_Y) };
+        strategy = strategy.belief(lay_by(x, wx, wy));
     }
     strategy.goal(go()).plans([
         // Figure 6: the ears near the start, then deposit.
@@ -293,19 +302,19 @@ pub fn strategy() -> Strategy {
                 & py.lt(LANE_Y + 100)
                 & opponent(ox, oy)
                 & near(px, py, ox, oy)
-                & lay_by(lx)
+                & lay_by(lx, wx, wy)
                 & away_from(px, ox, lx))
-            >> (!give_way(lx), !route(x, y, k + 1)),
+            >> (!give_way(lx, wx, wy), !route(x, y, k + 1)),
         (-!route(x, y, k) | k.lt(3) & pose(px, py, pd) & opponent(ox, oy) & near(px, py, ox, oy))
             >> (!back_off(), !wait_near(0), !route(x, y, k + 1)),
         // Blocked by something else (a tomato wedged against an ear): back off, try again.
         (-!route(x, y, k) | k.lt(2)) >> (!back_off(), !route(x, y, k + 1)),
         -!route(x, y, k) >> (),
-        // Leave the lane for the corridor, down to where the opponent passes clear above, and
-        // wait there while it is near the corridor's end.
-        (!give_way(lx) | pose(px, py, pd))
-            >> (go_to(lx, py), go_to(lx, LAY_BY_Y), !wait_lane(lx, 0)),
-        -!give_way(lx) >> (),
+        // Leave the lane for the corridor, down to where the opponent passes clear above (or
+        // back into the start area), and wait there while it is near the corridor's end.
+        (!give_way(lx, wx, wy) | pose(px, py, pd))
+            >> (go_to(lx, py), go_to(wx, wy), !wait_lane(lx, 0)),
+        -!give_way(lx, wx, wy) >> (),
         (!wait_lane(lx, n)
             | n.lt(400) & ly.unify(LANE_Y) & opponent(ox, oy) & near(lx, ly, ox, oy))
             >> (stop(), !wait_lane(lx, n + 1)),

@@ -196,7 +196,7 @@ profeta_sdk::declare! {
     belief heading_for(x, y);
     belief yielding;
     belief insisting;
-    belief lay_by(x);
+    belief lay_by(x, wx, wy);
     goal play;
     goal harvest;
     goal fetch(e);
@@ -209,7 +209,7 @@ profeta_sdk::declare! {
     goal halt;
     goal wait_clear(n);
     goal back_off;
-    goal give_way(x);
+    goal give_way(x, wx, wy);
     goal wait_lane(x, n);
     // The robot's actuators.
     action go_to(x, y);
@@ -250,13 +250,15 @@ pub fn strategy() -> profeta_sdk::Strategy {
         // How many 10 ms polls the robot waits for the way to clear before it drives on.
         patience(blue, 100).
         patience(yellow, 250).
-        // The corridors, where a robot can give way to the other.
-        lay_by(375).
-        lay_by(825).
-        lay_by(1275).
-        lay_by(1725).
-        lay_by(2175).
-        lay_by(2625).
+        // The corridors' ends on the lane, and where to wait in each to let the other robot
+        // pass along it. The start corridor leads to the opponent's bin, where it is likely
+        // going, so from there the robot backs into its start area instead.
+        lay_by(375, 250, 1750).
+        lay_by(825, 825, 1000).
+        lay_by(1275, 1275, 1000).
+        lay_by(1725, 1725, 1000).
+        lay_by(2175, 2175, 1000).
+        lay_by(2625, 2625, 1000).
         !play.
 
         +!play <- !harvest.
@@ -295,8 +297,9 @@ pub fn strategy() -> profeta_sdk::Strategy {
         // leave it, and in a mirror match only the colours can say which: yellow gives way in
         // the nearest corridor behind it, then drives back up and on.
         -!drive(X, Y, K) : yielding & team(yellow) & pose(PX, PY, _) & PY > 1250 & PY < 1450
-                & opponent(OX, _) & lay_by(LX) & away_from(PX, OX, LX)
-            <- -heading_for(X, Y); !give_way(LX); -yielding; !drive(LX, 1350, K); !drive(X, Y, K).
+                & opponent(OX, _) & lay_by(LX, WX, WY) & away_from(PX, OX, LX)
+            <- -heading_for(X, Y); !give_way(LX, WX, WY); -yielding; !drive(LX, 1350, K);
+               !drive(X, Y, K).
         // Otherwise wait for the way to clear, then drive on.
         -!drive(X, Y, K) : yielding <- !wait_clear(0); -heading_for(X, Y); !drive(X, Y, K).
         // Blocked or too slow: back off, try again.
@@ -323,10 +326,10 @@ pub fn strategy() -> profeta_sdk::Strategy {
         +!wait_clear(_) <- -yielding.
         -!wait_clear(_) <- -yielding.
 
-        // Down the corridor to where the opponent passes clear above, and wait there while it
-        // is near the corridor's end.
-        +!give_way(LX) : pose(_, PY, _) <- go_to(LX, PY); go_to(LX, 1000); !wait_lane(LX, 0).
-        -!give_way(_) <- true.
+        // Down the corridor to where the opponent passes clear above (or back into the start
+        // area), and wait there while it is near the corridor's end.
+        +!give_way(LX, WX, WY) : pose(_, PY, _) <- go_to(LX, PY); go_to(WX, WY); !wait_lane(LX, 0).
+        -!give_way(_, _, _) <- true.
         +!wait_lane(LX, N) : N < 400 & LY = 1350 & opponent(OX, OY) & near(LX, LY, OX, OY)
             <- stop; !wait_lane(LX, N + 1).
         +!wait_lane(_, _) <- true.
