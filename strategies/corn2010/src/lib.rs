@@ -23,9 +23,10 @@
 //! `reach_deposit_zone` are sub-goals that drive; `pick_corn` and `unload` are the robot's.
 //!
 //! There is no `detect_configuration`: the camera tells white ears from black ones, and
-//! `+seen(black_corn, C, ..)` remembers a fake ear so the robot never drives to it. A fake it
-//! only sees once it faces it makes `pick_corn` fail with `nothing_to_pick`; `-!grab_corn`
-//! carries on with the next ear. A blocked `go_to` makes the route back off and try again,
+//! `!note_fakes`, at the start and whenever the robot arrives somewhere, remembers every fake
+//! ear in view (`seen(black_corn, C, ..)`) so the robot never drives to it. A fake it only sees
+//! once it faces it makes `pick_corn` fail with `nothing_to_pick`; `-!grab_corn` carries on
+//! with the next ear. A blocked `go_to` makes the route back off and try again,
 //! twice at most, waiting first while the opponent is near; head on in the lane, yellow
 //! gives way in the nearest corridor (two copies of this strategy meet there at the mirror
 //! line at the same moment, and only the colour tells them apart). An ear whose pick still
@@ -199,6 +200,7 @@ profeta_sdk::declare! {
     goal travel(x, y);
     goal route(x, y, k);
     goal back_off;
+    goal note_fakes;
     goal give_way(x, wx, wy);
     goal wait_lane(x, n);
     goal wait_near(n);
@@ -244,7 +246,7 @@ pub fn strategy() -> Strategy {
     }
     strategy.goal(go()).plans([
         // Figure 6: the ears near the start, then deposit.
-        !go() >> (f0, f1, f2, f3, f4, f5, !deposit_corns()),
+        !go() >> (!note_fakes(), f0, f1, f2, f3, f4, f5, !deposit_corns()),
         (!grab_corn(c) | black(c)) >> (),
         (!grab_corn(c) | not(picked(c)) & fetchable(c))
             >> (!reach_corn(c), pick_corn(), picked(c), -corns_in_robot(n), corns_in_robot(n + 1)),
@@ -254,7 +256,8 @@ pub fn strategy() -> Strategy {
         (-!grab_corn(c) | black(c)) >> (),
         (-!grab_corn(c) | given_up(c)) >> (abandoned(c),),
         -!grab_corn(c) >> (given_up(c),),
-        (!reach_corn(c) | ear_at(c, x, y, d)) >> (!travel(x, y), rotate_to(d)),
+        (!reach_corn(c) | ear_at(c, x, y, d))
+            >> (!travel(x, y), !note_fakes(), rotate_to(d), !note_fakes()),
         (!deposit_corns() | corns_in_robot(n) & n.gt(1))
             >> (
                 !reach_deposit_zone(),
@@ -332,8 +335,13 @@ pub fn strategy() -> Strategy {
         (!back_off() | pose(px, py, d) & d.gt(-135) & d.le(-45)) >> (go_to(px, py + 120),),
         (!back_off() | pose(px, py, d)) >> (go_to(px + 120, py),),
         -!back_off() >> (),
-        // The camera replaces detect_configuration: remember every fake ear it shows.
-        seen(atom("black_corn"), c, ex, ey) >> (black(c),),
+        // The camera replaces detect_configuration: remember every fake ear it shows. Looked
+        // at between actions rather than on `+seen` events: with sensor noise every element in
+        // view is perceived anew each step, and a plan for `+seen` would queue their events
+        // faster than the reasoning cycles handle them.
+        (!note_fakes() | seen(atom("black_corn"), c, ex, ey) & not(black(c)))
+            >> (black(c), !note_fakes()),
+        !note_fakes() >> (),
     ])
 }
 
@@ -429,7 +437,7 @@ mod tests {
     #[test]
     fn the_program_keeps_figure_6s_shape() {
         let source = strategy().compile().to_source();
-        let first = "+!go <- !grab_corn(c2); !grab_corn(c5); !grab_corn(c1); !grab_corn(c4); \
+        let first = "+!go <- !note_fakes; !grab_corn(c2); !grab_corn(c5); !grab_corn(c1); !grab_corn(c4); \
                      !grab_corn(c0); !grab_corn(c3); !deposit_corns.";
         assert!(source.contains(first), "{source}");
         assert!(source.contains(
@@ -441,7 +449,10 @@ mod tests {
                 "+!deposit_corns : corns_in_robot(N) & N <= 1 & no_more_corns <- !sweep."
             )
         );
-        assert!(source.contains("+seen(black_corn,C,EX,EY) <- +black(C)."), "{source}");
+        let look =
+            "+!note_fakes : seen(black_corn,C,EX,EY) & not black(C) <- +black(C); !note_fakes.";
+        assert!(source.contains(look), "{source}");
+        assert!(!source.contains("+seen("), "no plan reacts to every camera frame");
         let compiled = strategy().compile();
         let mut actions: Vec<&str> =
             compiled.program.actions.iter().map(|a| a.name.as_str()).collect();

@@ -209,6 +209,7 @@ profeta_sdk::declare! {
     goal halt;
     goal wait_clear(n);
     goal back_off;
+    goal note_fakes;
     goal give_way(x, wx, wy);
     goal wait_lane(x, n);
     // The robot's actuators.
@@ -261,16 +262,16 @@ pub fn strategy() -> profeta_sdk::Strategy {
         lay_by(2625, 2625, 1000).
         !play.
 
-        +!play <- !harvest.
+        +!play <- !note_fakes; !harvest.
 
         // The next stop of the tour, while the tank has room and there is time to bring it back.
         +!harvest : item(E, K, X, Y, _) & not done(E) & not black(E) & tank(N) & N < 8
                 & pose(PX, PY, _) & time_left(S) & affordable(PX, PY, X, Y, S)
-            <- !fetch(E); !harvest.
+            <- !fetch(E); !note_fakes; !harvest.
         +!harvest : tank(N) & N > 0 <- !empty_tank; !harvest.
         +!harvest <- true.
 
-        +!fetch(E) : item(E, K, X, Y, D) <- !travel(X, Y); rotate_to(D); !pick(K); +done(E).
+        +!fetch(E) : item(E, K, X, Y, D) <- !travel(X, Y); !note_fakes; rotate_to(D); !pick(K); +done(E).
         // Not picked (pushed away, or the robot was interrupted): once more, then leave it.
         -!fetch(E) : retried(E) <- +done(E).
         -!fetch(E) : black(E) <- +done(E).
@@ -342,8 +343,11 @@ pub fn strategy() -> profeta_sdk::Strategy {
         +!back_off : pose(X, Y, _) <- go_to(X + 120, Y).
         -!back_off <- true.
 
-        // The camera shows the fake ears: never drive to one.
-        +seen(black_corn, C, _, _) <- +black(C).
+        // The camera shows the fake ears: never drive to one. Looked at between actions, not
+        // on `+seen` events: with sensor noise every element in view is perceived anew each
+        // step, faster than the reasoning cycles could handle their events.
+        +!note_fakes : seen(black_corn, C, _, _) & not black(C) <- +black(C); !note_fakes.
+        +!note_fakes <- true.
     }
 }
 
