@@ -36,7 +36,7 @@ struct Row {
 }
 
 fn main() {
-    let corn = std::fs::read(component("corn2010")).expect("corn2010 builds");
+    let corn = std::fs::read(component("figure6")).expect("figure6 builds");
     let guards = std::fs::read(component("bench-guards")).expect("bench-guards builds");
     let runtime = Runtime::new(Limits::default()).expect("runtime");
     let dir = std::env::temp_dir().join(format!("profeta-bench-{}", std::process::id()));
@@ -44,28 +44,27 @@ fn main() {
     let cache = ComponentCache::open(&dir).expect("cache");
 
     let compile = median(5, || {
-        runtime.compile("corn2010", &corn).expect("compiles");
+        runtime.compile("figure6", &corn).expect("compiles");
     });
-    let (component, source) = runtime.compile_cached(&cache, "corn2010", &corn).expect("cached");
+    let (component, source) = runtime.compile_cached(&cache, "figure6", &corn).expect("cached");
     assert_eq!(source, Source::Compiled);
     let from_cache = median(50, || {
-        let (_, source) = runtime.compile_cached(&cache, "corn2010", &corn).expect("cached");
+        let (_, source) = runtime.compile_cached(&cache, "figure6", &corn).expect("cached");
         assert_eq!(source, Source::Cache);
     });
     let instantiate = median(200, || {
-        runtime.instantiate("corn2010", &component).expect("instantiates");
+        runtime.instantiate("figure6", &component).expect("instantiates");
     });
-    let file =
-        ScenarioFile::read(std::path::Path::new(&scenario("corn2010", "c0-only-white.json")))
-            .expect("scenario");
+    let file = ScenarioFile::read(std::path::Path::new(&scenario("figure6", "c0-only-white.json")))
+        .expect("scenario");
     let quotas = runtime.limits().quotas.clone();
     // A swap: the running strategy is dropped, the next one comes from the cache, gets a fresh
     // instance, and its match is ready to start.
-    let mut current = Some(runtime.instantiate("corn2010", &component).expect("instantiates"));
+    let mut current = Some(runtime.instantiate("figure6", &component).expect("instantiates"));
     let swap = median(200, || {
         drop(current.take());
-        let (next, _) = runtime.compile_cached(&cache, "corn2010", &corn).expect("cached");
-        let guest = runtime.instantiate("corn2010", &next).expect("instantiates");
+        let (next, _) = runtime.compile_cached(&cache, "figure6", &corn).expect("cached");
+        let guest = runtime.instantiate("figure6", &next).expect("instantiates");
         run::prepare(&guest, &file, "c0", quotas.clone()).expect("prepares");
         current = Some(guest);
     });
@@ -101,7 +100,7 @@ fn main() {
         },
     ];
     println!(
-        "component: corn2010 ({} bytes); guard-heavy: bench-guards ({} bytes)",
+        "component: figure6 ({} bytes); guard-heavy: bench-guards ({} bytes)",
         corn.len(),
         guards.len()
     );

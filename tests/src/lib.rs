@@ -127,7 +127,7 @@ pub fn scenario(package: &str, file: &str) -> String {
     root().join("strategies").join(package).join("scenarios").join(file).display().to_string()
 }
 
-/// What corn2010 does on its bundled `c0-only-white.json`, action by action.
+/// What figure6 (the paper's Figure 6) does on its bundled `c0-only-white.json`, action by action.
 pub const CORN_C0_ONLY_WHITE: [&str; 13] = [
     "detect_configuration",
     "reach_corn(\"c0\")",

@@ -29,10 +29,10 @@ fn environment(action: &str) -> String {
 }
 
 #[test]
-fn corn2010_perceives_the_ear_colours() {
-    let out = check("corn2010");
+fn figure6_perceives_the_ear_colours() {
+    let out = check("figure6");
     let lines: Vec<&str> = out.stdout.lines().collect();
-    assert_eq!(lines[0], "corn2010: world profeta:strategy@0.1.0");
+    assert_eq!(lines[0], "figure6: world profeta:strategy@0.1.0");
     assert_eq!(
         lines[1],
         "10 plan(s), 1 initial belief(s), 1 initial goal(s), 5 action(s) (0 in Rust), 1 guard(s)"
@@ -61,7 +61,8 @@ fn corn2010_perceives_the_ear_colours() {
              !sweep.`",
         ),
     ];
-    let actions = ["detect_configuration/0", "reach_corn/1", "pick_corn/0"];
+    // `pick_corn` is one of the robot's actuators; the others only a scenario provides.
+    let actions = ["detect_configuration/0", "reach_corn/1"];
     expected.extend(
         actions.iter().chain(&["reach_deposit_zone/0", "open_tank/0"]).map(|a| environment(a)),
     );
@@ -78,9 +79,18 @@ fn arms_reacts_to_a_belief_only_vision_adds() {
          !reach_object(X,Y); !pick_object(Type).`"
             .to_string(),
     ];
-    let actions = ["retract_arm/1", "deploy_arm/1", "orientate_towards/2", "go_to/2"];
+    // `go_to` is one of the robot's actuators; the other actions only a scenario provides.
+    let actions = ["retract_arm/1", "deploy_arm/1", "orientate_towards/2"];
     expected.extend(actions.iter().chain(&["activate_arm/1"]).map(|a| environment(a)));
     assert_eq!(warnings(&out), expected);
+}
+
+#[test]
+fn the_table_strategies_are_clean() {
+    for package in ["corn2010", "tomato2010", "idle"] {
+        let out = check(package);
+        assert_eq!(warnings(&out), Vec::<&str>::new(), "{package}:\n{}", out.stdout);
+    }
 }
 
 #[test]

@@ -11,7 +11,7 @@ fn one_error_line(out: &profeta_tests::Outcome) -> &str {
 }
 
 fn corn_scenario() -> String {
-    scenario("corn2010", "c0-only-white.json")
+    scenario("figure6", "c0-only-white.json")
 }
 
 #[test]
@@ -67,7 +67,7 @@ fn a_component_for_another_wit_version() {
 
 #[test]
 fn a_scenario_that_does_not_parse() {
-    let wasm = component("corn2010");
+    let wasm = component("figure6");
     let dir = std::env::temp_dir().join(format!("profeta-cli-s-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cases = [

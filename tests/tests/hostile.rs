@@ -541,8 +541,8 @@ fn one_runtime_survives_faulting_guests_and_runs_the_next_strategy() {
         let name = package.replace('-', "_");
         assert!(fault.starts_with(&format!("strategy `{name}` {cause}")), "{fault}");
     }
-    let corn = root().join("strategies/corn2010/scenarios/c0-only-white.json");
-    let report = run_in(&runtime, "corn2010", &corn);
+    let corn = root().join("strategies/figure6/scenarios/c0-only-white.json");
+    let report = run_in(&runtime, "figure6", &corn);
     assert_eq!(report.end, End::Idle);
     assert_eq!(report.actions(), profeta_tests::CORN_C0_ONLY_WHITE);
 }

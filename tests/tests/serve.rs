@@ -235,7 +235,7 @@ const ARMS_BALL: [&str; 5] = [
 #[test]
 fn a_component_is_compiled_once_then_comes_from_the_cache() {
     let temp = TempDir::new("cache");
-    let corn = component("corn2010");
+    let corn = component("figure6");
     let mut server = Server::start(&temp.0, None);
     let first = server.ask(&format!("load corn {}", path(&corn)));
     let hash = loaded(&first, "load", "corn", "compiled");
@@ -256,8 +256,8 @@ fn a_component_is_compiled_once_then_comes_from_the_cache() {
 fn a_match_reports_its_actions_then_ends() {
     let temp = TempDir::new("match");
     let mut server = Server::start(&temp.0, None);
-    server.expect(&format!("load corn {}", path(&component("corn2010"))), "ok load corn ");
-    let start = server.ask(&format!("start corn {}", scenario("corn2010", "c0-only-white.json")));
+    server.expect(&format!("load corn {}", path(&component("figure6"))), "ok load corn ");
+    let start = server.ask(&format!("start corn {}", scenario("figure6", "c0-only-white.json")));
     let ready =
         start.strip_prefix("ok start corn on c0 the only white ear near the start (ready in ");
     let ms = ready.and_then(|r| r.strip_suffix(" ms)"));
@@ -275,13 +275,13 @@ fn a_match_reports_its_actions_then_ends() {
     let prefix = "| -- corn on c0 the only white ear near the start: 13 action(s) in ";
     assert!(summary.starts_with(prefix) && summary.ends_with(" cycle(s), idle"), "{summary}");
     // Line for line what `profeta run` prints, under the name it was loaded as.
-    let wasm = component("corn2010");
-    let c0 = scenario("corn2010", "c0-only-white.json");
+    let wasm = component("figure6");
+    let c0 = scenario("figure6", "c0-only-white.json");
     let run = profeta(&["run", path(&wasm), "--scenario", &c0]);
     let expected: Vec<String> = run
         .stdout
         .lines()
-        .map(|l| format!("| {}", l.replace("-- corn2010 on ", "-- corn on ")))
+        .map(|l| format!("| {}", l.replace("-- figure6 on ", "-- corn on ")))
         .collect();
     assert_eq!(report, expected);
     assert!(report.last().is_some_and(|l| l.starts_with("| -- beliefs: ")), "{report:#?}");
@@ -294,11 +294,11 @@ fn a_match_reports_its_actions_then_ends() {
 #[test]
 fn a_strategy_is_swapped_between_matches() {
     let temp = TempDir::new("swap");
-    let (corn, arms) = (component("corn2010"), component("arms"));
+    let (corn, arms) = (component("figure6"), component("arms"));
     let mut server = Server::start(&temp.0, None);
     let first =
         loaded(&server.ask(&format!("load corn {}", path(&corn))), "load", "corn", "compiled");
-    let (actions, _) = server.play("corn", &scenario("corn2010", "c0-only-white.json"));
+    let (actions, _) = server.play("corn", &scenario("figure6", "c0-only-white.json"));
     assert_eq!(actions, CORN_C0);
 
     let line = server.ask(&format!("load corn {}", path(&arms)));
@@ -358,7 +358,7 @@ fn two_strategies_are_swapped_in_for_a_match_on_the_table() {
 fn mistakes_get_one_error_line_each() {
     let temp = TempDir::new("errors");
     let long = temp.long_scenario();
-    let c0 = scenario("corn2010", "c0-only-white.json");
+    let c0 = scenario("figure6", "c0-only-white.json");
     let mut server = Server::start(&temp.0, None);
     let line = server.expect(&format!("start nobody {c0}"), "error ");
     assert_eq!(line, "error start: no strategy named `nobody` (`load` it first)");
@@ -399,14 +399,14 @@ fn mistakes_get_one_error_line_each() {
 #[test]
 fn a_watched_directory_is_reloaded_when_a_file_changes() {
     let (cache, watched) = (TempDir::new("watch-cache"), TempDir::new("watch"));
-    let (corn, arms) = (component("corn2010"), component("arms"));
+    let (corn, arms) = (component("figure6"), component("arms"));
     let target = watched.join("corn.wasm");
     let mut server = Server::start(&cache.0, Some(watched.0.clone()));
     std::fs::copy(&corn, &target).expect("copy");
     let reload = server.wait("the first load", |l| l.starts_with("ok reload corn "));
     assert_eq!(reload.len(), 1, "{reload:#?}");
     let first = loaded(&reload[0], "reload", "corn", "compiled");
-    let (actions, _) = server.play("corn", &scenario("corn2010", "c0-only-white.json"));
+    let (actions, _) = server.play("corn", &scenario("figure6", "c0-only-white.json"));
     assert_eq!(actions, CORN_C0);
 
     std::fs::copy(&arms, &target).expect("copy");
@@ -425,7 +425,7 @@ fn a_watched_directory_is_reloaded_when_a_file_changes() {
 fn a_change_during_a_match_is_reloaded_after_it() {
     let (cache, watched) = (TempDir::new("watch-match-cache"), TempDir::new("watch-match"));
     let long = cache.long_scenario();
-    let (corn, arms) = (component("corn2010"), component("arms"));
+    let (corn, arms) = (component("figure6"), component("arms"));
     let target = watched.join("corn.wasm");
     // Already there when the server starts.
     std::fs::copy(&arms, &target).expect("copy");
@@ -457,7 +457,7 @@ fn a_change_during_a_match_is_reloaded_after_it() {
     let reload = server.wait("the reload after the match", |_| true);
     let second = loaded(&reload[0], "reload", "corn", "compiled");
     assert_ne!(second, first);
-    let (actions, _) = server.play("corn", &scenario("corn2010", "c0-only-white.json"));
+    let (actions, _) = server.play("corn", &scenario("figure6", "c0-only-white.json"));
     assert_eq!(actions, CORN_C0);
     assert_eq!(server.close(), 0);
 }
