@@ -291,6 +291,9 @@ pub fn strategy() -> Strategy {
                 & (px - x).lt(SAME_CORRIDOR_MM)
                 & (x - px).lt(SAME_CORRIDOR_MM))
             >> (go_to(x, y),),
+        // Down a corridor, face down it first: the camera then shows the fakes on both sides.
+        (!route(x, y, k) | pose(px, py, pd) & py.lt(BEHIND_LANE_Y) & y.lt(lane))
+            >> (go_to(px, lane), go_to(x, lane), rotate_to(-90), !note_fakes(), go_to(x, y)),
         (!route(x, y, k) | pose(px, py, pd) & py.lt(BEHIND_LANE_Y))
             >> (go_to(px, lane), go_to(x, lane), go_to(x, y)),
         !route(x, y, k) >> (go_to(START_EXIT.0, START_EXIT.1), !route(x, y, k)),
