@@ -7,11 +7,11 @@
 //! corridors between the grid columns (x = 375 + 450 k) and the lane across the top
 //! (y = 1350). Every tomato stands in a column beside a corridor and is picked from there,
 //! facing it, 15 to 20 mm from the robot's edge. The tour ([`ITEMS`], in order) takes the eight
-//! tomatoes around the first two corridors, unloads at the bin, then works up the corridor by
-//! the bin, where it also takes the white ears on either side, and ends with the two tomatoes
-//! of the next corridor. It unloads whenever the tank is full, and fetches an item only if
-//! there is time left to bring it to the bin ([`worth_the_trip`]); the tank count is the
-//! robot's own `tank(N)` perception.
+//! tomatoes beside the start corridor and the third one, unloads at the bin, then works up the
+//! corridor by the bin, where it also takes the white ears on either side, and ends with the
+//! two tomatoes of the corridor next to it. It unloads whenever the tank is full, and fetches
+//! an item only if there is time left to bring it to the bin ([`worth_the_trip`]); the tank
+//! count is the robot's own `tank(N)` perception.
 //!
 //! # Giving way
 //!
@@ -20,10 +20,11 @@
 //! Rust guard ([`opponent_ahead`]), whether the opponent stands close ahead on the way; if so
 //! that event's own intention issues `stop`. The stop supersedes the `go_to`, whose action
 //! fails with `superseded`, so `-!drive` runs: it waits, polling with `stop` (a motion command
-//! that ends at once when the robot is still), until the way is clear, then drives on. After
-//! waiting its `patience` it drives on anyway (the two colours have different patience, so two
-//! copies of this strategy do not wait for each other for ever), and a blocked `go_to` backs
-//! off and tries again, twice at most.
+//! that ends at once when the robot is still), until the way is clear, then drives on; after
+//! waiting its `patience` it drives on anyway. Head on in the lane one robot has to leave it,
+//! and two copies of this strategy can only tell which by their colours: yellow gives way in
+//! the nearest corridor behind it (from the start corridor, in its start area) until the
+//! other has passed. A blocked `go_to` backs off and tries again, twice at most.
 
 /// What the robot picks: a tomato, or an ear of corn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
