@@ -216,3 +216,22 @@ fn bad_arguments_get_one_clear_line() {
     let out = profeta(&["replay", not_a_replay.to_str().unwrap(), "-o", "/tmp/x.html"]);
     assert!(one_error_line(out).contains("Cargo.toml"));
 }
+
+#[test]
+fn sensor_noise_follows_the_seed() {
+    let noisy = |test: &str, seed: &str| {
+        let (out, json) = play(test, "probe-wall", "probe-wall", &["--noise", "5", "--seed", seed]);
+        assert_eq!(out.code, 0, "{}", out.stderr);
+        json
+    };
+    let (a, b, c) = (noisy("noise-1", "3"), noisy("noise-2", "3"), noisy("noise-3", "4"));
+    assert!(a == b, "the same seed gave different matches");
+    assert!(a != c, "another seed gave the same noise");
+    let replay: Value = serde_json::from_str(&a).unwrap();
+    assert_eq!(replay["header"]["seed"], 3);
+    // Noise on the pose makes the belief change even while the robot stands still.
+    let (_, exact) = play("noise-0", "probe-wall", "probe-wall", &[]);
+    let exact: Value = serde_json::from_str(&exact).unwrap();
+    let poses = |r: &Value| mind(r, "blue").iter().filter(|(_, e)| e["kind"] == "event").count();
+    assert!(poses(&replay) > poses(&exact), "noise adds pose events");
+}
