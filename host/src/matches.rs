@@ -8,7 +8,7 @@ use profeta_sim::Team;
 
 use crate::arena::{self, Contender, Outcomes, Settings};
 use crate::cli::{FAULT, OK};
-use crate::sandbox::{Limits, Runtime};
+use crate::sandbox::{Limits, LoadError, Runtime};
 
 /// The files a match reads and writes.
 pub struct Files {
@@ -35,8 +35,10 @@ pub fn match_command(
     }
     let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
     let enter = |path: &Path, team: Team| -> Result<Contender, String> {
-        let guest =
-            runtime.load_file(path).map_err(|e| format!("{} strategy: {e}", team.name()))?;
+        let failed = |e: LoadError| format!("{} strategy: {e}", team.name());
+        let (name, component) = runtime.compile_file(path).map_err(failed)?;
+        let seed = arena::strategy_seed(settings.seed, team);
+        let guest = runtime.instantiate_seeded(&name, &component, seed).map_err(failed)?;
         Contender::new(guest, limits.quotas.clone())
     };
     let mut blue = enter(&files.blue, Team::Blue)?;

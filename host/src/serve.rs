@@ -29,6 +29,7 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant, SystemTime};
 
+use profeta_sim::Team;
 use wasmtime::component::Component;
 
 use crate::run::{self, Options};
@@ -252,16 +253,19 @@ impl Server {
                 }
             }
         }
-        let enter = |name: &str| -> Result<crate::arena::Contender, String> {
+        let enter = |name: &str, team| -> Result<crate::arena::Contender, String> {
             let loaded = self
                 .strategies
                 .get(name)
                 .ok_or(format!("no strategy named `{name}` (`load` it first)"))?;
-            let guest =
-                self.runtime.instantiate(name, &loaded.component).map_err(|e| e.to_string())?;
+            let seed = crate::arena::strategy_seed(settings.seed, team);
+            let guest = self
+                .runtime
+                .instantiate_seeded(name, &loaded.component, seed)
+                .map_err(|e| e.to_string())?;
             crate::arena::Contender::new(guest, self.runtime.limits().quotas.clone())
         };
-        let (mut b, mut y) = match (enter(blue), enter(yellow)) {
+        let (mut b, mut y) = match (enter(blue, Team::Blue), enter(yellow, Team::Yellow)) {
             (Ok(b), Ok(y)) => (b, y),
             (Err(e), _) | (_, Err(e)) => return self.say(&format!("error match: {e}")),
         };

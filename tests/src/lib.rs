@@ -36,6 +36,7 @@ const GUESTS: &[&str] = &[
     "hostile-spin",
     "hostile-wrong-version",
     "idle",
+    "probe-clock",
     "probe-crash",
     "probe-rust-drive",
     "probe-wall",

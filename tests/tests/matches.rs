@@ -235,3 +235,27 @@ fn sensor_noise_follows_the_seed() {
     let poses = |r: &Value| mind(r, "blue").iter().filter(|(_, e)| e["kind"] == "event").count();
     assert!(poses(&replay) > poses(&exact), "noise adds pose events");
 }
+
+/// What `probe-clock` logged in a match with `seed`, with the step.
+fn clock_probe_logs(test: &str, seed: &str) -> Vec<(u64, String)> {
+    let (out, json) = play(test, "probe-clock", "idle", &["--seed", seed]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let replay: Value = serde_json::from_str(&json).unwrap();
+    mind(&replay, "blue")
+        .into_iter()
+        .filter(|(_, e)| e["kind"] == "log")
+        .map(|(step, e)| (step, e["message"].as_str().unwrap().to_string()))
+        .collect()
+}
+
+#[test]
+fn the_standard_librarys_clocks_and_randomness_follow_the_match() {
+    let one = clock_probe_logs("clock-1", "1");
+    assert_eq!(one.len(), 2, "{one:?}");
+    assert_eq!(one[0], (300, "[info] match time 3000 ms".to_string()));
+    assert!(one[1].1.starts_with("[info] hash keys "), "{one:?}");
+    assert_eq!(clock_probe_logs("clock-1-again", "1"), one, "the same seed, other draws");
+    let two = clock_probe_logs("clock-2", "2");
+    assert_eq!(two[0], one[0], "the clock does not depend on the seed");
+    assert_ne!(two[1], one[1], "another seed gave the same hash keys");
+}

@@ -136,6 +136,17 @@ struct Side<'a> {
     mind: Vec<MindEvent>,
 }
 
+/// The seed of the WASI randomness for `team`'s strategy in a match with `seed` (see
+/// [`crate::sandbox::Runtime::instantiate_seeded`]): the two sides draw different numbers, and
+/// the same match draws the same ones.
+pub fn strategy_seed(seed: u64, team: Team) -> u64 {
+    let side = match team {
+        Team::Blue => 0,
+        Team::Yellow => 1,
+    };
+    seed.wrapping_mul(2).wrapping_add(side)
+}
+
 /// Plays a match between `blue` and `yellow`.
 pub fn play(
     blue: &mut Contender,

@@ -45,6 +45,7 @@ impl Guest {
     pub fn start_cycle(&mut self, now_ms: u64, cycle: u64) {
         let state = self.store.data_mut();
         state.now_ms = now_ms;
+        state.clock.set(now_ms);
         state.cycle = cycle;
         self.cycle_fuel = self.limits.fuel_per_cycle;
     }

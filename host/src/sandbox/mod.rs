@@ -3,14 +3,15 @@
 //!
 //! A strategy can reach only what the `profeta:strategy` world `robot-strategy` offers (the
 //! `strategy` world plus the robot's interfaces) plus a deny-by-default WASI (no files, no
-//! network, no environment, stdout/stderr captured, clocks frozen at zero, seeded randomness),
-//! so that std Rust guests instantiate and run deterministically. Every call into a guest gets
+//! network, no environment, stdout/stderr captured, clocks that tell match time, randomness
+//! seeded per match), so that std Rust guests instantiate and run deterministically. Every call into a guest gets
 //! a fuel budget and a memory cap; a trap becomes a [`Fault`] that names the strategy and the
 //! call, and the instance is never entered again.
 
 mod cache;
 mod convert;
 mod guest;
+mod match_time;
 mod robot;
 mod state;
 
@@ -188,19 +189,26 @@ impl Runtime {
         &self.limits
     }
 
-    /// Loads the strategy component at `path`.
+    /// Loads the strategy component at `path` (randomness seed 0).
     pub fn load_file(&self, path: &Path) -> Result<Guest, LoadError> {
+        let (name, component) = self.compile_file(path)?;
+        self.instantiate(&name, &component)
+    }
+
+    /// Compiles the strategy component at `path`; the strategy is named after the file.
+    pub fn compile_file(&self, path: &Path) -> Result<(String, Component), LoadError> {
         let shown = path.display().to_string();
         let bytes =
             std::fs::read(path).map_err(|source| LoadError::Io { path: shown.clone(), source })?;
         let name: String =
             path.file_stem().map_or("strategy".into(), |s| s.to_string_lossy().into());
         // Name the file, not the strategy, when the file is not a component at all.
-        self.load(&name, &bytes).map_err(|e| match e {
+        let component = self.compile(&name, &bytes).map_err(|e| match e {
             LoadError::NotWasm(_) => LoadError::NotWasm(shown),
             LoadError::CoreModule(_) => LoadError::CoreModule(shown),
             e => e,
-        })
+        })?;
+        Ok((name, component))
     }
 
     /// Compiles and loads a strategy component (see [`Runtime::compile`] and
@@ -234,16 +242,27 @@ impl Runtime {
             .map_err(|e| LoadError::Invalid { name: name.into(), message: format!("{e:#}") })
     }
 
-    /// A fresh instance of `component` in a store of its own: after this, the strategy's
-    /// program has crossed to the host and been validated.
+    /// A fresh instance of `component` with randomness seed 0 (see [`Runtime::instantiate_seeded`]).
     pub fn instantiate(&self, name: &str, component: &Component) -> Result<Guest, LoadError> {
+        self.instantiate_seeded(name, component, 0)
+    }
+
+    /// A fresh instance of `component` in a store of its own, whose WASI randomness (random
+    /// streams and the seed of std's hash maps) comes from `seed`: the same seed, the same
+    /// draws. After this, the strategy's program has crossed to the host and been validated.
+    pub fn instantiate_seeded(
+        &self,
+        name: &str,
+        component: &Component,
+        seed: u64,
+    ) -> Result<Guest, LoadError> {
         let wrong_world = |e: wasmtime::Error| LoadError::WrongWorld {
             name: name.into(),
             message: format!("{e:#}"),
         };
         let pre = self.linker.instantiate_pre(component).map_err(wrong_world)?;
         let pre = bindings::RobotStrategyPre::new(pre).map_err(wrong_world)?;
-        let mut store = Store::new(&self.engine, self.state());
+        let mut store = Store::new(&self.engine, self.state(seed));
         store.limiter(|s| &mut s.limits);
         if self.limits.metered {
             let fuel = self.limits.fuel_for_load;
@@ -277,21 +296,23 @@ impl Runtime {
         Ok(guest)
     }
 
-    fn state(&self) -> GuestState {
+    fn state(&self, seed: u64) -> GuestState {
         // Deny by default: no preopened directories, no environment, no network, no args;
-        // output captured; clocks frozen at zero; randomness from a fixed seed.
+        // output captured; clocks tell match time; randomness from `seed`.
         let pipes = [
             MemoryOutputPipe::new(self.limits.log_bytes),
             MemoryOutputPipe::new(self.limits.log_bytes),
         ];
+        let clock = match_time::MatchClock::default();
+        let (secure, insecure, keys) = match_time::random_sources(seed);
         let mut wasi = WasiCtx::builder();
         wasi.stdout(pipes[0].clone())
             .stderr(pipes[1].clone())
-            .wall_clock(FrozenClock)
-            .monotonic_clock(FrozenClock)
-            .secure_random(<rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(0))
-            .insecure_random(<rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(1))
-            .insecure_random_seed(2)
+            .wall_clock(clock.clone())
+            .monotonic_clock(clock.clone())
+            .secure_random(secure)
+            .insecure_random(insecure)
+            .insecure_random_seed(keys)
             // No sockets at all (the defaults let a guest create real ones), and no large
             // random requests (host time fuel does not see).
             .allow_tcp(false)
@@ -311,6 +332,7 @@ impl Runtime {
         let mut state = GuestState::new(wasi.build(), limits, self.limits.log_bytes, pipes);
         state.set_term_limit(self.limits.quotas.term_nodes);
         state.robot.command_cap = self.limits.robot_commands_per_call;
+        state.clock = clock;
         state
     }
 }
@@ -346,25 +368,4 @@ fn start_ticker(engine: &Engine) -> Arc<AtomicBool> {
         }
     });
     stop
-}
-
-/// WASI clocks that never move: strategies read match time through `profeta:strategy/clock`.
-struct FrozenClock;
-
-impl wasmtime_wasi::HostWallClock for FrozenClock {
-    fn resolution(&self) -> std::time::Duration {
-        std::time::Duration::from_millis(1)
-    }
-    fn now(&self) -> std::time::Duration {
-        std::time::Duration::ZERO
-    }
-}
-
-impl wasmtime_wasi::HostMonotonicClock for FrozenClock {
-    fn resolution(&self) -> u64 {
-        1_000_000
-    }
-    fn now(&self) -> u64 {
-        0
-    }
 }

@@ -41,6 +41,8 @@ pub struct GuestState {
     term_nodes: usize,
     /// The robot as the guest reaches it: the latest readings and the commands queued.
     pub(super) robot: RobotLink,
+    /// What WASI's clocks read (set with `now_ms`).
+    pub(super) clock: super::match_time::MatchClock,
 }
 
 impl GuestState {
@@ -66,6 +68,7 @@ impl GuestState {
             host_work_cap: u64::MAX,
             term_nodes: usize::MAX,
             robot: RobotLink::default(),
+            clock: Default::default(),
         }
     }
 
