@@ -49,6 +49,7 @@ enum Command {
         /// one fuel unit per wasm instruction), host-work-per-call=1000000 (beliefs looked at
         /// or added for the strategy in one call), memory=67108864 and stack=524288 (bytes),
         /// log=1048576 (bytes of log per run), wall-clock-ms=5000 (safety net per call),
+        /// component-bytes=33554432 (the largest component compiled),
         /// robot-commands-per-call=16 (actuator commands one Rust action may queue),
         /// plans=10000, intentions=1000, stack-depth=10000 (plans on one intention),
         /// events=10000 (pending), beliefs=1000000, beliefs-per-cycle=10000,
@@ -287,6 +288,7 @@ const LIMITS: &[(&str, SetLimit)] = &[
     ("stack", |l, v| l.stack_bytes = v as usize),
     ("log", |l, v| l.log_bytes = v as usize),
     ("wall-clock-ms", |l, v| l.wall_clock_ms = v),
+    ("component-bytes", |l, v| l.component_bytes = v),
     ("robot-commands-per-call", |l, v| {
         l.robot_commands_per_call = v.min(u64::from(u32::MAX)) as u32
     }),

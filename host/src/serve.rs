@@ -162,12 +162,9 @@ impl Server {
 
     fn load(&mut self, name: &str, path: &Path, verb: &str) {
         let started = Instant::now();
-        let bytes = match std::fs::read(path) {
+        let bytes = match self.runtime.read_component(path) {
             Ok(bytes) => bytes,
-            Err(e) => {
-                return self
-                    .say(&format!("error {verb} {name}: cannot read {}: {e}", path.display()));
-            }
+            Err(e) => return self.say(&format!("error {verb} {name}: {e}")),
         };
         let (component, source) = match self.runtime.compile_cached(&self.cache, name, &bytes) {
             Ok(loaded) => loaded,

@@ -100,3 +100,18 @@ fn bad_arguments() {
     assert_eq!(out.code, 2);
     assert!(out.stderr.contains("unrecognized subcommand 'fly'"), "{}", out.stderr);
 }
+
+#[test]
+fn a_component_over_the_size_limit_is_refused_unread() {
+    let corn = component("figure6");
+    let size = std::fs::metadata(&corn).unwrap().len();
+    let limit = format!("component-bytes={}", size - 1);
+    let args = ["run", corn.to_str().unwrap(), "--scenario", &corn_scenario(), "--limit", &limit];
+    let line = one_error_line(&profeta(&args)).to_string();
+    let expected = format!("is {size} bytes, over the limit of {} bytes for a component", size - 1);
+    assert!(line.contains("figure6.wasm") && line.contains(&expected), "{line}");
+    let at_limit = format!("component-bytes={size}");
+    let args =
+        ["run", corn.to_str().unwrap(), "--scenario", &corn_scenario(), "--limit", &at_limit];
+    assert_eq!(profeta(&args).code, 0, "a component at the limit loads");
+}

@@ -182,14 +182,10 @@ impl Guest {
             }
             Some(wasmtime::Trap::UnreachableCodeReached) => "trapped (a panic or abort)".into(),
             Some(trap) => format!("trapped: {trap}"),
-            None => {
-                let cause = error.root_cause().to_string();
-                if cause.contains("forcing trap when growing memory") {
-                    format!("exceeded its memory limit of {} bytes", l.memory_bytes)
-                } else {
-                    cause
-                }
-            }
+            None => match error.downcast_ref::<super::limiter::MemoryCapReached>() {
+                Some(cap) => format!("exceeded its memory limit of {} bytes", cap.cap),
+                None => error.root_cause().to_string(),
+            },
         };
         let log = &self.store.data().log;
         let panic = log.iter().rev().find(|l| l.message.starts_with("strategy panicked"));

@@ -11,6 +11,7 @@
 mod cache;
 mod convert;
 mod guest;
+mod limiter;
 mod match_time;
 mod robot;
 mod state;
@@ -21,7 +22,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use profeta_engine::{Fault, Quotas};
 use wasmtime::component::{Component, HasSelf, Linker};
-use wasmtime::{Config, Engine, Store, StoreLimitsBuilder};
+use wasmtime::{Config, Engine, Store};
 use wasmtime_wasi::WasiCtx;
 use wasmtime_wasi::p2::pipe::MemoryOutputPipe;
 
@@ -71,6 +72,9 @@ pub struct Limits {
     pub wall_clock_ms: u64,
     /// Engine quotas: plans, intentions, stack depth, events, beliefs.
     pub quotas: Quotas,
+    /// The largest component the host compiles, in bytes: Cranelift's time grows with the
+    /// size, and compiling has no fuel.
+    pub component_bytes: u64,
     /// Whether fuel is metered at all. Off only to measure what metering costs: without it,
     /// the fuel budgets are not enforced.
     pub metered: bool,
@@ -88,6 +92,7 @@ impl Default for Limits {
             stack_bytes: 512 << 10,
             log_bytes: 1 << 20,
             wall_clock_ms: 5_000,
+            component_bytes: 32 << 20,
             quotas: Quotas::default(),
             metered: true,
         }
@@ -122,6 +127,18 @@ pub enum LoadError {
         "{0} is a core WebAssembly module, not a component: build the strategy for wasm32-wasip2"
     )]
     CoreModule(String),
+    /// Bigger than the `component-bytes` limit: compiling it could take the host minutes.
+    #[error(
+        "{name} is {bytes} bytes, over the limit of {limit} bytes for a component (`--limit component-bytes`)"
+    )]
+    TooLarge {
+        /// The strategy or file.
+        name: String,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: u64,
+    },
     /// Compilation failed.
     #[error("{name} is not a valid component: {message}")]
     Invalid {
@@ -195,11 +212,23 @@ impl Runtime {
         self.instantiate(&name, &component)
     }
 
+    /// The bytes of the file at `path`, refused unread if they are over the
+    /// `component-bytes` limit.
+    pub fn read_component(&self, path: &Path) -> Result<Vec<u8>, LoadError> {
+        let shown = path.display().to_string();
+        let io = |source| LoadError::Io { path: shown.clone(), source };
+        let bytes = std::fs::metadata(path).map_err(io)?.len();
+        if bytes > self.limits.component_bytes {
+            let limit = self.limits.component_bytes;
+            return Err(LoadError::TooLarge { name: shown, bytes, limit });
+        }
+        std::fs::read(path).map_err(io)
+    }
+
     /// Compiles the strategy component at `path`; the strategy is named after the file.
     pub fn compile_file(&self, path: &Path) -> Result<(String, Component), LoadError> {
         let shown = path.display().to_string();
-        let bytes =
-            std::fs::read(path).map_err(|source| LoadError::Io { path: shown.clone(), source })?;
+        let bytes = self.read_component(path)?;
         let name: String =
             path.file_stem().map_or("strategy".into(), |s| s.to_string_lossy().into());
         // Name the file, not the strategy, when the file is not a component at all.
@@ -231,6 +260,10 @@ impl Runtime {
 
     /// Compiles a component with Cranelift, refusing files that are not components.
     pub fn compile(&self, name: &str, bytes: &[u8]) -> Result<Component, LoadError> {
+        let (size, limit) = (bytes.len() as u64, self.limits.component_bytes);
+        if size > limit {
+            return Err(LoadError::TooLarge { name: name.into(), bytes: size, limit });
+        }
         match bytes.get(..8) {
             Some([0, b'a', b's', b'm', 1, 0, 0, 0]) => {
                 return Err(LoadError::CoreModule(name.into()));
@@ -319,16 +352,7 @@ impl Runtime {
             .allow_udp(false)
             .allow_ip_name_lookup(false)
             .max_random_size(4096);
-        // `memory_size` caps each memory: cap how many there may be too (a Rust guest has one,
-        // plus a few small tables and instances from the component's glue).
-        let limits = StoreLimitsBuilder::new()
-            .memory_size(self.limits.memory_bytes)
-            .memories(2)
-            .tables(16)
-            .table_elements(1 << 16)
-            .instances(16)
-            .trap_on_grow_failure(true)
-            .build();
+        let limits = limiter::StrategyLimiter::new(self.limits.memory_bytes);
         let mut state = GuestState::new(wasi.build(), limits, self.limits.log_bytes, pipes);
         state.set_term_limit(self.limits.quotas.term_nodes);
         state.robot.command_cap = self.limits.robot_commands_per_call;

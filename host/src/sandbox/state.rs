@@ -1,8 +1,8 @@
 //! A store's data and the host side of the profeta imports (`knowledge`, `log`, `clock`; the
 //! robot's are in `robot.rs`).
 
+use super::limiter::StrategyLimiter;
 use profeta_engine::{Knowledge, Term};
-use wasmtime::StoreLimits;
 use wasmtime::component::ResourceTable;
 use wasmtime_wasi::p2::pipe::MemoryOutputPipe;
 use wasmtime_wasi::{WasiCtx, WasiCtxView, WasiView};
@@ -24,7 +24,7 @@ pub struct LogLine {
 pub struct GuestState {
     pub(super) wasi: WasiCtx,
     pub(super) table: ResourceTable,
-    pub(super) limits: StoreLimits,
+    pub(super) limits: StrategyLimiter,
     /// The agent's knowledge, moved in for the duration of a call.
     pub(super) knowledge: Knowledge,
     pub(super) log: Vec<LogLine>,
@@ -48,7 +48,7 @@ pub struct GuestState {
 impl GuestState {
     pub(super) fn new(
         wasi: WasiCtx,
-        limits: StoreLimits,
+        limits: StrategyLimiter,
         log_cap: usize,
         pipes: [MemoryOutputPipe; 2],
     ) -> Self {
