@@ -6,7 +6,7 @@
 
 use std::cell::RefCell;
 
-use profeta_syntax::{self as syntax, Node, Term, TriggerKind, TriggerOp};
+use profeta_syntax::{self as syntax, LiteralNode, Node, StepNode, Term, TriggerKind, TriggerOp};
 
 use crate::bindings::profeta::strategy::{clock, knowledge, log, types as wit};
 use crate::strategy::{Compiled, Strategy};
@@ -80,6 +80,8 @@ fn node_to_wit(node: Node) -> wit::Node {
         Node::Var(v) => wit::Node::Var(v),
         Node::Compound(name, arity) => wit::Node::Compound(wit::Functor { name, arity }),
         Node::List(n) => wit::Node::Seq(n),
+        Node::Cons(n) => wit::Node::Cons(n),
+        Node::Annotated(n) => wit::Node::Annotated(n),
     }
 }
 
@@ -92,12 +94,15 @@ fn node_from_wit(node: &wit::Node) -> Node {
         wit::Node::Var(v) => Node::Var(*v),
         wit::Node::Compound(f) => Node::Compound(f.name.clone(), f.arity),
         wit::Node::Seq(n) => Node::List(*n),
+        wit::Node::Cons(n) => Node::Cons(*n),
+        wit::Node::Annotated(n) => Node::Annotated(*n),
     }
 }
 
 fn program_to_wit(p: &syntax::Agent) -> wit::Program {
     wit::Program {
         beliefs: p.beliefs.iter().map(term_to_wit).collect(),
+        rules: p.rules.iter().map(rule_to_wit).collect(),
         goals: p.goals.iter().map(term_to_wit).collect(),
         plans: p.plans.iter().map(plan_to_wit).collect(),
         actions: (p.actions.iter())
@@ -106,6 +111,14 @@ fn program_to_wit(p: &syntax::Agent) -> wit::Program {
         guards: (p.guards.iter())
             .map(|g| wit::GuardDecl { name: g.name.clone(), arity: g.arity })
             .collect(),
+    }
+}
+
+fn rule_to_wit(r: &syntax::Rule) -> wit::Rule {
+    wit::Rule {
+        head: term_to_wit(&r.head),
+        body: conjunction_to_wit(&r.body),
+        var_names: r.var_names.clone(),
     }
 }
 
@@ -122,31 +135,77 @@ fn plan_to_wit(p: &syntax::Plan) -> wit::Plan {
         },
         atom: term_to_wit(&p.trigger.atom),
     };
-    let context = p.context.iter().map(|l| match l {
-        syntax::Literal::Belief(t) => wit::Literal::Belief(term_to_wit(t)),
-        syntax::Literal::NotBelief(t) => wit::Literal::NotBelief(term_to_wit(t)),
-        syntax::Literal::Relation(t) => wit::Literal::Relation(term_to_wit(t)),
-        syntax::Literal::Guard { guard, args } => {
+    wit::Plan {
+        label: p.label.clone(),
+        annots: p.annots.iter().map(term_to_wit).collect(),
+        trigger,
+        context: conjunction_to_wit(&p.context),
+        body: syntax::flatten_body(&p.body).iter().map(step_to_wit).collect(),
+        var_names: p.var_names.clone(),
+    }
+}
+
+fn internal_to_wit(call: &syntax::InternalCall) -> wit::InternalCall {
+    wit::InternalCall { name: call.name.clone(), args: call.args.iter().map(term_to_wit).collect() }
+}
+
+fn conjunction_to_wit(literals: &[syntax::Literal]) -> Vec<wit::Literal> {
+    literals_to_wit(&syntax::flatten_conjunction(literals))
+}
+
+fn literals_to_wit(nodes: &[LiteralNode]) -> Vec<wit::Literal> {
+    let literal = |l: &LiteralNode| match l {
+        LiteralNode::Belief(t) => wit::Literal::Belief(term_to_wit(t)),
+        LiteralNode::NotBelief(t) => wit::Literal::NotBelief(term_to_wit(t)),
+        LiteralNode::Relation(t) => wit::Literal::Relation(term_to_wit(t)),
+        LiteralNode::Guard { guard, args } => {
             wit::Literal::Guard(wit::GuardCall { guard: *guard, args: args.clone() })
         }
-    });
-    let body = p.body.iter().map(|s| match s {
+        LiteralNode::Internal(call) => wit::Literal::Internal(internal_to_wit(call)),
+        LiteralNode::Negation(n) => wit::Literal::Negation(*n),
+        LiteralNode::Disjunction(n) => wit::Literal::Disjunction(*n),
+        LiteralNode::Conjunction(n) => wit::Literal::Conjunction(*n),
+    };
+    nodes.iter().map(literal).collect()
+}
+
+fn step_to_wit(node: &StepNode) -> wit::Step {
+    match node {
+        StepNode::Simple(step) => simple_step_to_wit(step),
+        StepNode::If { condition, steps } => wit::Step::IfBlock(block_to_wit(condition, *steps)),
+        StepNode::Elif { condition, steps } => {
+            wit::Step::ElifBlock(block_to_wit(condition, *steps))
+        }
+        StepNode::Else(n) => wit::Step::ElseBlock(*n),
+        StepNode::While { condition, steps } => {
+            wit::Step::WhileBlock(block_to_wit(condition, *steps))
+        }
+        StepNode::For { condition, steps } => wit::Step::ForBlock(block_to_wit(condition, *steps)),
+    }
+}
+
+fn block_to_wit(condition: &[LiteralNode], steps: u32) -> wit::Block {
+    wit::Block { condition: literals_to_wit(condition), steps }
+}
+
+fn simple_step_to_wit(step: &syntax::Step) -> wit::Step {
+    match step {
         syntax::Step::Act { action, args } => wit::Step::Act(wit::ActionCall {
             action: *action,
             args: args.iter().map(term_to_wit).collect(),
         }),
         syntax::Step::Achieve(t) => wit::Step::Achieve(term_to_wit(t)),
+        syntax::Step::AchieveNew(t) => wit::Step::AchieveNew(term_to_wit(t)),
         syntax::Step::Test(t) => wit::Step::Test(term_to_wit(t)),
         syntax::Step::AddBelief(t) => wit::Step::AddBelief(term_to_wit(t)),
+        syntax::Step::AddBeliefLast(t) => wit::Step::AddBeliefLast(term_to_wit(t)),
         syntax::Step::DelBelief(t) => wit::Step::DelBelief(term_to_wit(t)),
+        syntax::Step::ReplaceBelief(t) => wit::Step::ReplaceBelief(term_to_wit(t)),
         syntax::Step::Check(t) => wit::Step::Check(term_to_wit(t)),
-    });
-    wit::Plan {
-        label: p.label.clone(),
-        trigger,
-        context: context.collect(),
-        body: body.collect(),
-        var_names: p.var_names.clone(),
+        syntax::Step::Internal(call) => wit::Step::Internal(internal_to_wit(call)),
+        syntax::Step::If { .. } | syntax::Step::While(_) | syntax::Step::For(_) => {
+            unreachable!("flatten_body turns blocks into block nodes")
+        }
     }
 }
 

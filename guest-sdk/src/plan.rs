@@ -465,7 +465,14 @@ impl Plan {
             Step::Check(e) => syntax::Step::Check(e.to_term(&mut vars)),
         });
         let body = body.collect();
-        syntax::Plan { label: self.label, trigger, context, body, var_names: vars.0 }
+        syntax::Plan {
+            label: self.label,
+            annots: Vec::new(),
+            trigger,
+            context,
+            body,
+            var_names: vars.0,
+        }
     }
 }
 

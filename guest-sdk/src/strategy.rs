@@ -49,6 +49,7 @@ impl Strategy {
         let plans = self.plans.into_iter().map(|p| p.compile(&mut tables)).collect();
         let program = syntax::Agent {
             beliefs: self.beliefs,
+            rules: Vec::new(),
             goals: self.goals,
             plans,
             actions: tables.actions,

@@ -115,18 +115,35 @@ enum Use<'a> {
     Belief(Sig<'a>),
 }
 
+/// Every step of `plan`'s body, those in its blocks included, in pre-order.
+fn steps_of(plan: &Plan) -> Vec<&Step> {
+    let mut steps = Vec::new();
+    plan.body.iter().for_each(|s| s.visit(&mut |s| steps.push(s)));
+    steps
+}
+
+/// Every literal of `plan`'s context and of its blocks' conditions, nested ones included.
+fn literals_of(plan: &Plan) -> Vec<&Literal> {
+    let conditions = steps_of(plan).into_iter().flat_map(|s| s.conditions());
+    let mut literals = Vec::new();
+    for literal in [plan.context.as_slice()].into_iter().chain(conditions).flatten() {
+        literal.visit(&mut |l| literals.push(l));
+    }
+    literals
+}
+
 /// Every use of a goal or belief, in source order: initial goals, then each plan's context
 /// and body.
 fn uses(program: &Agent) -> Vec<(Site<'_>, Use<'_>)> {
     let initial =
         program.goals.iter().filter_map(|g| Some((Site::Initial(g), Use::Goal(g.signature()?))));
     let in_plans = program.plans.iter().enumerate().flat_map(|(i, plan)| {
-        let context = plan.context.iter().filter_map(|l| match l {
+        let context = literals_of(plan).into_iter().filter_map(|l| match l {
             Literal::Belief(t) | Literal::NotBelief(t) => Some(Use::Belief(t.signature()?)),
-            Literal::Relation(_) | Literal::Guard { .. } => None,
+            _ => None,
         });
-        let body = plan.body.iter().filter_map(|s| match s {
-            Step::Achieve(t) => Some(Use::Goal(t.signature()?)),
+        let body = steps_of(plan).into_iter().filter_map(|s| match s {
+            Step::Achieve(t) | Step::AchieveNew(t) => Some(Use::Goal(t.signature()?)),
             Step::Test(t) => Some(Use::Test(t.signature()?)),
             _ => None,
         });
@@ -162,7 +179,10 @@ impl<'a> Facts<'a> {
             program,
             posted: program.goals.iter().filter_map(Term::signature).collect(),
             asked: BTreeSet::new(),
-            initial: program.beliefs.iter().filter_map(Term::signature).collect(),
+            // A rule's head is as good as a belief.
+            initial: (program.beliefs.iter().chain(program.rules.iter().map(|r| &r.head)))
+                .filter_map(Term::signature)
+                .collect(),
             added: BTreeSet::new(),
             removed: BTreeSet::new(),
             handled: BTreeSet::new(),
@@ -172,12 +192,12 @@ impl<'a> Facts<'a> {
         for plan in &program.plans {
             let trigger = &plan.trigger;
             facts.handled.extend(trigger.atom.signature().map(|s| (trigger.prefix(), s)));
-            for literal in &plan.context {
+            for literal in literals_of(plan) {
                 if let Literal::Guard { guard, .. } = literal {
                     facts.guards.insert(*guard);
                 }
             }
-            plan.body.iter().for_each(|step| facts.record(step));
+            steps_of(plan).into_iter().for_each(|step| facts.record(step));
         }
         facts
     }
@@ -188,11 +208,16 @@ impl<'a> Facts<'a> {
                 self.actions.insert(*action);
                 return;
             }
-            Step::Achieve(t) => (&mut self.posted, t),
+            Step::Achieve(t) | Step::AchieveNew(t) => (&mut self.posted, t),
             Step::Test(t) => (&mut self.asked, t),
-            Step::AddBelief(t) => (&mut self.added, t),
+            Step::AddBelief(t) | Step::AddBeliefLast(t) => (&mut self.added, t),
+            Step::ReplaceBelief(t) => {
+                self.removed.extend(t.signature());
+                (&mut self.added, t)
+            }
             Step::DelBelief(t) => (&mut self.removed, t),
-            Step::Check(_) => return,
+            Step::Check(_) | Step::Internal(_) => return,
+            Step::If { .. } | Step::While(_) | Step::For(_) => return,
         };
         set.extend(term.signature());
     }
@@ -334,7 +359,14 @@ mod tests {
             _ => TriggerKind::Belief,
         };
         let trigger = Trigger { op, kind, atom };
-        Plan { label: None, trigger, context, body, var_names: vec!["X".into()] }
+        Plan {
+            label: None,
+            annots: Vec::new(),
+            trigger,
+            context,
+            body,
+            var_names: vec!["X".into()],
+        }
     }
 
     fn action(name: &str, arity: u32, rust: bool) -> ActionDecl {

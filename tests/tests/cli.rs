@@ -58,11 +58,11 @@ fn a_component_for_another_wit_version() {
     let line = one_error_line(&out);
     assert!(
         line.contains(
-            "hostile_wrong_version targets a different world than profeta:strategy@0.1.0"
+            "hostile_wrong_version targets a different world than profeta:strategy@0.2.0"
         ),
         "{line}"
     );
-    assert!(line.contains("profeta:strategy/log@0.2.0"), "{line}");
+    assert!(line.contains("profeta:strategy/log@0.1.0"), "{line}");
 }
 
 #[test]

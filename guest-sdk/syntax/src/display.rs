@@ -66,6 +66,7 @@ pub(crate) fn write_quoted(f: &mut impl Write, s: &str, quote: char) -> fmt::Res
 fn write_term(f: &mut Formatter<'_>, term: &Term, names: &[String], nested: bool) -> fmt::Result {
     match term {
         Term::Atom(name) if is_plain_atom(name) => f.write_str(name),
+        Term::Atom(name) if is_negated_atom(name) => f.write_str(name),
         Term::Atom(name) => write_quoted(f, name, '\''),
         Term::Int(i) => write!(f, "{i}"),
         Term::Float(x) => write!(f, "{x:?}"),
@@ -90,12 +91,36 @@ fn write_term(f: &mut Formatter<'_>, term: &Term, names: &[String], nested: bool
             f.write_char('-')?;
             write_term(f, &args[0], names, true)
         }
+        Term::Compound { functor, args } if functor == "not" && args.len() == 1 => {
+            f.write_str("not ")?;
+            write_term(f, &args[0], names, true)
+        }
+        Term::Compound { args, .. } if term.as_trigger().is_some() => {
+            let trigger = term.as_trigger().expect("checked");
+            write!(f, "{{{}", trigger.prefix())?;
+            write_term(f, &args[0], names, false)?;
+            f.write_char('}')
+        }
         Term::Compound { functor, args } => {
             write_term(f, &Term::Atom(functor.clone()), names, false)?;
             write_args(f, '(', args, names, ')')
         }
         Term::List(items) => write_args(f, '[', items, names, ']'),
+        Term::Cons { items, tail } => {
+            write_args(f, '[', items, names, '|')?;
+            write_term(f, tail, names, false)?;
+            f.write_char(']')
+        }
+        Term::Annotated { term, annots } => {
+            write_term(f, term, names, false)?;
+            write_args(f, '[', annots, names, ']')
+        }
     }
+}
+
+/// Whether `name` is a strongly negated plain atom such as `~b`.
+fn is_negated_atom(name: &str) -> bool {
+    name.strip_prefix(crate::STRONG_NEGATION).is_some_and(is_plain_atom)
 }
 
 fn write_args(
@@ -132,53 +157,163 @@ impl Trigger {
 impl Plan {
     /// This plan in AgentSpeak syntax, with `actions` and `guards` naming the agent's tables.
     pub fn to_source(&self, agent: &crate::Agent) -> String {
-        let names = &self.var_names;
+        let w = Writer { agent, names: &self.var_names };
         let mut out = String::new();
         if let Some(label) = &self.label {
-            let _ = write!(out, "@{label} ");
+            let _ = write!(out, "@{label}");
+            if !self.annots.is_empty() {
+                let annots = Term::List(self.annots.clone());
+                let _ = write!(out, "{}", annots.named(w.names));
+            }
+            out.push(' ');
         }
-        let _ = write!(out, "{}{}", self.trigger.prefix(), self.trigger.atom.named(names));
+        let _ = write!(out, "{}{}", self.trigger.prefix(), self.trigger.atom.named(w.names));
         if !self.context.is_empty() {
             out.push_str(" : ");
-            for (i, literal) in self.context.iter().enumerate() {
-                if i > 0 {
-                    out.push_str(" & ");
-                }
-                let _ = match literal {
-                    Literal::Belief(t) | Literal::Relation(t) => write!(out, "{}", t.named(names)),
-                    Literal::NotBelief(t) => write!(out, "not {}", t.named(names)),
-                    Literal::Guard { guard, args } => {
-                        let name = agent.guards.get(*guard as usize).map(|g| g.name.as_str());
-                        let args: Vec<Term> = args.iter().map(|v| Term::Var(*v)).collect();
-                        let call = Term::compound(name.unwrap_or("?guard"), args);
-                        write!(out, "{}", call.named(names))
-                    }
-                };
-            }
+            w.conjunction(&mut out, &self.context);
         }
         out.push_str(" <- ");
-        if self.body.is_empty() {
-            out.push_str("true");
-        }
-        for (i, step) in self.body.iter().enumerate() {
-            if i > 0 {
-                out.push_str("; ");
-            }
-            let _ = match step {
-                Step::Act { action, args } => {
-                    let name = agent.actions.get(*action as usize).map(|a| a.name.as_str());
-                    let call = Term::compound(name.unwrap_or("?action"), args.clone());
-                    write!(out, "{}", call.named(names))
-                }
-                Step::Achieve(t) => write!(out, "!{}", t.named(names)),
-                Step::Test(t) => write!(out, "?{}", t.named(names)),
-                Step::AddBelief(t) => write!(out, "+{}", t.named(names)),
-                Step::DelBelief(t) => write!(out, "-{}", t.named(names)),
-                Step::Check(t) => write!(out, "{}", t.named(names)),
-            };
+        w.body(&mut out, &self.body);
+        out.push('.');
+        out
+    }
+}
+
+impl crate::Rule {
+    /// This rule in AgentSpeak syntax: `head :- body.`
+    pub fn to_source(&self, agent: &crate::Agent) -> String {
+        let w = Writer { agent, names: &self.var_names };
+        let mut out = format!("{}", self.head.named(w.names));
+        if !self.body.is_empty() {
+            out.push_str(" :- ");
+            w.conjunction(&mut out, &self.body);
         }
         out.push('.');
         out
+    }
+}
+
+/// Writes contexts and bodies with one plan's (or rule's) names.
+struct Writer<'a> {
+    agent: &'a crate::Agent,
+    names: &'a [String],
+}
+
+impl Writer<'_> {
+    fn conjunction(&self, out: &mut String, literals: &[Literal]) {
+        if literals.is_empty() {
+            out.push_str("true");
+        }
+        for (i, literal) in literals.iter().enumerate() {
+            if i > 0 {
+                out.push_str(" & ");
+            }
+            self.literal(out, literal);
+        }
+    }
+
+    fn literal(&self, out: &mut String, literal: &Literal) {
+        let names = self.names;
+        let _ = match literal {
+            Literal::Belief(t) | Literal::Relation(t) => write!(out, "{}", t.named(names)),
+            Literal::NotBelief(t) => write!(out, "not {}", t.named(names)),
+            Literal::Guard { guard, args } => {
+                let name = self.agent.guards.get(*guard as usize).map(|g| g.name.as_str());
+                let args: Vec<Term> = args.iter().map(|v| Term::Var(*v)).collect();
+                let call = Term::compound(name.unwrap_or("?guard"), args);
+                write!(out, "{}", call.named(names))
+            }
+            Literal::Internal(call) => self.internal(out, call),
+            Literal::Not(literals) => {
+                out.push_str("not (");
+                self.conjunction(out, literals);
+                write!(out, ")")
+            }
+            Literal::Or(alternatives) => {
+                out.push('(');
+                for (i, conjunction) in alternatives.iter().enumerate() {
+                    if i > 0 {
+                        out.push_str(" | ");
+                    }
+                    let grouped = conjunction.len() > 1;
+                    out.push_str(if grouped { "(" } else { "" });
+                    self.conjunction(out, conjunction);
+                    out.push_str(if grouped { ")" } else { "" });
+                }
+                write!(out, ")")
+            }
+        };
+    }
+
+    fn internal(&self, out: &mut String, call: &crate::InternalCall) -> fmt::Result {
+        let name = Term::Atom(call.name.clone());
+        write!(out, ".{name}")?;
+        if !call.args.is_empty() {
+            let args = Term::List(call.args.clone());
+            let text = args.named(self.names).to_string();
+            write!(out, "({})", &text[1..text.len() - 1])?;
+        }
+        Ok(())
+    }
+
+    fn body(&self, out: &mut String, steps: &[Step]) {
+        if steps.is_empty() {
+            out.push_str("true");
+        }
+        for (i, step) in steps.iter().enumerate() {
+            if i > 0 {
+                out.push_str("; ");
+            }
+            self.step(out, step);
+        }
+    }
+
+    fn block(&self, out: &mut String, keyword: &str, branch: &crate::Branch) {
+        out.push_str(keyword);
+        out.push_str(" (");
+        self.conjunction(out, &branch.condition);
+        out.push_str(") { ");
+        self.body(out, &branch.body);
+        out.push_str(" }");
+    }
+
+    fn step(&self, out: &mut String, step: &Step) {
+        let names = self.names;
+        let _ = match step {
+            Step::Act { action, args } => {
+                let name = self.agent.actions.get(*action as usize).map(|a| a.name.as_str());
+                let call = Term::compound(name.unwrap_or("?action"), args.clone());
+                write!(out, "{}", call.named(names))
+            }
+            Step::Achieve(t) => write!(out, "!{}", t.named(names)),
+            Step::AchieveNew(t) => write!(out, "!!{}", t.named(names)),
+            Step::Test(t) => write!(out, "?{}", t.named(names)),
+            Step::AddBelief(t) => write!(out, "+{}", t.named(names)),
+            Step::AddBeliefLast(t) => write!(out, "+>{}", t.named(names)),
+            Step::DelBelief(t) => write!(out, "-{}", t.named(names)),
+            Step::ReplaceBelief(t) => write!(out, "-+{}", t.named(names)),
+            Step::Check(t) => write!(out, "{}", t.named(names)),
+            Step::Internal(call) => self.internal(out, call),
+            Step::If { branches, otherwise } => {
+                for (i, branch) in branches.iter().enumerate() {
+                    self.block(out, if i == 0 { "if" } else { " elif" }, branch);
+                }
+                if !otherwise.is_empty() {
+                    out.push_str(" else { ");
+                    self.body(out, otherwise);
+                    out.push_str(" }");
+                }
+                Ok(())
+            }
+            Step::While(branch) => {
+                self.block(out, "while", branch);
+                Ok(())
+            }
+            Step::For(branch) => {
+                self.block(out, "for", branch);
+                Ok(())
+            }
+        };
     }
 }
 
@@ -198,5 +333,19 @@ mod tests {
         assert_eq!(nested.named(&names).to_string(), "(N + 1) * 2");
         assert_eq!(Term::Atom("Big".into()).to_string(), "'Big'");
         assert_eq!(Term::List(vec![Term::Int(1), Term::Atom("a".into())]).to_string(), "[1,a]");
+    }
+
+    #[test]
+    fn jason_extensions_print_as_written() {
+        let names = vec!["H".to_string(), "T".to_string()];
+        let cons = Term::Cons { items: vec![Term::Var(0)], tail: Box::new(Term::Var(1)) };
+        assert_eq!(cons.named(&names).to_string(), "[H|T]");
+        let source = Term::compound("source", vec![Term::Atom("percept".into())]);
+        let seen = Term::compound("~seen", vec![Term::Int(1)]);
+        let annotated = Term::Annotated { term: Box::new(seen), annots: vec![source] };
+        assert_eq!(annotated.to_string(), "~seen(1)[source(percept)]");
+        let goal = Term::trigger(TriggerOp::Add, TriggerKind::Achieve, Term::Atom("g".into()));
+        assert_eq!(goal.to_string(), "{+!g}");
+        assert_eq!(goal.as_trigger().map(|t| t.prefix()), Some("+!"));
     }
 }

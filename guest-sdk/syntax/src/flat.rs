@@ -21,6 +21,11 @@ pub enum Node {
     Compound(String, u32),
     /// A list; the next `len` terms are its items.
     List(u32),
+    /// A list with a tail; the next `len` terms are its items, and the one after them its tail.
+    Cons(u32),
+    /// Annotations; the next term is the atomic formula annotated, and the `len` after it are
+    /// its annotations.
+    Annotated(u32),
 }
 
 /// Why a node list is not one well-formed term.
@@ -35,6 +40,12 @@ pub enum FlatError {
     /// A compound node announced zero arguments (atoms are `Atom` nodes).
     #[error("compound `{0}` with no arguments (atoms are atom nodes)")]
     EmptyCompound(String),
+    /// A list with a tail but no items, or annotations with nothing to annotate.
+    #[error("{0} with no items (plain lists and terms are their own nodes)")]
+    Empty(&'static str),
+    /// An `elif` or `else` node with no `if` before it.
+    #[error("an `elif` or `else` block with no `if` before it")]
+    Orphan,
     /// Deeper than the caller allows.
     #[error("term nested deeper than {0} levels")]
     TooDeep(usize),
@@ -55,6 +66,14 @@ pub fn flatten(term: &Term, out: &mut Vec<Node>) {
         Term::List(items) => {
             out.push(Node::List(items.len() as u32));
             items.iter().for_each(|a| flatten(a, out));
+        }
+        Term::Cons { items, tail } => {
+            out.push(Node::Cons(items.len() as u32));
+            items.iter().chain([tail.as_ref()]).for_each(|a| flatten(a, out));
+        }
+        Term::Annotated { term, annots } => {
+            out.push(Node::Annotated(annots.len() as u32));
+            [term.as_ref()].into_iter().chain(annots).for_each(|a| flatten(a, out));
         }
     }
 }
@@ -96,6 +115,18 @@ fn read(
         Node::Compound(f, 0) => return Err(FlatError::EmptyCompound(f.clone())),
         Node::Compound(f, n) => Term::Compound { functor: f.clone(), args: children(*n)? },
         Node::List(n) => Term::List(children(*n)?),
+        Node::Cons(0) => return Err(FlatError::Empty("a list with a tail")),
+        Node::Cons(n) => {
+            let mut items = children(n.saturating_add(1))?;
+            let tail = Box::new(items.pop().expect("n + 1 children"));
+            Term::Cons { items, tail }
+        }
+        Node::Annotated(0) => return Err(FlatError::Empty("annotations")),
+        Node::Annotated(n) => {
+            let mut parts = children(n.saturating_add(1))?.into_iter();
+            let term = Box::new(parts.next().expect("n + 1 children"));
+            Term::Annotated { term, annots: parts.collect() }
+        }
     })
 }
 
@@ -134,5 +165,26 @@ mod tests {
         assert_eq!(unflatten(&empty, 4), Err(FlatError::EmptyCompound("f".into())));
         let huge = [Node::List(u32::MAX)];
         assert_eq!(unflatten(&huge, 4), Err(FlatError::Truncated));
+        let cons = [Node::Cons(u32::MAX), Node::Int(1)];
+        assert_eq!(unflatten(&cons, 4), Err(FlatError::Truncated));
+        assert_eq!(
+            unflatten(&[Node::Cons(0), Node::Int(1)], 4),
+            Err(FlatError::Empty("a list with a tail"))
+        );
+    }
+
+    #[test]
+    fn tails_and_annotations_round_trip() {
+        let tail =
+            Term::Cons { items: vec![Term::Int(1), Term::Int(2)], tail: Box::new(Term::Var(0)) };
+        let source = Term::compound("source", vec![Term::Atom("self".into())]);
+        let term = Term::Annotated {
+            term: Box::new(Term::compound("b", vec![tail])),
+            annots: vec![source],
+        };
+        let mut nodes = Vec::new();
+        flatten(&term, &mut nodes);
+        assert_eq!(nodes[0], Node::Annotated(1));
+        assert_eq!(unflatten(&nodes, 16), Ok(term));
     }
 }

@@ -12,12 +12,20 @@
 
 mod display;
 mod flat;
+mod flat_body;
 mod parse;
 mod validate;
 
 pub use flat::{FlatError, Node, flatten, unflatten};
+pub use flat_body::{
+    LiteralNode, StepNode, flatten_body, flatten_conjunction, unflatten_body, unflatten_conjunction,
+};
+
+/// The prefix of a strongly negated functor: `~b(X)` is the compound `~b` with argument `X`,
+/// so `b` and `~b` are different beliefs with different triggers (`+~b`), as in Jason.
+pub const STRONG_NEGATION: char = '~';
 pub use parse::{ParseError, Parsed, parse_term};
-pub use validate::ValidationError;
+pub use validate::{Place, ValidationError};
 
 /// A logical term.
 ///
@@ -45,6 +53,22 @@ pub enum Term {
     },
     /// A list `[a, b, c]`.
     List(Vec<Term>),
+    /// A list with a tail, `[a, b | T]`: at least one item, then the rest of the list
+    /// (usually a variable).
+    Cons {
+        /// The first items.
+        items: Vec<Term>,
+        /// The rest of the list.
+        tail: Box<Term>,
+    },
+    /// An atomic formula with Jason annotations, such as `b(1)[source(percept)]`. A pattern's
+    /// annotations must be a subset of a belief's for the two to match.
+    Annotated {
+        /// The atom or compound term annotated.
+        term: Box<Term>,
+        /// The annotations, in order.
+        annots: Vec<Term>,
+    },
 }
 
 impl Term {
@@ -63,18 +87,65 @@ impl Term {
                 args: args.iter().map(|a| a.map_vars(f)).collect(),
             },
             Term::List(items) => Term::List(items.iter().map(|a| a.map_vars(f)).collect()),
+            Term::Cons { items, tail } => Term::Cons {
+                items: items.iter().map(|a| a.map_vars(f)).collect(),
+                tail: Box::new(tail.map_vars(f)),
+            },
+            Term::Annotated { term, annots } => Term::Annotated {
+                term: Box::new(term.map_vars(f)),
+                annots: annots.iter().map(|a| a.map_vars(f)).collect(),
+            },
             other => other.clone(),
         }
     }
 
-    /// The functor and arity of an atomic formula (atoms have arity 0), or `None` for numbers,
-    /// strings, variables and lists, which cannot be beliefs or goals.
+    /// The functor and arity of an atomic formula (atoms have arity 0, annotations do not
+    /// count), or `None` for numbers, strings, variables and lists, which cannot be beliefs
+    /// or goals. A strongly negated formula `~b(X)` has the functor `~b`.
     pub fn signature(&self) -> Option<(&str, usize)> {
         match self {
             Term::Atom(name) => Some((name, 0)),
             Term::Compound { functor, args } => Some((functor, args.len())),
+            Term::Annotated { term, .. } => term.signature(),
             _ => None,
         }
+    }
+
+    /// The term's direct children: arguments, list items (and tail), or the annotated term
+    /// and its annotations.
+    pub fn children(&self) -> Vec<&Term> {
+        match self {
+            Term::Compound { args, .. } | Term::List(args) => args.iter().collect(),
+            Term::Cons { items, tail } => items.iter().chain([tail.as_ref()]).collect(),
+            Term::Annotated { term, annots } => [term.as_ref()].into_iter().chain(annots).collect(),
+            _ => Vec::new(),
+        }
+    }
+}
+
+impl Term {
+    /// A trigger written as a term, `{+!g}`: the compound whose functor is the trigger's
+    /// prefix in braces (`{+}`, `{-}`, `{+!}`, `{-!}`, `{+?}`, `{-?}`) and whose argument is
+    /// its atom. Internal actions such as `.wait({+b}, 100)` take these.
+    pub fn trigger(op: TriggerOp, kind: TriggerKind, atom: Term) -> Term {
+        let trigger = Trigger { op, kind, atom };
+        Term::compound(format!("{{{}}}", trigger.prefix()), vec![trigger.atom])
+    }
+
+    /// The trigger a term written `{+!g}` stands for (see [`Term::trigger`]).
+    pub fn as_trigger(&self) -> Option<Trigger> {
+        let Term::Compound { functor, args } = self else { return None };
+        let [atom] = args.as_slice() else { return None };
+        let (op, kind) = match functor.as_str() {
+            "{+}" => (TriggerOp::Add, TriggerKind::Belief),
+            "{-}" => (TriggerOp::Del, TriggerKind::Belief),
+            "{+!}" => (TriggerOp::Add, TriggerKind::Achieve),
+            "{-!}" => (TriggerOp::Del, TriggerKind::Achieve),
+            "{+?}" => (TriggerOp::Add, TriggerKind::Test),
+            "{-?}" => (TriggerOp::Del, TriggerKind::Test),
+            _ => return None,
+        };
+        Some(Trigger { op, kind, atom: atom.clone() })
     }
 }
 
@@ -125,6 +196,24 @@ pub enum Literal {
         /// The plan variables whose values the guard receives, in order.
         args: Vec<u32>,
     },
+    /// An internal action of Jason's standard library used as a condition, such as
+    /// `.member(X, L)` or `.count(b(_), 3)`; it may bind variables and have several solutions.
+    Internal(InternalCall),
+    /// `not (a & b)`: the conjunction has no solution (negation as failure).
+    Not(Vec<Literal>),
+    /// `a | (b & c)`: the solutions of each conjunction in turn.
+    Or(Vec<Vec<Literal>>),
+}
+
+/// A call of an internal action: `.name(args)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InternalCall {
+    /// The name without the leading dot, e.g. `print` or `findall`.
+    pub name: String,
+    /// The arguments; a goal or belief pattern passed as an argument (`.findall(X, p(X), L)`)
+    /// is a term, a conjunction `p(X) & q(X)` the compound `&`, a trigger `{+!g}` the
+    /// compound `{+!}` (see [`Term::trigger`]).
+    pub args: Vec<Term>,
 }
 
 /// One step of a plan body.
@@ -147,6 +236,72 @@ pub enum Step {
     DelBelief(Term),
     /// A relational expression or unification (`X = N + 1`) that must hold.
     Check(Term),
+    /// `!!g`: post an achievement goal as a new intention, and go on without waiting.
+    AchieveNew(Term),
+    /// `-+b(X)`: remove the first belief with `b`'s functor and arity (whatever its
+    /// arguments), then add `b(X)`.
+    ReplaceBelief(Term),
+    /// `+>b`: add a belief after all the others (`+b` and `+<b` add it first).
+    AddBeliefLast(Term),
+    /// `.name(args)`: an internal action, run by the engine.
+    Internal(InternalCall),
+    /// `if (c) { .. } elif (c) { .. } else { .. }`: the first branch whose condition holds
+    /// (with the bindings of its first solution), else `otherwise`.
+    If {
+        /// The `if` branch, then the `elif` branches, in order.
+        branches: Vec<Branch>,
+        /// The `else` body; empty when there is none.
+        otherwise: Vec<Step>,
+    },
+    /// `while (c) { .. }`: the body, again and again, while the condition holds.
+    While(Branch),
+    /// `for (c) { .. }`: the body once for each solution of the condition, in order.
+    For(Branch),
+}
+
+impl Literal {
+    /// Calls `f` on this literal and on every literal nested in it, in pre-order.
+    pub fn visit<'a>(&'a self, f: &mut impl FnMut(&'a Literal)) {
+        f(self);
+        match self {
+            Literal::Not(literals) => literals.iter().for_each(|l| l.visit(f)),
+            Literal::Or(alternatives) => alternatives.iter().flatten().for_each(|l| l.visit(f)),
+            _ => {}
+        }
+    }
+}
+
+impl Step {
+    /// Calls `f` on this step and on every step nested in its blocks, in pre-order.
+    pub fn visit<'a>(&'a self, f: &mut impl FnMut(&'a Step)) {
+        f(self);
+        let nested: Vec<&Step> = match self {
+            Step::If { branches, otherwise } => {
+                branches.iter().flat_map(|b| &b.body).chain(otherwise).collect()
+            }
+            Step::While(branch) | Step::For(branch) => branch.body.iter().collect(),
+            _ => Vec::new(),
+        };
+        nested.into_iter().for_each(|s| s.visit(f));
+    }
+
+    /// The conditions of this step's own blocks (not of blocks nested in them).
+    pub fn conditions(&self) -> Vec<&[Literal]> {
+        match self {
+            Step::If { branches, .. } => branches.iter().map(|b| b.condition.as_slice()).collect(),
+            Step::While(branch) | Step::For(branch) => vec![&branch.condition],
+            _ => Vec::new(),
+        }
+    }
+}
+
+/// A condition and the body it guards (in `if`, `while`, `for`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Branch {
+    /// The condition, a conjunction as in a plan's context.
+    pub condition: Vec<Literal>,
+    /// The steps.
+    pub body: Vec<Step>,
 }
 
 /// A plan: `trigger : context <- body`.
@@ -154,6 +309,9 @@ pub enum Step {
 pub struct Plan {
     /// An optional label (`@name`).
     pub label: Option<String>,
+    /// The label's annotations (`@name[atomic]`): `atomic` runs the plan's intention alone
+    /// until it finishes.
+    pub annots: Vec<Term>,
     /// The triggering event.
     pub trigger: Trigger,
     /// The context, a conjunction; empty means `true`.
@@ -161,6 +319,18 @@ pub struct Plan {
     /// The body; empty means `true`.
     pub body: Vec<Step>,
     /// Names of the plan's variables; `Term::Var(i)` is `var_names[i]`.
+    pub var_names: Vec<String>,
+}
+
+/// A rule: `head :- body.` The head holds for every solution of the body; rules are tried
+/// together with the beliefs wherever a belief is looked up (contexts, test goals).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rule {
+    /// The head, an atomic formula.
+    pub head: Term,
+    /// The body, a conjunction as in a plan's context.
+    pub body: Vec<Literal>,
+    /// Names of the rule's variables; `Term::Var(i)` is `var_names[i]`.
     pub var_names: Vec<String>,
 }
 
@@ -191,6 +361,8 @@ pub struct GuardDecl {
 pub struct Agent {
     /// Initial beliefs; ground atoms.
     pub beliefs: Vec<Term>,
+    /// Rules, in source order.
+    pub rules: Vec<Rule>,
     /// Initial achievement goals, posted in order when the agent starts.
     pub goals: Vec<Term>,
     /// Plans in source order (the order in which they are tried).

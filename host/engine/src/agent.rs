@@ -214,6 +214,9 @@ pub enum ProgramError {
     /// A broken reference in the plan data.
     #[error("invalid program: {0}")]
     Invalid(#[from] syntax::ValidationError),
+    /// A construct this engine does not run yet.
+    #[error("the program uses {0}, which this engine does not run yet")]
+    Unsupported(&'static str),
     /// More plans than [`Quotas::plans`].
     #[error("the program has {plans} plans, over the limit of {limit}")]
     TooManyPlans {
@@ -310,6 +313,9 @@ impl Agent {
         quotas: Quotas,
     ) -> Result<Agent, ProgramError> {
         agent.validate()?;
+        if let Some(construct) = crate::unsupported::first_unsupported(agent) {
+            return Err(ProgramError::Unsupported(construct));
+        }
         if agent.plans.len() > quotas.plans {
             return Err(ProgramError::TooManyPlans {
                 plans: agent.plans.len(),

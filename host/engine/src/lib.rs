@@ -17,6 +17,7 @@ pub mod program;
 pub mod symbol;
 pub mod term;
 pub mod unify;
+mod unsupported;
 
 pub use agent::{
     ActionRequest, Agent, Environment, Fault, FrameView, IntentionStatus, IntentionView, Outcome,

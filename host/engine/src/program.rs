@@ -126,6 +126,7 @@ fn compile_plan(
         syntax::Literal::Guard { guard, args } => {
             Literal::Guard { id: *guard, args: args.clone().into() }
         }
+        other => unreachable!("refused before compiling (unsupported.rs): {other:?}"),
     });
     let context = context.collect();
     let body = plan.body.iter().map(|s| match s {
@@ -137,6 +138,7 @@ fn compile_plan(
         syntax::Step::AddBelief(t) => Step::AddBelief(intern(t)),
         syntax::Step::DelBelief(t) => Step::DelBelief(intern(t)),
         syntax::Step::Check(t) => Step::Check(intern(t)),
+        other => unreachable!("refused before compiling (unsupported.rs): {other:?}"),
     });
     let body = body.collect();
     Plan {

@@ -138,6 +138,12 @@ impl Term {
             syntax::Term::List(items) => {
                 Term::List(items.iter().map(|a| Term::from_syntax(a, symbols)).collect())
             }
+            // Not yet in the engine (programs using them are refused at load); a guest may
+            // still send them through an import: they become terms that match nothing a
+            // program holds.
+            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => {
+                Term::Str("<unsupported term>".into())
+            }
         }
     }
 
@@ -158,6 +164,7 @@ impl Term {
                 Term::structure(symbols.get(functor)?, all(args)?)
             }
             syntax::Term::List(items) => Term::List(all(items)?.into()),
+            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => return None,
         })
     }
 

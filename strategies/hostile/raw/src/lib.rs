@@ -16,6 +16,7 @@ pub fn atom(name: &str) -> Term {
 pub fn achieve(trigger: Term, body: Vec<Step>, var_names: &[&str]) -> Plan {
     Plan {
         label: None,
+        annots: Vec::new(),
         trigger: Trigger { op: TriggerOp::Add, kind: TriggerKind::Achieve, atom: trigger },
         context: Vec::new(),
         body,
@@ -35,7 +36,7 @@ pub fn environment_action(name: &str, arity: u32) -> ActionDecl {
 
 /// A program with no initial beliefs and no guards.
 pub fn program(goals: Vec<Term>, plans: Vec<Plan>, actions: Vec<ActionDecl>) -> Program {
-    Program { beliefs: Vec::new(), goals, plans, actions, guards: Vec::new() }
+    Program { beliefs: Vec::new(), rules: Vec::new(), goals, plans, actions, guards: Vec::new() }
 }
 
 /// Exports `$load: fn() -> Program` as a strategy component, with actions that succeed (or

@@ -1,9 +1,9 @@
-//! Targets `profeta:strategy@0.2.0`, a version this host does not implement. Written against
-//! raw wit-bindgen (not the SDK, which always targets the current version).
+//! Targets `profeta:strategy@0.1.0`, the previous version, which this host no longer implements.
+//! Written against raw wit-bindgen (not the SDK, which always targets the current version).
 
 wit_bindgen::generate!({
     inline: "
-        package profeta:strategy@0.2.0;
+        package profeta:strategy@0.1.0;
 
         interface log {
             enum level { debug, info, warn, error }
