@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use crate::run::{self, End, Options};
 use crate::sandbox::{Limits, Runtime};
 use crate::scenario::ScenarioFile;
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 
 /// Run robot strategies written as AgentSpeak(L) agents and compiled to WebAssembly components.
 ///
@@ -95,6 +95,18 @@ enum Command {
         #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
         limits: Vec<(String, u64)>,
     },
+    /// Play every pair of strategies, both sides, over the field configurations and seeds, in
+    /// parallel, and print a table: matches, wins, draws, losses, mean score, faults and a
+    /// Weng-Lin rating with its uncertainty.
+    ///
+    /// Each match gets fresh instances of both strategies; a strategy that faults in a match
+    /// stops its robot and the match goes on. The same inputs give the same table and JSON,
+    /// byte for byte, however many threads play. `--shard I/N --json FILE` plays one slice on
+    /// one machine; `profeta tournament merge SHARD.json...` combines the slices into the
+    /// table and JSON of the whole tournament (docs/tournament.md). Exit code 0, or 1 if a
+    /// strategy faulted in any match, 2 on bad input (nothing is played if a strategy does
+    /// not load).
+    Tournament(TournamentArgs),
     /// Turn a match replay (JSON) into a self-contained HTML page that plays it: the table on
     /// a canvas, a timeline to scrub, and each robot's beliefs and intentions at that time.
     Replay {
@@ -133,6 +145,63 @@ enum Command {
     Plans {
         /// The strategy component (.wasm).
         strategy: PathBuf,
+    },
+}
+
+/// `profeta tournament`'s arguments.
+#[derive(Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct TournamentArgs {
+    #[command(subcommand)]
+    merge: Option<TournamentCommand>,
+    /// The strategy components (.wasm), two or more; each is named after its file stem.
+    #[arg(value_name = "STRATEGY.wasm", required = true)]
+    strategies: Vec<PathBuf>,
+    /// The seeds: a count N (seeds 0 to N-1), or a list of seeds and inclusive ranges such as
+    /// `3,7,10-12` (`5-5` is seed 5 alone). Each seed plays every configuration.
+    #[arg(long, default_value = "1", value_name = "N|LIST", value_parser = crate::tournament::schedule::parse_seeds)]
+    seeds: std::vec::Vec<u64>,
+    /// The field configurations: `all` (the 36 SIDE:CENTRE pairs) or a list such as `1:1,4:2`.
+    #[arg(long, default_value = "all", value_name = "LIST", value_parser = crate::tournament::schedule::parse_configs)]
+    configs: std::vec::Vec<profeta_sim::FieldConfig>,
+    /// Play only slice I of N (I from 1): the matches whose index leaves remainder I-1 when
+    /// divided by N. Needs --json; merge the slices with `profeta tournament merge`.
+    #[arg(long, value_name = "I/N")]
+    shard: Option<crate::tournament::Shard>,
+    /// Write every match (pairing, sides, configuration, seed, scores, faults) and the table
+    /// as JSON to this file (a shard file with --shard).
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Matches played at once [default: the number of cores].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    jobs: Option<u16>,
+    /// Physics steps per match (10 ms each): 9000 is the whole 90 s match; fewer make a quick
+    /// trial (and quick tests).
+    #[arg(long, default_value_t = profeta_sim::MATCH_STEPS, value_parser = clap::value_parser!(u32).range(1..=i64::from(profeta_sim::MATCH_STEPS)))]
+    steps: u32,
+    /// Add Gaussian noise to the sensors: standard deviation of positions in mm.
+    #[arg(long, value_name = "MM", value_parser = parse_noise)]
+    noise: Option<f64>,
+    /// Reasoning cycles each robot runs per 10 ms physics step.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    cycles_per_step: u32,
+    /// Change a resource limit of every strategy, as NAME=VALUE (see `profeta run --help`).
+    #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
+    limits: Vec<(String, u64)>,
+}
+
+#[derive(Subcommand)]
+enum TournamentCommand {
+    /// Combine shard files of one tournament into its table and JSON, exactly as an unsharded
+    /// run gives them. Shards of different tournaments (strategies, configurations, seeds or
+    /// match settings), and missing or duplicate matches, are refused.
+    Merge {
+        /// The shard files `profeta tournament --shard I/N --json FILE` wrote.
+        #[arg(value_name = "SHARD.json", required = true)]
+        shards: Vec<PathBuf>,
+        /// Write the merged results to this file.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
     },
 }
 
@@ -185,6 +254,7 @@ pub fn main(
             let files = crate::matches::Files { blue, yellow, replay, html };
             crate::matches::match_command(&files, &settings, &limits_with(&limits), out)
         }
+        Command::Tournament(args) => tournament_command(args, out),
         Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),
         Command::Plans { strategy } => plans_command(&strategy, out),
         Command::Check { strategy } => check_command(&strategy, out),
@@ -217,6 +287,30 @@ fn run_command(
     let report = run::run(&mut agent, &mut guest, &scenario, options);
     write!(out, "{}", report.render(guest.name(), &scenario)).map_err(|e| e.to_string())?;
     Ok(if matches!(report.end, End::Fault(_)) { FAULT } else { OK })
+}
+
+fn tournament_command(args: TournamentArgs, out: &mut dyn Write) -> Result<u8, String> {
+    if let Some(TournamentCommand::Merge { shards, json }) = args.merge {
+        return crate::tournament::merge_command(&shards, json.as_deref(), out);
+    }
+    let limits = args.limits.iter().cloned().collect();
+    let rules = crate::tournament::Rules {
+        steps: args.steps,
+        cycles_per_step: args.cycles_per_step,
+        noise_mm: args.noise,
+        limits,
+    };
+    let request = crate::tournament::Request {
+        strategies: args.strategies,
+        configs: args.configs,
+        seeds: args.seeds,
+        rules,
+        limits: limits_with(&args.limits),
+        shard: args.shard,
+        json: args.json,
+        jobs: args.jobs.map_or_else(crate::tournament::play::default_jobs, usize::from),
+    };
+    crate::tournament::tournament_command(&request, out)
 }
 
 fn serve_command(

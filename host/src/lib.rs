@@ -8,6 +8,7 @@
 //! - [`serve`]: a long-running host that swaps strategies between matches.
 //! - [`check`]: static checks of a program (`profeta check`).
 //! - [`matches`]: `profeta match` and `profeta replay`.
+//! - [`tournament`]: `profeta tournament`: every pair, both sides, every configuration; shards.
 //! - [`cli`]: the `profeta` command line.
 
 pub mod arena;
@@ -18,3 +19,4 @@ pub mod run;
 pub mod sandbox;
 pub mod scenario;
 pub mod serve;
+pub mod tournament;

@@ -94,7 +94,7 @@ pub fn replay_command(replay: &Path, output: &Path, out: &mut dyn Write) -> Resu
 }
 
 /// Refuses a path whose directory does not exist, or that is a directory.
-fn writable(path: &Path) -> Result<(), String> {
+pub(crate) fn writable(path: &Path) -> Result<(), String> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     if !dir.is_dir() {
         return Err(format!("cannot write {}: no directory {}", path.display(), dir.display()));
@@ -105,6 +105,6 @@ fn writable(path: &Path) -> Result<(), String> {
     Ok(())
 }
 
-fn write(path: &Path, text: &str) -> Result<(), String> {
+pub(crate) fn write(path: &Path, text: &str) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }

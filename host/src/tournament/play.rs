@@ -1,0 +1,178 @@
+//! Playing a tournament: each component compiled once, checked before any match, then the
+//! matches shared out to worker threads, each with fresh instances of both strategies.
+//!
+//! Workers take the next match from a shared counter, so which thread plays a match and when
+//! it finishes vary from run to run; the results are put back by schedule position, so the
+//! outcome does not.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use profeta_sim::Team;
+use wasmtime::component::Component;
+
+use super::results::{FaultRecord, Faults, MatchResult};
+use super::{Entrant, Pairing, Rules};
+use crate::arena::{self, Contender};
+use crate::run::one_line;
+use crate::sandbox::{Limits, Runtime};
+
+/// A strategy ready to play: compiled once, instantiated afresh for every match.
+pub struct Loaded {
+    /// Its name and hash.
+    pub entrant: Entrant,
+    /// The compiled component.
+    pub component: Component,
+}
+
+/// Everything the workers share.
+pub struct Entrants {
+    /// The runtime the components were compiled by.
+    pub runtime: Runtime,
+    /// The strategies, in the order given.
+    pub loaded: Vec<Loaded>,
+}
+
+impl Entrants {
+    /// The entrants' names and hashes.
+    pub fn entrants(&self) -> Vec<Entrant> {
+        self.loaded.iter().map(|l| l.entrant.clone()).collect()
+    }
+}
+
+/// Compiles every strategy and checks that it starts and can play, before any match: the
+/// first one that does not is a one-line error naming its file.
+pub fn load(paths: &[PathBuf], limits: &Limits) -> Result<Entrants, String> {
+    if paths.len() < 2 {
+        return Err("a tournament needs at least two strategies".into());
+    }
+    let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
+    let mut loaded: Vec<Loaded> = Vec::new();
+    for path in paths {
+        let failed = |e: String| format!("{}: {}", path.display(), one_line(&e));
+        let bytes = runtime.read_component(path).map_err(|e| failed(e.to_string()))?;
+        let (name, component) = runtime.compile_file(path).map_err(|e| failed(e.to_string()))?;
+        if let Some(i) = loaded.iter().position(|l| l.entrant.name == name) {
+            let (first, second) = (paths[i].display(), path.display());
+            return Err(format!("{first} and {second} are both named `{name}`: rename one"));
+        }
+        let guest = runtime.instantiate(&name, &component).map_err(|e| failed(e.to_string()))?;
+        Contender::new(guest, limits.quotas.clone()).map_err(failed)?;
+        let blake3 = blake3::hash(&bytes).to_hex().to_string();
+        loaded.push(Loaded { entrant: Entrant { name, blake3 }, component });
+    }
+    Ok(Entrants { runtime, loaded })
+}
+
+/// Plays `pairings` on `jobs` threads and returns their results in the order given.
+pub fn play_all(
+    entrants: &Entrants,
+    rules: &Rules,
+    limits: &Limits,
+    pairings: &[Pairing],
+    jobs: usize,
+) -> Result<Vec<MatchResult>, String> {
+    let progress = progress_bar(pairings.len());
+    let next = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let worker = || {
+        let mut done = Vec::new();
+        while !failed.load(Ordering::Relaxed) {
+            let position = next.fetch_add(1, Ordering::Relaxed);
+            let Some(pairing) = pairings.get(position) else { break };
+            let result = play_one(entrants, rules, limits, pairing);
+            failed.fetch_or(result.is_err(), Ordering::Relaxed);
+            done.push((position, result));
+            progress.inc(1);
+        }
+        done
+    };
+    let mut slots: Vec<Option<Result<MatchResult, String>>> = vec![None; pairings.len()];
+    std::thread::scope(|scope| -> Result<(), String> {
+        let mut handles = Vec::new();
+        for _ in 0..jobs.clamp(1, pairings.len().max(1)) {
+            // A big stack: the engine walks terms recursively (their depth is bounded by quota).
+            let thread = std::thread::Builder::new().stack_size(64 << 20);
+            handles.push(
+                thread
+                    .spawn_scoped(scope, worker)
+                    .map_err(|e| format!("cannot start a thread: {e}"))?,
+            );
+        }
+        for handle in handles {
+            let done = handle
+                .join()
+                .map_err(|_| "the host failed in a match (a bug; please report it)")?;
+            done.into_iter().for_each(|(position, result)| slots[position] = Some(result));
+        }
+        Ok(())
+    })?;
+    progress.finish_and_clear();
+    // The first error in schedule order, so even a failure reads the same every run.
+    slots
+        .into_iter()
+        .map(|slot| slot.unwrap_or_else(|| Err("a match was not played".into())))
+        .collect()
+}
+
+/// A progress bar on stderr, hidden when stderr is not a terminal.
+fn progress_bar(matches: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(matches as u64), ProgressDrawTarget::stderr());
+    let style = ProgressStyle::with_template("{bar:40} {pos}/{len} matches, {elapsed} (eta {eta})")
+        .expect("a valid template");
+    bar.set_style(style);
+    bar
+}
+
+/// Plays one match with fresh instances of both strategies.
+fn play_one(
+    entrants: &Entrants,
+    rules: &Rules,
+    limits: &Limits,
+    pairing: &Pairing,
+) -> Result<MatchResult, String> {
+    let settings = rules.settings(pairing.config, pairing.seed);
+    let enter = |strategy: usize, team: Team| -> Result<Contender, String> {
+        let Loaded { entrant, component } = &entrants.loaded[strategy];
+        let seed = arena::strategy_seed(pairing.seed, team);
+        let guest = entrants
+            .runtime
+            .instantiate_seeded(&entrant.name, component, seed)
+            .map_err(|e| e.to_string())?;
+        Contender::new(guest, limits.quotas.clone())
+    };
+    let names = [pairing.blue, pairing.yellow].map(|i| entrants.loaded[i].entrant.name.clone());
+    let mut result = MatchResult {
+        index: pairing.index,
+        blue: names[0].clone(),
+        yellow: names[1].clone(),
+        config: pairing.config,
+        seed: pairing.seed,
+        score: Default::default(),
+        faults: Faults::default(),
+    };
+    // A strategy that fails to start with this match's seed (it started with seed 0 in
+    // `load`) faults at time 0; the match is not played and scores nothing.
+    let not_started = |e: String| Some(FaultRecord { at_ms: 0, message: one_line(&e) });
+    let (mut blue, mut yellow) =
+        match (enter(pairing.blue, Team::Blue), enter(pairing.yellow, Team::Yellow)) {
+            (Ok(blue), Ok(yellow)) => (blue, yellow),
+            (blue, yellow) => {
+                result.faults.blue = blue.err().and_then(not_started);
+                result.faults.yellow = yellow.err().and_then(not_started);
+                return Ok(result);
+            }
+        };
+    let outcomes = arena::play(&mut blue, &mut yellow, &settings)?;
+    let [b, y] = outcomes
+        .faults
+        .map(|f| f.map(|(at_ms, message)| FaultRecord { at_ms, message: one_line(&message) }));
+    (result.score, result.faults) = (outcomes.scores, Faults { blue: b, yellow: y });
+    Ok(result)
+}
+
+/// The default number of worker threads: one per available core.
+pub fn default_jobs() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
