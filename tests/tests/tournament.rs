@@ -235,3 +235,14 @@ fn bad_input_is_one_clear_line_before_any_match() {
     );
     assert!(!json.exists(), "nothing is written when a strategy does not load");
 }
+
+#[test]
+fn help_explains_shards_and_the_merge() {
+    let out = profeta(&["tournament", "--help"]);
+    assert_eq!(out.code, 0);
+    for word in ["--shard <I/N>", "--seeds <N|LIST>", "--steps", "merge", "docs/tournament.md"] {
+        assert!(out.stdout.contains(word), "no {word} in:\n{}", out.stdout);
+    }
+    let merge = profeta(&["tournament", "merge", "--help"]);
+    assert!(merge.stdout.contains("missing or duplicate matches"), "{}", merge.stdout);
+}

@@ -147,8 +147,7 @@ pub fn tournament_command(request: &Request, out: &mut dyn Write) -> Result<u8, 
         .into_iter()
         .filter(|p| request.shard.is_none_or(|s| s.contains(p.index)))
         .collect();
-    let played =
-        play::play_all(&entrants, &tournament.rules, &request.limits, &pairings, request.jobs)?;
+    let played = play::play_all(&entrants, &tournament.rules, &pairings, request.jobs)?;
     let results = Results::new(tournament, request.shard, played);
     report(&results, request.json.as_deref(), out)
 }

@@ -69,7 +69,6 @@ pub fn load(paths: &[PathBuf], limits: &Limits) -> Result<Entrants, String> {
 pub fn play_all(
     entrants: &Entrants,
     rules: &Rules,
-    limits: &Limits,
     pairings: &[Pairing],
     jobs: usize,
 ) -> Result<Vec<MatchResult>, String> {
@@ -81,7 +80,7 @@ pub fn play_all(
         while !failed.load(Ordering::Relaxed) {
             let position = next.fetch_add(1, Ordering::Relaxed);
             let Some(pairing) = pairings.get(position) else { break };
-            let result = play_one(entrants, rules, limits, pairing);
+            let result = play_one(entrants, rules, pairing);
             failed.fetch_or(result.is_err(), Ordering::Relaxed);
             done.push((position, result));
             progress.inc(1);
@@ -126,12 +125,7 @@ fn progress_bar(matches: usize) -> ProgressBar {
 }
 
 /// Plays one match with fresh instances of both strategies.
-fn play_one(
-    entrants: &Entrants,
-    rules: &Rules,
-    limits: &Limits,
-    pairing: &Pairing,
-) -> Result<MatchResult, String> {
+fn play_one(entrants: &Entrants, rules: &Rules, pairing: &Pairing) -> Result<MatchResult, String> {
     let settings = rules.settings(pairing.config, pairing.seed);
     let enter = |strategy: usize, team: Team| -> Result<Contender, String> {
         let Loaded { entrant, component } = &entrants.loaded[strategy];
@@ -140,7 +134,7 @@ fn play_one(
             .runtime
             .instantiate_seeded(&entrant.name, component, seed)
             .map_err(|e| e.to_string())?;
-        Contender::new(guest, limits.quotas.clone())
+        Contender::new(guest, entrants.runtime.limits().quotas.clone())
     };
     let names = [pairing.blue, pairing.yellow].map(|i| entrants.loaded[i].entrant.name.clone());
     let mut result = MatchResult {
@@ -154,17 +148,18 @@ fn play_one(
     };
     // A strategy that fails to start with this match's seed (it started with seed 0 in
     // `load`) faults at time 0; the match is not played and scores nothing.
-    let not_started = |e: String| Some(FaultRecord { at_ms: 0, message: one_line(&e) });
+    let not_started = |e: String| FaultRecord { at_ms: 0, message: one_line(&e) };
     let (mut blue, mut yellow) =
         match (enter(pairing.blue, Team::Blue), enter(pairing.yellow, Team::Yellow)) {
             (Ok(blue), Ok(yellow)) => (blue, yellow),
             (blue, yellow) => {
-                result.faults.blue = blue.err().and_then(not_started);
-                result.faults.yellow = yellow.err().and_then(not_started);
+                result.faults.blue = blue.err().map(not_started);
+                result.faults.yellow = yellow.err().map(not_started);
                 return Ok(result);
             }
         };
-    let outcomes = arena::play(&mut blue, &mut yellow, &settings)?;
+    let outcomes = arena::play(&mut blue, &mut yellow, &settings)
+        .map_err(|e| format!("match {}: {e}", pairing.index))?;
     let [b, y] = outcomes
         .faults
         .map(|f| f.map(|(at_ms, message)| FaultRecord { at_ms, message: one_line(&message) }));

@@ -5,6 +5,8 @@
 //! (mu) and its uncertainty (sigma). Matches are applied one by one in schedule-index order,
 //! so the same results always give the same ratings, however they were played.
 
+use std::cmp::Ordering;
+
 use serde::{Deserialize, Serialize};
 use skillratings::Outcomes;
 use skillratings::weng_lin::{WengLinConfig, WengLinRating, weng_lin};
@@ -35,60 +37,68 @@ pub struct Standing {
     pub uncertainty: f64,
 }
 
-/// The table of `matches` (in index order), best rating first (ties by name).
-pub fn standings(tournament: &Tournament, matches: &[MatchResult]) -> Vec<Standing> {
-    let mut rows: Vec<Standing> = tournament
-        .strategies
-        .iter()
-        .map(|e| Standing {
-            name: e.name.clone(),
-            matches: 0,
-            wins: 0,
-            draws: 0,
-            losses: 0,
-            mean_score: 0.0,
-            faults: 0,
-            rating: 0.0,
-            uncertainty: 0.0,
-        })
-        .collect();
-    let mut ratings = vec![WengLinRating::new(); rows.len()];
-    let mut grams = vec![0u64; rows.len()];
-    let config = WengLinConfig::new();
-    let position = |name: &str| rows.iter().position(|r| r.name == name);
-    let sides: Vec<(usize, usize)> = matches
-        .iter()
-        .map(|m| {
-            (position(&m.blue).expect("blue entered"), position(&m.yellow).expect("yellow entered"))
-        })
-        .collect();
-    for (m, &(b, y)) in matches.iter().zip(&sides) {
-        let (blue, yellow) = (m.score.blue, m.score.yellow);
-        let outcome = match blue.cmp(&yellow) {
-            std::cmp::Ordering::Greater => Outcomes::WIN,
-            std::cmp::Ordering::Less => Outcomes::LOSS,
-            std::cmp::Ordering::Equal => Outcomes::DRAW,
-        };
-        (ratings[b], ratings[y]) = weng_lin(&ratings[b], &ratings[y], &outcome, &config);
-        for (i, mine, theirs, fault) in
-            [(b, blue, yellow, &m.faults.blue), (y, yellow, blue, &m.faults.yellow)]
-        {
-            let row = &mut rows[i];
-            row.matches += 1;
-            grams[i] += u64::from(mine);
-            match mine.cmp(&theirs) {
-                std::cmp::Ordering::Greater => row.wins += 1,
-                std::cmp::Ordering::Less => row.losses += 1,
-                std::cmp::Ordering::Equal => row.draws += 1,
-            }
-            row.faults += u32::from(fault.is_some());
+/// One strategy's counts while the matches are gone through.
+#[derive(Default)]
+struct Tally {
+    matches: u32,
+    wins: u32,
+    draws: u32,
+    losses: u32,
+    grams: u64,
+    faults: u32,
+    rating: WengLinRating,
+}
+
+impl Tally {
+    /// Counts one match in which the strategy scored `mine` against `theirs`.
+    fn count(&mut self, mine: u32, theirs: u32, faulted: bool) {
+        self.matches += 1;
+        self.grams += u64::from(mine);
+        match mine.cmp(&theirs) {
+            Ordering::Greater => self.wins += 1,
+            Ordering::Less => self.losses += 1,
+            Ordering::Equal => self.draws += 1,
+        }
+        self.faults += u32::from(faulted);
+    }
+
+    fn standing(&self, name: &str) -> Standing {
+        let mean_score =
+            if self.matches == 0 { 0.0 } else { self.grams as f64 / f64::from(self.matches) };
+        Standing {
+            name: name.into(),
+            matches: self.matches,
+            wins: self.wins,
+            draws: self.draws,
+            losses: self.losses,
+            mean_score,
+            faults: self.faults,
+            rating: self.rating.rating,
+            uncertainty: self.rating.uncertainty,
         }
     }
-    for (i, row) in rows.iter_mut().enumerate() {
-        row.mean_score =
-            if row.matches == 0 { 0.0 } else { grams[i] as f64 / f64::from(row.matches) };
-        (row.rating, row.uncertainty) = (ratings[i].rating, ratings[i].uncertainty);
+}
+
+/// The table of `matches` (in index order), best rating first (ties by name).
+pub fn standings(tournament: &Tournament, matches: &[MatchResult]) -> Vec<Standing> {
+    let names: Vec<&str> = tournament.strategies.iter().map(|e| e.name.as_str()).collect();
+    let position = |name: &str| names.iter().position(|n| *n == name).expect("an entrant");
+    let mut tallies: Vec<Tally> = names.iter().map(|_| Tally::default()).collect();
+    let config = WengLinConfig::new();
+    for m in matches {
+        let (b, y) = (position(&m.blue), position(&m.yellow));
+        let (blue, yellow) = (m.score.blue, m.score.yellow);
+        let outcome = match blue.cmp(&yellow) {
+            Ordering::Greater => Outcomes::WIN,
+            Ordering::Less => Outcomes::LOSS,
+            Ordering::Equal => Outcomes::DRAW,
+        };
+        let (rb, ry) = weng_lin(&tallies[b].rating, &tallies[y].rating, &outcome, &config);
+        (tallies[b].rating, tallies[y].rating) = (rb, ry);
+        tallies[b].count(blue, yellow, m.faults.blue.is_some());
+        tallies[y].count(yellow, blue, m.faults.yellow.is_some());
     }
+    let mut rows: Vec<Standing> = names.iter().zip(&tallies).map(|(n, t)| t.standing(n)).collect();
     rows.sort_by(|a, b| b.rating.total_cmp(&a.rating).then_with(|| a.name.cmp(&b.name)));
     rows
 }
