@@ -25,19 +25,28 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a strategy against a scripted world and print every action it executes.
+    /// Run a strategy against a scripted world and print every action it executes; or, with
+    /// no scenario, run the program alone as Jason would and print what it prints.
     ///
-    /// Output: one line per executed action in AgentSpeak syntax (`reach_corn("c0")`), the
-    /// strategy's log lines as `[level] text`, engine warnings as `[warning] text`, and a
-    /// summary line starting with `--`. Exit code 0 if the run ended normally (idle or cycle
-    /// limit), 1 on a strategy fault, 2 on bad input.
+    /// With a scenario, the output is one line per executed action in AgentSpeak syntax
+    /// (`reach_corn("c0")`), the strategy's log lines as `[level] text`, `.print` output as
+    /// is, engine warnings as `[warning] text`, and a summary line starting with `--`.
+    ///
+    /// With no scenario, the agent runs until it is idle, ends the run (`.stopMAS`) or reaches
+    /// the cycle limit (default 100,000,000); `.print` output goes to stdout, and warnings
+    /// (such as an intention dropped after a failure nothing handled) to stderr as
+    /// `[agent] warning: ...`. Time passes only while every intention waits (`.wait`), and
+    /// `.nano_time` reads the wall clock.
+    ///
+    /// Exit code 0 if the run ended normally (idle, `.stopMAS` or cycle limit), 1 on a
+    /// strategy fault, 2 on bad input.
     Run {
         /// The strategy component (.wasm, built for wasm32-wasip2).
         strategy: PathBuf,
         /// The scripted world: JSON with initial perceptions, timed perceptions and action
         /// effects (format in docs/scenarios.md).
         #[arg(long, short)]
-        scenario: PathBuf,
+        scenario: Option<PathBuf>,
         /// Stop after this many reasoning cycles (overrides the scenario's `max_cycles`).
         #[arg(long)]
         max_cycles: Option<u64>,
@@ -166,7 +175,10 @@ pub fn main(
     let result = match cli.command {
         Command::Run { strategy, scenario, max_cycles, trace, limits } => {
             let options = Options { max_cycles, trace, stop: None };
-            run_command(&strategy, &scenario, &options, &limits, out)
+            match scenario {
+                Some(scenario) => run_command(&strategy, &scenario, &options, &limits, out),
+                None => run_program_command(&strategy, &options, &limits, out, err),
+            }
         }
         Command::Match {
             blue,
@@ -216,6 +228,33 @@ fn run_command(
     let (mut agent, scenario) = run::prepare(&guest, &scenario_file, &shown, quotas)?;
     let report = run::run(&mut agent, &mut guest, &scenario, options);
     write!(out, "{}", report.render(guest.name(), &scenario)).map_err(|e| e.to_string())?;
+    Ok(if matches!(report.end, End::Fault(_)) { FAULT } else { OK })
+}
+
+/// `profeta run` with no scenario: the program alone, its output as Jason prints it.
+fn run_program_command(
+    strategy: &Path,
+    options: &Options,
+    changes: &[(String, u64)],
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> Result<u8, String> {
+    let limits = limits_with(changes);
+    let quotas = limits.quotas.clone();
+    let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
+    let mut guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
+    // No world: no perceptions, actions succeed with no effect, time passes only in `.wait`.
+    let alone = ScenarioFile {
+        name: "no scenario".into(),
+        max_cycles: Some(100_000_000),
+        ms_per_cycle: Some(0),
+        ..ScenarioFile::default()
+    };
+    let (mut agent, scenario) = run::prepare(&guest, &alone, "no scenario", quotas)?;
+    let report = run::run(&mut agent, &mut guest, &scenario, options);
+    let (printed, warnings) = report.render_program(guest.name());
+    write!(out, "{printed}").map_err(|e| e.to_string())?;
+    let _ = write!(err, "{warnings}");
     Ok(if matches!(report.end, End::Fault(_)) { FAULT } else { OK })
 }
 

@@ -1,7 +1,9 @@
 //! One strategy against one scripted world, cycle by cycle, recording what it does.
 
+use std::time::Instant;
+
 use profeta_engine::{
-    ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
+    ActionRequest, Agent, Clock, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
 };
 
 use crate::sandbox::{Guest, LogLine};
@@ -18,6 +20,8 @@ pub enum Line {
     Warning(String),
     /// What the engine did (plan selected, intention ended...), with `--trace`.
     Trace(String),
+    /// A line the program printed (`.print`).
+    Print(String),
 }
 
 /// How to run.
@@ -42,6 +46,8 @@ pub enum End {
     Fault(String),
     /// Stopped from outside ([`Options::stop`]).
     Stopped,
+    /// The program ended the run (`.stopMAS`).
+    Finished,
 }
 
 /// What a run did.
@@ -74,6 +80,7 @@ impl Report {
                 // Text that may come from a strategy stays on its line.
                 Line::Warning(w) => out.push_str(&format!("[warning] {}", one_line(w))),
                 Line::Trace(t) => out.push_str(&format!("[trace] {}", one_line(t))),
+                Line::Print(p) => out.push_str(&one_line(p)),
             }
             out.push('\n');
         }
@@ -82,6 +89,7 @@ impl Report {
             End::CycleLimit => "cycle limit reached".to_string(),
             End::Fault(f) => format!("stopped: {}", one_line(f)),
             End::Stopped => "stopped from outside".to_string(),
+            End::Finished => "ended by the program (.stopMAS)".to_string(),
         };
         let (actions, cycles) = (self.actions().len(), self.cycles);
         let name = &scenario.name;
@@ -90,6 +98,33 @@ impl Report {
         ));
         out.push_str(&format!("-- beliefs: {}\n", self.beliefs.join(" ")));
         out
+    }
+
+    /// The report of a run with no scenario, as Jason prints a run: what the program printed
+    /// (for stdout), and the warnings and, with `--trace`, the trace (for stderr), each line
+    /// prefixed with the agent's name.
+    pub fn render_program(&self, agent: &str) -> (String, String) {
+        let (mut out, mut err) = (String::new(), String::new());
+        for line in &self.lines {
+            match line {
+                Line::Print(p) => out.push_str(&format!("{}\n", one_line(p))),
+                Line::Warning(w) => err.push_str(&format!("[{agent}] warning: {}\n", one_line(w))),
+                Line::Trace(t) => err.push_str(&format!("[{agent}] {}\n", one_line(t))),
+                Line::Log(l) => {
+                    err.push_str(&format!("[{agent}] [{}] {}\n", l.level, one_line(&l.message)))
+                }
+                Line::Action(_) => {}
+            }
+        }
+        match &self.end {
+            End::Fault(f) => err.push_str(&format!("[{agent}] stopped: {}\n", one_line(f))),
+            End::CycleLimit => err.push_str(&format!(
+                "[{agent}] stopped at the cycle limit ({} cycles)\n",
+                self.cycles
+            )),
+            _ => {}
+        }
+        (out, err)
     }
 
     /// Just the executed actions.
@@ -175,13 +210,20 @@ pub fn run(agent: &mut Agent, guest: &mut Guest, scenario: &Scenario, options: &
     let mut lines = Vec::new();
     let last_perception = scenario.perceptions.iter().map(|p| p.cycle).max();
     let mut end = End::CycleLimit;
+    // `.nano_time` reads the wall clock in a run (the benchmarks time themselves with it).
+    let started = Instant::now();
+    // Time waited for with `.wait` when nothing else could happen (see `skip_idle_time`).
+    let mut skipped = 0;
     for cycle in 0..options.max_cycles.unwrap_or(scenario.max_cycles) {
         if options.stop.as_ref().is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed)) {
             end = End::Stopped;
             break;
         }
         perceive(agent, scenario, cycle);
-        world.guest.start_cycle(cycle.saturating_mul(scenario.ms_per_cycle), cycle);
+        let ms = cycle.saturating_mul(scenario.ms_per_cycle).saturating_add(skipped);
+        let nanos = started.elapsed().as_nanos().min(i64::MAX as u128) as i64;
+        agent.set_clock(Clock { ms, nanos });
+        world.guest.start_cycle(ms, cycle);
         let result = agent.cycle(&mut world);
         let happened = std::mem::take(&mut world.lines);
         merge(agent.take_trace(), happened, agent, options.trace, &mut lines);
@@ -189,9 +231,23 @@ pub fn run(agent: &mut Agent, guest: &mut Guest, scenario: &Scenario, options: &
             end = End::Fault(fault.0);
             break;
         }
-        if agent.is_idle() && last_perception.is_none_or(|last| cycle >= last) {
-            end = End::Idle;
+        if agent.is_stopped() {
+            end = End::Finished;
             break;
+        }
+        let perceptions_done = last_perception.is_none_or(|last| cycle >= last);
+        if agent.is_idle() && perceptions_done {
+            match agent.next_wake() {
+                // Everyone sleeps and nothing else will happen: time jumps to the first
+                // wake-up rather than cycles passing one by one.
+                Some(wake) => {
+                    skipped += wake.saturating_sub(ms).saturating_sub(scenario.ms_per_cycle)
+                }
+                None => {
+                    end = End::Idle;
+                    break;
+                }
+            }
         }
     }
     let beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols);
@@ -233,6 +289,7 @@ fn merge(trace: Vec<Trace>, world: Vec<Line>, agent: &Agent, all: bool, out: &mu
 fn trace_line(entry: Trace, agent: &Agent, all: bool) -> Option<Line> {
     let text = match entry {
         Trace::Warning(w) => return Some(Line::Warning(w)),
+        Trace::Print(p) => return Some(Line::Print(p)),
         _ if !all => return None,
         Trace::PlanSelected { event, plan, intention } => {
             let source = &agent.program().plans[plan].source;
@@ -249,7 +306,8 @@ fn trace_line(entry: Trace, agent: &Agent, all: bool) -> Option<Line> {
         | Trace::Event(_)
         | Trace::ActionDone { .. }
         | Trace::IntentionSuspended { .. }
-        | Trace::IntentionResumed(_) => return None,
+        | Trace::IntentionResumed(_)
+        | Trace::Stopped => return None,
     };
     Some(Line::Trace(text))
 }

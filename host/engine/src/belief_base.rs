@@ -39,6 +39,19 @@ impl BeliefBase {
         true
     }
 
+    /// Adds a ground belief after the others of its signature (`+>b`); false (and no change)
+    /// if it is already held.
+    pub fn add_last(&mut self, belief: Term) -> bool {
+        if !self.add(belief.clone()) {
+            return false;
+        }
+        let group = self.index[&signature(&belief).expect("added")];
+        let beliefs = &mut self.groups[group].1;
+        let first = beliefs.pop_front().expect("just added");
+        beliefs.push_back(first);
+        true
+    }
+
     /// Removes this exact belief; false if it was not held.
     pub fn remove(&mut self, belief: &Term) -> bool {
         let Some(sig) = signature(belief) else {

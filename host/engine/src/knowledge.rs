@@ -54,6 +54,17 @@ impl Knowledge {
         added
     }
 
+    /// Adds a ground belief after the others of its kind (`+>b`), recording a `+b` event;
+    /// false if already held.
+    pub fn add_last(&mut self, belief: Term) -> bool {
+        let added = self.beliefs.add_last(belief.clone());
+        if added {
+            self.added += 1;
+            self.changes.push((TriggerOp::Add, belief));
+        }
+        added
+    }
+
     /// Removes the first belief unifying with `pattern` (binding its variables in `env`),
     /// recording a `-b` event; the removed belief, if any.
     pub fn remove_matching(&mut self, pattern: &Term, env: &mut Bindings) -> Option<Term> {

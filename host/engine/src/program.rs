@@ -1,7 +1,11 @@
 //! The plan library, compiled from a strategy's [`syntax::Agent`]: interned, with plans indexed
-//! by triggering event (operation, kind, functor, arity), each index entry in source order.
+//! by triggering event (operation, kind, functor, arity), each index entry in source order, and
+//! rules indexed by their head's signature. Plan bodies are compiled to a flat list of
+//! instructions: `if`, `while` and `for` blocks become jumps, so an intention's place in its
+//! plan is one number.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
 
@@ -12,10 +16,13 @@ use crate::term::Term;
 /// The index key of a triggering event.
 pub type TriggerKey = (TriggerOp, TriggerKind, Signature);
 
+/// A conjunction of literals, shared (contexts are solved often and never change).
+pub type Conjunction = Arc<[Literal]>;
+
 /// A context literal.
 #[derive(Debug, Clone)]
 pub enum Literal {
-    /// A belief that must be held.
+    /// A belief that must be held (or a rule's head that must follow).
     Belief(Term),
     /// A belief that must not be held.
     NotBelief(Term),
@@ -28,9 +35,20 @@ pub enum Literal {
         /// Variable slots passed to the guard.
         args: Box<[u32]>,
     },
+    /// An internal action used as a condition (`.member(X, L)`).
+    Internal {
+        /// Its name, without the dot.
+        name: Arc<str>,
+        /// Its arguments.
+        args: Box<[Term]>,
+    },
+    /// `not (..)`.
+    Not(Conjunction),
+    /// `(.. | ..)`.
+    Or(Box<[Conjunction]>),
 }
 
-/// A body step.
+/// One instruction of a compiled plan body.
 #[derive(Debug, Clone)]
 pub enum Step {
     /// Action `id` with arguments.
@@ -42,14 +60,59 @@ pub enum Step {
     },
     /// `!g`.
     Achieve(Term),
+    /// `!!g`.
+    AchieveNew(Term),
     /// `?b`.
     Test(Term),
-    /// `+b`.
-    AddBelief(Term),
+    /// `+b` (`last`: `+>b`).
+    AddBelief {
+        /// The belief.
+        belief: Term,
+        /// Whether it goes after the others.
+        last: bool,
+    },
     /// `-b`.
     DelBelief(Term),
+    /// `-+b`.
+    ReplaceBelief(Term),
     /// A relation that must hold.
     Check(Term),
+    /// An internal action.
+    Internal {
+        /// Its name, without the dot.
+        name: Arc<str>,
+        /// Its arguments.
+        args: Box<[Term]>,
+    },
+    /// `if`/`elif`: when the condition has a solution, bind it and go on; else jump to
+    /// `otherwise`.
+    Branch {
+        /// The condition.
+        condition: Conjunction,
+        /// Where the next branch (or the end of the `if`) starts.
+        otherwise: usize,
+    },
+    /// Go on at instruction `to`.
+    Jump(usize),
+    /// Enter a loop: keep the bindings as they are now, for every iteration to start from.
+    LoopEnter,
+    /// A `while` test: back to the loop's bindings, then the condition; with no solution,
+    /// jump to `exit`.
+    WhileTest {
+        /// The condition.
+        condition: Conjunction,
+        /// The loop's `LoopExit`.
+        exit: usize,
+    },
+    /// A `for`: every solution of the condition, computed once, after the `LoopEnter`.
+    ForSolve(Conjunction),
+    /// The next solution of the enclosing `for`; with none left, jump to `exit`.
+    ForNext {
+        /// The loop's `LoopExit`.
+        exit: usize,
+    },
+    /// Leave a loop: the bindings go back to what they were when it was entered.
+    LoopExit,
 }
 
 /// A plan ready to run.
@@ -62,13 +125,26 @@ pub struct Plan {
     /// The trigger's atomic formula.
     pub trigger: Term,
     /// The context, a conjunction.
-    pub context: Box<[Literal]>,
-    /// The body.
+    pub context: Conjunction,
+    /// The body, compiled.
     pub body: Box<[Step]>,
     /// How many variable slots the plan uses.
     pub vars: u32,
+    /// Whether the plan is `@label[atomic]`: its intention runs alone until the plan ends.
+    pub atomic: bool,
     /// The plan in AgentSpeak syntax, for traces and messages.
     pub source: String,
+}
+
+/// A rule ready to use.
+#[derive(Debug, Clone)]
+pub struct Rule {
+    /// The head.
+    pub head: Term,
+    /// The body.
+    pub body: Conjunction,
+    /// How many variable slots the rule uses.
+    pub vars: u32,
 }
 
 /// A compiled agent program.
@@ -77,6 +153,8 @@ pub struct Program {
     /// Plans in source order.
     pub plans: Vec<Plan>,
     index: HashMap<TriggerKey, Vec<u32>>,
+    /// Rules by head signature, each list in source order.
+    rules: HashMap<Signature, Vec<Rule>>,
     /// The action table.
     pub actions: Vec<ActionDecl>,
     /// The guard table.
@@ -95,11 +173,18 @@ impl Program {
             guards: agent.guards.clone(),
             ..Program::default()
         };
-        let mut intern = |t: &syntax::Term| Term::from_syntax(t, symbols);
-        program.beliefs = agent.beliefs.iter().map(&mut intern).collect();
-        program.goals = agent.goals.iter().map(&mut intern).collect();
+        let mut compiler = Compiler { symbols };
+        program.beliefs = agent.beliefs.iter().map(|t| compiler.term(t)).collect();
+        program.goals = agent.goals.iter().map(|t| compiler.term(t)).collect();
+        for rule in &agent.rules {
+            let head = compiler.term(&rule.head);
+            let sig = signature(&head).expect("validated");
+            let body = compiler.conjunction(&rule.body);
+            let vars = rule.var_names.len() as u32;
+            program.rules.entry(sig).or_default().push(Rule { head, body, vars });
+        }
         for plan in &agent.plans {
-            let compiled = compile_plan(plan, agent, &mut intern);
+            let compiled = compiler.plan(plan, agent);
             let key =
                 (compiled.op, compiled.kind, signature(&compiled.trigger).expect("validated"));
             program.index.entry(key).or_default().push(program.plans.len() as u32);
@@ -112,42 +197,142 @@ impl Program {
     pub fn relevant(&self, key: &TriggerKey) -> &[u32] {
         self.index.get(key).map_or(&[], Vec::as_slice)
     }
+
+    /// The rules whose head has signature `sig`, in source order.
+    pub fn rules(&self, sig: Signature) -> &[Rule] {
+        self.rules.get(&sig).map_or(&[], Vec::as_slice)
+    }
 }
 
-fn compile_plan(
-    plan: &syntax::Plan,
-    agent: &syntax::Agent,
-    intern: &mut impl FnMut(&syntax::Term) -> Term,
-) -> Plan {
-    let context = plan.context.iter().map(|l| match l {
-        syntax::Literal::Belief(t) => Literal::Belief(intern(t)),
-        syntax::Literal::NotBelief(t) => Literal::NotBelief(intern(t)),
-        syntax::Literal::Relation(t) => Literal::Relation(intern(t)),
-        syntax::Literal::Guard { guard, args } => {
-            Literal::Guard { id: *guard, args: args.clone().into() }
+/// Interns and compiles one program's parts.
+struct Compiler<'a> {
+    symbols: &'a mut Symbols,
+}
+
+impl Compiler<'_> {
+    fn term(&mut self, term: &syntax::Term) -> Term {
+        Term::from_syntax(term, self.symbols)
+    }
+
+    fn terms(&mut self, terms: &[syntax::Term]) -> Box<[Term]> {
+        terms.iter().map(|t| self.term(t)).collect()
+    }
+
+    fn conjunction(&mut self, literals: &[syntax::Literal]) -> Conjunction {
+        literals.iter().map(|l| self.literal(l)).collect()
+    }
+
+    fn literal(&mut self, literal: &syntax::Literal) -> Literal {
+        match literal {
+            syntax::Literal::Belief(t) => Literal::Belief(self.term(t)),
+            syntax::Literal::NotBelief(t) => Literal::NotBelief(self.term(t)),
+            syntax::Literal::Relation(t) => Literal::Relation(self.term(t)),
+            syntax::Literal::Guard { guard, args } => {
+                Literal::Guard { id: *guard, args: args.clone().into() }
+            }
+            syntax::Literal::Internal(call) => {
+                Literal::Internal { name: call.name.as_str().into(), args: self.terms(&call.args) }
+            }
+            syntax::Literal::Not(literals) => Literal::Not(self.conjunction(literals)),
+            syntax::Literal::Or(alternatives) => {
+                Literal::Or(alternatives.iter().map(|c| self.conjunction(c)).collect())
+            }
         }
-        other => unreachable!("refused before compiling (unsupported.rs): {other:?}"),
-    });
-    let context = context.collect();
-    let body = plan.body.iter().map(|s| match s {
-        syntax::Step::Act { action, args } => {
-            Step::Act { id: *action, args: args.iter().map(&mut *intern).collect() }
+    }
+
+    fn plan(&mut self, plan: &syntax::Plan, agent: &syntax::Agent) -> Plan {
+        let mut body = Vec::new();
+        self.body(&plan.body, &mut body);
+        let atomic = plan.annots.iter().any(|a| *a == syntax::Term::Atom("atomic".into()));
+        Plan {
+            op: plan.trigger.op,
+            kind: plan.trigger.kind,
+            trigger: self.term(&plan.trigger.atom),
+            context: self.conjunction(&plan.context),
+            body: body.into(),
+            vars: plan.var_names.len() as u32,
+            atomic,
+            source: plan.to_source(agent),
         }
-        syntax::Step::Achieve(t) => Step::Achieve(intern(t)),
-        syntax::Step::Test(t) => Step::Test(intern(t)),
-        syntax::Step::AddBelief(t) => Step::AddBelief(intern(t)),
-        syntax::Step::DelBelief(t) => Step::DelBelief(intern(t)),
-        syntax::Step::Check(t) => Step::Check(intern(t)),
-        other => unreachable!("refused before compiling (unsupported.rs): {other:?}"),
-    });
-    let body = body.collect();
-    Plan {
-        op: plan.trigger.op,
-        kind: plan.trigger.kind,
-        trigger: intern(&plan.trigger.atom),
-        context,
-        body,
-        vars: plan.var_names.len() as u32,
-        source: plan.to_source(agent),
+    }
+
+    /// Appends `steps` to `out`, blocks as jumps.
+    fn body(&mut self, steps: &[syntax::Step], out: &mut Vec<Step>) {
+        for step in steps {
+            self.step(step, out);
+        }
+    }
+
+    fn step(&mut self, step: &syntax::Step, out: &mut Vec<Step>) {
+        let simple = match step {
+            syntax::Step::Act { action, args } => Step::Act { id: *action, args: self.terms(args) },
+            syntax::Step::Achieve(t) => Step::Achieve(self.term(t)),
+            syntax::Step::AchieveNew(t) => Step::AchieveNew(self.term(t)),
+            syntax::Step::Test(t) => Step::Test(self.term(t)),
+            syntax::Step::AddBelief(t) => Step::AddBelief { belief: self.term(t), last: false },
+            syntax::Step::AddBeliefLast(t) => Step::AddBelief { belief: self.term(t), last: true },
+            syntax::Step::DelBelief(t) => Step::DelBelief(self.term(t)),
+            syntax::Step::ReplaceBelief(t) => Step::ReplaceBelief(self.term(t)),
+            syntax::Step::Check(t) => Step::Check(self.term(t)),
+            syntax::Step::Internal(call) => {
+                Step::Internal { name: call.name.as_str().into(), args: self.terms(&call.args) }
+            }
+            syntax::Step::If { branches, otherwise } => {
+                return self.if_block(branches, otherwise, out);
+            }
+            syntax::Step::While(branch) => {
+                out.push(Step::LoopEnter);
+                let test = out.len();
+                let condition = self.conjunction(&branch.condition);
+                out.push(Step::WhileTest { condition, exit: usize::MAX });
+                self.body(&branch.body, out);
+                out.push(Step::Jump(test));
+                let exit = out.len();
+                if let Step::WhileTest { exit: e, .. } = &mut out[test] {
+                    *e = exit;
+                }
+                out.push(Step::LoopExit);
+                return;
+            }
+            syntax::Step::For(branch) => {
+                out.push(Step::LoopEnter);
+                out.push(Step::ForSolve(self.conjunction(&branch.condition)));
+                let next = out.len();
+                out.push(Step::ForNext { exit: usize::MAX });
+                self.body(&branch.body, out);
+                out.push(Step::Jump(next));
+                let exit = out.len();
+                out[next] = Step::ForNext { exit };
+                out.push(Step::LoopExit);
+                return;
+            }
+        };
+        out.push(simple);
+    }
+
+    fn if_block(
+        &mut self,
+        branches: &[syntax::Branch],
+        otherwise: &[syntax::Step],
+        out: &mut Vec<Step>,
+    ) {
+        let mut to_end = Vec::new();
+        for branch in branches {
+            let test = out.len();
+            let condition = self.conjunction(&branch.condition);
+            out.push(Step::Branch { condition, otherwise: usize::MAX });
+            self.body(&branch.body, out);
+            to_end.push(out.len());
+            out.push(Step::Jump(usize::MAX));
+            let next = out.len();
+            if let Step::Branch { otherwise, .. } = &mut out[test] {
+                *otherwise = next;
+            }
+        }
+        self.body(otherwise, out);
+        let end = out.len();
+        for jump in to_end {
+            out[jump] = Step::Jump(end);
+        }
     }
 }

@@ -11,7 +11,7 @@ pub struct Sym(pub(crate) u32);
 /// Names every table interns first, so the engine can test for them by constant.
 const BUILTIN: &[&str] = &[
     "+", "-", "*", "/", "div", "mod", "**", ">", ">=", "<", "<=", "==", "\\==", "=", "true",
-    "false",
+    "false", "&", "|", "not", "=..",
 ];
 
 /// Symbols of the operators and constants the engine evaluates itself.
@@ -34,6 +34,15 @@ pub mod op {
     pub const UNIFY: Sym = Sym(13);
     pub const TRUE: Sym = Sym(14);
     pub const FALSE: Sym = Sym(15);
+    pub const AND: Sym = Sym(16);
+    pub const OR: Sym = Sym(17);
+    pub const NOT: Sym = Sym(18);
+    pub const UNIV: Sym = Sym(19);
+
+    /// Whether `f` is a relational operator the engine evaluates (`<`, `==`, `=`, ...).
+    pub fn is_relation(f: Sym) -> bool {
+        (GT.0..=UNIFY.0).contains(&f.0) || f == UNIV
+    }
 }
 
 /// A name table.

@@ -63,6 +63,14 @@ impl Term {
         }
     }
 
+    /// The items of a list (empty for anything else).
+    pub fn list_items(&self) -> &[Term] {
+        match self {
+            Term::List(items) => items,
+            _ => &[],
+        }
+    }
+
     /// How many nodes the term has, counting no further than `cap`.
     pub fn nodes_up_to(&self, cap: usize) -> usize {
         fn count(t: &Term, n: &mut usize, cap: usize) {

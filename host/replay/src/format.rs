@@ -343,6 +343,8 @@ pub enum IntentionState {
     AwaitingPlan,
     /// It waits for a durative action to end.
     AwaitingAction,
+    /// It waits for time to pass (`.wait`).
+    AwaitingTime,
 }
 
 /// One plan on an intention's stack.

@@ -166,6 +166,11 @@ pub fn play(
         mind: Vec::new(),
     };
     let mut sides = [side(blue, Team::Blue), side(yellow, Team::Yellow)];
+    for side in &mut sides {
+        // `.random` draws from the match seed too, a stream per side.
+        let team = side.frame.team();
+        side.contender.agent.seed(strategy_seed(settings.seed, team));
+    }
     for _ in 0..settings.steps.min(MATCH_STEPS) {
         if settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed)) {
             break;
@@ -212,6 +217,9 @@ fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
         let reading = perception::Reading { sensors: &report.sensors, score };
         let now = perception::beliefs(&reading, side.frame, &mut agent.knowledge.symbols);
         perception::update(agent, &now);
+        // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.
+        let nanos = i64::from(time_ms) * 1_000_000;
+        agent.set_clock(profeta_engine::Clock { ms: u64::from(time_ms), nanos });
         for _ in 0..cycles {
             body.guest.start_cycle(u64::from(time_ms), agent.cycles());
             agent.cycle(&mut body)?;

@@ -86,6 +86,10 @@ pub fn mind_event(entry: Trace, agent: &Agent) -> MindEvent {
         }
         Trace::GoalFailed { goal, reason } => MindEvent::GoalFailed { goal, reason },
         Trace::Warning(message) => MindEvent::Warning { message },
+        Trace::Print(text) => MindEvent::Log { message: format!("[print] {text}") },
+        Trace::Stopped => {
+            MindEvent::Warning { message: "the strategy stopped reasoning (.stopMAS)".into() }
+        }
     }
 }
 
@@ -122,6 +126,7 @@ fn intentions(agent: &Agent) -> Vec<replay::Intention> {
                 IntentionStatus::Runnable => replay::IntentionState::Runnable,
                 IntentionStatus::AwaitingPlan => replay::IntentionState::AwaitingPlan,
                 IntentionStatus::AwaitingAction => replay::IntentionState::AwaitingAction,
+                IntentionStatus::AwaitingTime => replay::IntentionState::AwaitingTime,
             },
             stack: i
                 .stack

@@ -1,14 +1,20 @@
 //! The reasoning cycle: events, plan selection, intentions, failure handling.
 
+mod blocks;
+mod internal;
+mod solve;
+
+pub(crate) use internal::known as internal_known;
+
 use std::collections::{BTreeMap, VecDeque};
 
 use profeta_syntax::{self as syntax, ActionDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::signature;
 use crate::knowledge::Knowledge;
-use crate::program::{Literal, Plan, Program, Step, TriggerKey};
+use crate::program::{Plan, Program, Step, TriggerKey};
 use crate::term::Term;
-use crate::unify::{Bindings, instantiate, relation, undo, unify};
+use crate::unify::{Bindings, instantiate, relation, unify};
 
 /// A fault in the strategy's code (a trap, an exhausted budget): the agent cannot go on.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -127,6 +133,10 @@ pub enum Trace {
     },
     /// Something the strategy's author should know (e.g. an external goal with no plan).
     Warning(String),
+    /// A line the program printed (`.print`, `.println`).
+    Print(String),
+    /// The program ended the run (`.stopMAS`).
+    Stopped,
 }
 
 /// A read-only view of an intention, from [`Agent::intentions`].
@@ -152,6 +162,8 @@ pub enum IntentionStatus {
     AwaitingPlan,
     /// It waits for a durative action to end ([`Agent::finish_action`]).
     AwaitingAction,
+    /// It waits for time to pass (`.wait(ms)`).
+    AwaitingTime,
 }
 
 /// One plan instance on an intention's stack.
@@ -215,8 +227,8 @@ pub enum ProgramError {
     #[error("invalid program: {0}")]
     Invalid(#[from] syntax::ValidationError),
     /// A construct this engine does not run yet.
-    #[error("the program uses {0}, which this engine does not run yet")]
-    Unsupported(&'static str),
+    #[error("the program uses {0}, which this engine does not run")]
+    Unsupported(String),
     /// More plans than [`Quotas::plans`].
     #[error("the program has {plans} plans, over the limit of {limit}")]
     TooManyPlans {
@@ -261,6 +273,8 @@ struct Frame {
     /// Set when this plan replaced a finished caller (tail call): the caller's result, which
     /// flows back instead of this plan's own trigger.
     result: Option<Term>,
+    /// Loops entered and not yet left, innermost last.
+    loops: Vec<Loop>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -270,6 +284,26 @@ enum State {
     AwaitingPlan,
     /// Waiting for a durative action.
     AwaitingAction(u64),
+    /// Waiting (`.wait(ms)`) until the clock reads this many milliseconds.
+    AwaitingTime(u64),
+}
+
+/// A loop under way in a frame (`while`, `for`).
+#[derive(Debug, Clone)]
+struct Loop {
+    /// The bindings when the loop was entered: each iteration starts from them.
+    start: Bindings,
+    /// A `for`'s solutions not yet run.
+    solutions: VecDeque<Bindings>,
+}
+
+/// What the engine knows of time: set by the host before each cycle.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Clock {
+    /// Match (or run) time in milliseconds: `.wait`, `.time`.
+    pub ms: u64,
+    /// What `.nano_time` answers: match time in a match, the wall clock in `profeta run`.
+    pub nanos: i64,
 }
 
 #[derive(Debug, Clone)]
@@ -297,6 +331,11 @@ pub struct Agent {
     next_id: u64,
     cycles: u64,
     trace: Vec<Trace>,
+    /// Set by `.stopMAS`: the agent does nothing more.
+    stopped: bool,
+    clock: Clock,
+    /// The state of `.random`'s generator.
+    random: u64,
 }
 
 impl Agent {
@@ -339,6 +378,9 @@ impl Agent {
             next_id: 1,
             cycles: 0,
             trace: Vec::new(),
+            stopped: false,
+            clock: Clock::default(),
+            random: 0,
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
@@ -355,6 +397,21 @@ impl Agent {
             me.post_goal(goal);
         }
         Ok(me)
+    }
+
+    /// Sets what the clock reads from now on (`.wait`, `.time`, `.nano_time`).
+    pub fn set_clock(&mut self, clock: Clock) {
+        self.clock = clock;
+    }
+
+    /// Seeds `.random`: the same seed, the same numbers.
+    pub fn seed(&mut self, seed: u64) {
+        self.random = seed;
+    }
+
+    /// Whether the program ended the run (`.stopMAS`).
+    pub fn is_stopped(&self) -> bool {
+        self.stopped
     }
 
     /// The agent's name (the strategy's, in the host).
@@ -399,6 +456,7 @@ impl Agent {
                     State::Runnable => IntentionStatus::Runnable,
                     State::AwaitingPlan => IntentionStatus::AwaitingPlan,
                     State::AwaitingAction(_) => IntentionStatus::AwaitingAction,
+                    State::AwaitingTime(_) => IntentionStatus::AwaitingTime,
                 },
                 stack: intention.frames.iter().map(frame).collect(),
             })
@@ -412,14 +470,24 @@ impl Agent {
     }
 
     /// Whether there is nothing to do now: no event and no runnable intention (intentions
-    /// may still wait for durative actions; see [`Agent::is_finished`]).
+    /// may still wait for durative actions or for time; see [`Agent::is_finished`]), or the
+    /// program ended the run.
     pub fn is_idle(&self) -> bool {
-        self.events.is_empty() && self.runnable.is_empty()
+        self.stopped || (self.events.is_empty() && self.runnable.is_empty())
     }
 
     /// Whether the agent has nothing to do and nothing under way.
     pub fn is_finished(&self) -> bool {
-        self.is_idle() && self.intentions.is_empty()
+        self.stopped || (self.is_idle() && self.intentions.is_empty())
+    }
+
+    /// When the first intention waiting for time (`.wait`) wakes up, in clock milliseconds.
+    pub fn next_wake(&self) -> Option<u64> {
+        let wake = |i: &Intention| match i.state {
+            State::AwaitingTime(t) => Some(t),
+            _ => None,
+        };
+        self.intentions.values().filter_map(wake).min()
     }
 
     /// Posts an external achievement goal (`!g` from outside, like PROFETA's
@@ -473,20 +541,58 @@ impl Agent {
     /// A fault from the environment, or a [`Quotas`] limit exceeded during the cycle, stops the
     /// agent: the error says which limit, by how much, and where.
     pub fn cycle(&mut self, env: &mut dyn Environment) -> Result<bool, Fault> {
+        if self.stopped {
+            return Ok(false);
+        }
         self.cycles += 1;
         self.knowledge.added = 0;
         self.matches = 0;
+        self.wake_sleepers(env)?;
         let mut worked = false;
-        if let Some(event) = self.events.pop_front() {
+        // While an `@l[atomic]` plan runs, its intention is the only one to advance, and only
+        // its own events are handled.
+        let atomic = self.atomic_intention();
+        let event = match atomic {
+            Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
+            None => (!self.events.is_empty()).then_some(0),
+        };
+        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
             self.handle(event, env)?;
             worked = true;
         }
-        if let Some(id) = self.runnable.pop_front() {
+        let next = match atomic {
+            Some(a) => self.runnable.iter().position(|r| *r == a),
+            None => (!self.runnable.is_empty()).then_some(0),
+        };
+        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
             self.execute(id, env)?;
             worked = true;
         }
         self.check_quotas("")?;
         Ok(worked)
+    }
+
+    /// The intention running an atomic plan, if any (the oldest, should there be several).
+    fn atomic_intention(&self) -> Option<u64> {
+        if !self.program.plans.iter().any(|p| p.atomic) {
+            return None;
+        }
+        let atomic =
+            |i: &Intention| i.frames.iter().any(|f| self.program.plans[f.plan as usize].atomic);
+        self.intentions.iter().find(|(_, i)| atomic(i)).map(|(id, _)| *id)
+    }
+
+    /// Intentions whose `.wait` is over go on, in order of id.
+    fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
+        let now = self.clock.ms;
+        let due: Vec<u64> = (self.intentions.iter())
+            .filter(|(_, i)| matches!(i.state, State::AwaitingTime(t) if t <= now))
+            .map(|(id, _)| *id)
+            .collect();
+        for id in due {
+            self.advance(id, env)?;
+        }
+        Ok(())
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
@@ -588,84 +694,22 @@ impl Agent {
             if !unify(&plan.trigger, &event, &mut bindings, &mut trail) {
                 continue;
             }
-            trail.clear();
-            if self.solve(id, 0, &mut bindings, &mut trail, env)? {
+            let context = plan.context.clone();
+            let place = format!("the context of `{}`", plan.source);
+            if self.solve_first(&context, &mut bindings, env, &place)? {
                 let links = links.to_vec();
-                let frame = Frame { plan: id, pc: 0, env: bindings, links, result: None };
+                let frame = Frame {
+                    plan: id,
+                    pc: 0,
+                    env: bindings,
+                    links,
+                    result: None,
+                    loops: Vec::new(),
+                };
                 return Ok(Some(frame));
             }
         }
         Ok(None)
-    }
-
-    /// Solves plan `plan`'s context from literal `i` on, by backtracking over beliefs; on
-    /// success `env` holds the first solution's bindings.
-    fn solve(
-        &mut self,
-        plan: u32,
-        i: usize,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        world: &mut dyn Environment,
-    ) -> Result<bool, Fault> {
-        let Some(literal) = self.program.plans[plan as usize].context.get(i).cloned() else {
-            return Ok(true);
-        };
-        let mark = trail.len();
-        match literal {
-            Literal::Belief(pattern) => {
-                let Some(sig) = signature(&pattern) else {
-                    return Ok(false);
-                };
-                let mut k = 0;
-                while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
-                    k += 1;
-                    self.matches += 1;
-                    if self.matches > self.quotas.matches_per_cycle {
-                        let source = &self.program.plans[plan as usize].source;
-                        let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
-                        let place = format!(" in the context of `{source}`");
-                        return Err(self.over(
-                            "beliefs tried in contexts in one cycle",
-                            n,
-                            limit,
-                            &place,
-                        ));
-                    }
-                    if unify(&pattern, &belief, env, trail)
-                        && self.solve(plan, i + 1, env, trail, world)?
-                    {
-                        return Ok(true);
-                    }
-                    undo(env, trail, mark);
-                }
-                Ok(false)
-            }
-            Literal::NotBelief(pattern) => {
-                let pattern = instantiate(&pattern, env);
-                let held =
-                    self.knowledge.beliefs.query(&pattern, &mut env.clone(), &mut Vec::new());
-                Ok(held.is_none() && self.solve(plan, i + 1, env, trail, world)?)
-            }
-            Literal::Relation(expr) => {
-                if relation(&expr, env, trail, &self.knowledge.symbols) == Some(true)
-                    && self.solve(plan, i + 1, env, trail, world)?
-                {
-                    return Ok(true);
-                }
-                undo(env, trail, mark);
-                Ok(false)
-            }
-            Literal::Guard { id, args } => {
-                let values: Vec<Term> =
-                    args.iter().map(|v| instantiate(&Term::Var(*v), env)).collect();
-                let holds = world.guard(&mut self.knowledge, id, &values)?;
-                self.raise_belief_events();
-                let name = self.program.guards.get(id as usize).map_or("?", |g| g.name.as_str());
-                self.check_quotas(&format!(" in guard {name}"))?;
-                Ok(holds && self.solve(plan, i + 1, env, trail, world)?)
-            }
-        }
     }
 
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
@@ -752,14 +796,18 @@ impl Agent {
             Step::Act { id: action, args } => self.act(id, action, &args, env)?,
             Step::Achieve(goal) => self.post_subgoal(id, TriggerKind::Achieve, &goal, env)?,
             Step::Test(pattern) => self.test(id, &pattern, env)?,
-            Step::AddBelief(belief) => {
+            Step::AddBelief { belief, last } => {
                 let belief = instantiate(&belief, &self.top(id).env);
                 self.check_size(&belief, id)?;
                 if !belief.is_ground() {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
-                self.knowledge.add(belief);
+                if last {
+                    self.knowledge.add_last(belief);
+                } else {
+                    self.knowledge.add(belief);
+                }
                 if !self.raise_belief_events_in(Some(id)) {
                     self.advance(id, env)?;
                 }
@@ -785,6 +833,7 @@ impl Agent {
                     self.fail(id, reason, None, env)?;
                 }
             }
+            other => self.execute_extended(id, other, env)?,
         }
         Ok(())
     }
@@ -940,7 +989,10 @@ impl Agent {
                 Step::Achieve(t) | Step::Test(t) => instantiate(t, &caller.env),
                 // A `+b` / `-b` plan run in the intention that changed the belief: nothing
                 // flows back.
-                Step::AddBelief(_) | Step::DelBelief(_) => {
+                Step::AddBelief { .. }
+                | Step::DelBelief(_)
+                | Step::ReplaceBelief(_)
+                | Step::Internal { .. } => {
                     caller.pc += 1;
                     continue;
                 }
@@ -1004,8 +1056,14 @@ impl Agent {
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
-                let mut scratch =
-                    Frame { plan: 0, pc: 0, env: Vec::new(), links: Vec::new(), result: None };
+                let mut scratch = Frame {
+                    plan: 0,
+                    pc: 0,
+                    env: Vec::new(),
+                    links: Vec::new(),
+                    result: None,
+                    loops: Vec::new(),
+                };
                 let caller = intention.frames.last_mut().unwrap_or(&mut scratch);
                 let goal = export(&plan.trigger, plan.vars, &frame.links, &frame.env, caller);
                 failed = Some(Failed { kind: plan.kind, goal, result: frame.result });

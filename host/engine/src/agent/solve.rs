@@ -1,0 +1,296 @@
+//! Solving a conjunction against the belief base and the rules, with backtracking: plan
+//! contexts, `if`/`while`/`for` conditions, rule bodies, `.findall` and `.count` queries.
+//!
+//! The solver is written with continuations: [`Goals`] is what remains to be solved, and each
+//! solution is handed to a callback that says whether to stop. Bindings live in one frame's
+//! slots; a rule's variables get fresh slots above them for the time the rule is in use.
+
+use super::{Agent, Environment, Fault};
+use crate::belief_base::signature;
+use crate::program::{Conjunction, Literal};
+use crate::symbol::op;
+use crate::term::Term;
+use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
+
+/// How deeply rules may call rules: the solver recurses, and the host's stack is finite.
+const MAX_RULE_DEPTH: usize = 1_000;
+
+/// Literals still to solve: these, then the rest.
+#[derive(Clone, Copy)]
+pub(super) struct Goals<'a> {
+    pub literals: &'a [Literal],
+    pub then: Option<&'a Goals<'a>>,
+}
+
+impl<'a> Goals<'a> {
+    /// Just `literals`.
+    pub fn of(literals: &'a [Literal]) -> Goals<'a> {
+        Goals { literals, then: None }
+    }
+}
+
+/// What to do with a solution: `Ok(true)` stops the search (keeping its bindings).
+pub(super) type Found<'f> = dyn FnMut(&mut Agent, &mut Bindings) -> Result<bool, Fault> + 'f;
+
+/// Where a search is, for messages about quotas.
+pub(super) struct Search<'a> {
+    /// E.g. "the context of `+!g : p <- q.`".
+    pub place: &'a str,
+    depth: usize,
+}
+
+impl<'a> Search<'a> {
+    pub fn new(place: &'a str) -> Search<'a> {
+        Search { place, depth: 0 }
+    }
+}
+
+impl Agent {
+    /// The first solution of `literals` in `env` (bound there); false, with `env` as it was,
+    /// if there is none.
+    pub(super) fn solve_first(
+        &mut self,
+        literals: &[Literal],
+        env: &mut Bindings,
+        world: &mut dyn Environment,
+        place: &str,
+    ) -> Result<bool, Fault> {
+        let mut trail = Vec::new();
+        let mut search = Search::new(place);
+        self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| Ok(true))
+    }
+
+    /// Every solution of `literals` in `env`, each as the frame's bindings; `env` is left as
+    /// it was.
+    pub(super) fn solve_all(
+        &mut self,
+        literals: &[Literal],
+        env: &mut Bindings,
+        world: &mut dyn Environment,
+        place: &str,
+    ) -> Result<Vec<Bindings>, Fault> {
+        let mut solutions = Vec::new();
+        let mut trail = Vec::new();
+        let mut search = Search::new(place);
+        let size = env.len();
+        self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, env| {
+            solutions.push(env.clone());
+            Ok(false)
+        })?;
+        undo(env, &mut trail, 0);
+        env.truncate(size);
+        Ok(solutions)
+    }
+
+    /// Solves `goals`, calling `found` on each solution until it says stop; true if it did.
+    pub(super) fn solve(
+        &mut self,
+        goals: Goals<'_>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        world: &mut dyn Environment,
+        search: &mut Search<'_>,
+        found: &mut Found<'_>,
+    ) -> Result<bool, Fault> {
+        let Some((literal, rest)) = goals.literals.split_first() else {
+            return match goals.then {
+                Some(then) => self.solve(*then, env, trail, world, search, found),
+                None => found(self, env),
+            };
+        };
+        let next = Goals { literals: rest, then: goals.then };
+        let mark = trail.len();
+        match literal {
+            Literal::Belief(pattern) => {
+                self.solve_belief(pattern, next, env, trail, world, search, found)
+            }
+            Literal::NotBelief(pattern) => {
+                let held = Literal::Belief(pattern.clone());
+                if self.holds(std::slice::from_ref(&held), env, world, search)? {
+                    return Ok(false);
+                }
+                self.solve(next, env, trail, world, search, found)
+            }
+            Literal::Not(literals) => {
+                if self.holds(literals, env, world, search)? {
+                    return Ok(false);
+                }
+                self.solve(next, env, trail, world, search, found)
+            }
+            Literal::Or(alternatives) => {
+                for alternative in alternatives.iter() {
+                    let goals = Goals { literals: alternative, then: Some(&next) };
+                    if self.solve(goals, env, trail, world, search, found)? {
+                        return Ok(true);
+                    }
+                    undo(env, trail, mark);
+                }
+                Ok(false)
+            }
+            Literal::Relation(expr) => {
+                if relation(expr, env, trail, &self.knowledge.symbols) == Some(true)
+                    && self.solve(next, env, trail, world, search, found)?
+                {
+                    return Ok(true);
+                }
+                undo(env, trail, mark);
+                Ok(false)
+            }
+            Literal::Guard { id, args } => {
+                let values: Vec<Term> =
+                    args.iter().map(|v| instantiate(&Term::Var(*v), env)).collect();
+                let holds = world.guard(&mut self.knowledge, *id, &values)?;
+                self.raise_belief_events();
+                let name = self.program.guards.get(*id as usize).map_or("?", |g| g.name.as_str());
+                self.check_quotas(&format!(" in guard {name}"))?;
+                Ok(holds && self.solve(next, env, trail, world, search, found)?)
+            }
+            Literal::Internal { name, args } => {
+                let args: Vec<Term> = args.iter().map(|a| instantiate(a, env)).collect();
+                let solutions = match self.query_internal(name, &args, env, world, search)? {
+                    Ok(solutions) => solutions,
+                    // In a context, an internal action that cannot run is false.
+                    Err(_) => return Ok(false),
+                };
+                for pairs in solutions {
+                    if pairs.iter().all(|(a, b)| unify(a, b, env, trail))
+                        && self.solve(next, env, trail, world, search, found)?
+                    {
+                        return Ok(true);
+                    }
+                    undo(env, trail, mark);
+                }
+                Ok(false)
+            }
+        }
+    }
+
+    /// Whether `literals` have a solution, binding nothing.
+    pub(super) fn holds(
+        &mut self,
+        literals: &[Literal],
+        env: &Bindings,
+        world: &mut dyn Environment,
+        search: &mut Search<'_>,
+    ) -> Result<bool, Fault> {
+        let mut scratch = env.clone();
+        let mut trail = Vec::new();
+        let goals = Goals::of(literals);
+        self.solve(goals, &mut scratch, &mut trail, world, search, &mut |_, _| Ok(true))
+    }
+
+    /// A belief literal: the beliefs first (newest first), then the rules, in source order.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_belief(
+        &mut self,
+        pattern: &Term,
+        next: Goals<'_>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        world: &mut dyn Environment,
+        search: &mut Search<'_>,
+        found: &mut Found<'_>,
+    ) -> Result<bool, Fault> {
+        // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it.
+        let pattern = deref(pattern, env).clone();
+        if let Some(formula) = formula(&pattern) {
+            let goals = Goals { literals: &formula, then: Some(&next) };
+            return self.solve(goals, env, trail, world, search, found);
+        }
+        let Some(sig) = signature(&pattern) else { return Ok(false) };
+        let mark = trail.len();
+        let mut k = 0;
+        while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
+            k += 1;
+            self.count_match(search.place)?;
+            if unify(&pattern, &belief, env, trail)
+                && self.solve(next, env, trail, world, search, found)?
+            {
+                return Ok(true);
+            }
+            undo(env, trail, mark);
+        }
+        let rules = self.program.rules(sig).to_vec();
+        if rules.is_empty() {
+            return Ok(false);
+        }
+        if search.depth >= MAX_RULE_DEPTH {
+            let (name, place) = (&self.name, search.place);
+            return Err(Fault(format!(
+                "strategy `{name}`: rules call rules more than {MAX_RULE_DEPTH} deep in {place}"
+            )));
+        }
+        for rule in rules {
+            self.count_match(search.place)?;
+            // The rule's variables, renamed into fresh slots above the frame's.
+            let base = env.len() as u32;
+            env.resize(env.len() + rule.vars as usize, None);
+            let rename = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
+            let head = rename(&rule.head);
+            if unify(&pattern, &head, env, trail) {
+                let body: Vec<Literal> =
+                    rule.body.iter().map(|l| rename_literal(l, base)).collect();
+                search.depth += 1;
+                let goals = Goals { literals: &body, then: Some(&next) };
+                let stop = self.solve(goals, env, trail, world, search, found);
+                search.depth -= 1;
+                if stop? {
+                    return Ok(true);
+                }
+            }
+            undo(env, trail, mark);
+            env.truncate(base as usize);
+        }
+        Ok(false)
+    }
+
+    fn count_match(&mut self, place: &str) -> Result<(), Fault> {
+        self.matches += 1;
+        if self.matches > self.quotas.matches_per_cycle {
+            let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
+            let place = format!(" in {place}");
+            return Err(self.over("beliefs tried in contexts in one cycle", n, limit, &place));
+        }
+        Ok(())
+    }
+}
+
+/// A literal with every variable moved up by `base`.
+fn rename_literal(literal: &Literal, base: u32) -> Literal {
+    let term = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
+    let all =
+        |c: &Conjunction| -> Conjunction { c.iter().map(|l| rename_literal(l, base)).collect() };
+    match literal {
+        Literal::Belief(t) => Literal::Belief(term(t)),
+        Literal::NotBelief(t) => Literal::NotBelief(term(t)),
+        Literal::Relation(t) => Literal::Relation(term(t)),
+        Literal::Guard { id, args } => {
+            Literal::Guard { id: *id, args: args.iter().map(|v| v + base).collect() }
+        }
+        Literal::Internal { name, args } => {
+            Literal::Internal { name: name.clone(), args: args.iter().map(term).collect() }
+        }
+        Literal::Not(c) => Literal::Not(all(c)),
+        Literal::Or(alternatives) => Literal::Or(alternatives.iter().map(all).collect()),
+    }
+}
+
+/// A term that stands for a formula rather than one belief, as literals: `a & b`, `a | b`,
+/// `not a`, a relation. `None` for an atomic formula.
+pub(super) fn formula(term: &Term) -> Option<Vec<Literal>> {
+    let Term::Struct(s) = term else { return None };
+    let conj = |t: &Term| -> Conjunction {
+        formula(t).unwrap_or_else(|| vec![Literal::Belief(t.clone())]).into()
+    };
+    Some(match (s.functor, &s.args[..]) {
+        (op::AND, [a, b]) => {
+            let mut all = conj(a).to_vec();
+            all.extend(conj(b).iter().cloned());
+            all
+        }
+        (op::OR, [a, b]) => vec![Literal::Or(vec![conj(a), conj(b)].into())],
+        (op::NOT, [a]) => vec![Literal::Not(conj(a))],
+        (f, [_, _]) if op::is_relation(f) => vec![Literal::Relation(term.clone())],
+        _ => return None,
+    })
+}

@@ -1,0 +1,377 @@
+//! Jason's extensions to AgentSpeak(L) in the engine: rules, disjunction and negated
+//! conjunctions, internal actions, `!!g`, `-+b`, `+>b`, `if`/`while`/`for`, atomic plans and
+//! `.wait`. Programs are built as syntax trees here (terms read from text), so these tests
+//! need no parser of whole programs.
+
+use profeta_engine::{
+    ActionRequest, Agent, Clock, Environment, Fault, Knowledge, Outcome, Term, Trace,
+};
+use profeta_syntax::{self as syntax, Branch, InternalCall, Literal, Step, TriggerKind, TriggerOp};
+
+/// Builds one clause's terms with shared variable numbering.
+#[derive(Default)]
+struct Clause {
+    names: Vec<String>,
+}
+
+impl Clause {
+    /// A term read from text, its variables numbered in this clause.
+    fn t(&mut self, text: &str) -> syntax::Term {
+        let parsed = syntax::parse_term(text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        parsed.term.map_vars(&mut |v| {
+            let name = &parsed.vars[v as usize];
+            let i = self.names.iter().position(|n| n == name).unwrap_or_else(|| {
+                self.names.push(name.clone());
+                self.names.len() - 1
+            });
+            syntax::Term::Var(i as u32)
+        })
+    }
+
+    fn belief(&mut self, text: &str) -> Literal {
+        Literal::Belief(self.t(text))
+    }
+
+    /// `lhs op rhs` (the term reader has no relations).
+    fn relation(&mut self, text: &str) -> Literal {
+        let op =
+            [" >= ", " <= ", " > ", " < ", " == ", " = "].into_iter().find(|op| text.contains(op));
+        let op = op.unwrap_or_else(|| panic!("no relation in {text}"));
+        let (lhs, rhs) = text.split_once(op).expect("found");
+        let args = vec![self.t(lhs), self.t(rhs)];
+        Literal::Relation(syntax::Term::compound(op.trim(), args))
+    }
+
+    fn ia(&mut self, name: &str, args: &[&str]) -> InternalCall {
+        InternalCall { name: name.into(), args: args.iter().map(|a| self.t(a)).collect() }
+    }
+
+    fn print(&mut self, args: &[&str]) -> Step {
+        Step::Internal(self.ia("print", args))
+    }
+
+    fn plan(
+        self,
+        op: TriggerOp,
+        goal: syntax::Term,
+        context: Vec<Literal>,
+        body: Vec<Step>,
+    ) -> syntax::Plan {
+        let trigger = syntax::Trigger { op, kind: TriggerKind::Achieve, atom: goal };
+        syntax::Plan {
+            label: None,
+            annots: Vec::new(),
+            trigger,
+            context,
+            body,
+            var_names: self.names,
+        }
+    }
+}
+
+/// `+!goal : context <- body.` built by `f` on a fresh clause.
+fn achieve(goal: &str, f: impl FnOnce(&mut Clause) -> (Vec<Literal>, Vec<Step>)) -> syntax::Plan {
+    let mut c = Clause::default();
+    let goal = c.t(goal);
+    let (context, body) = f(&mut c);
+    c.plan(TriggerOp::Add, goal, context, body)
+}
+
+fn program(beliefs: &[&str], plans: Vec<syntax::Plan>) -> syntax::Agent {
+    let mut c = Clause::default();
+    syntax::Agent {
+        beliefs: beliefs.iter().map(|b| c.t(b)).collect(),
+        goals: vec![c.t("start")],
+        plans,
+        ..syntax::Agent::default()
+    }
+}
+
+/// Records environment actions; `fails` fails.
+#[derive(Default)]
+struct World {
+    actions: Vec<String>,
+}
+
+impl Environment for World {
+    fn act(&mut self, kb: &mut Knowledge, req: ActionRequest<'_>) -> Result<Outcome, Fault> {
+        let call = Term::structure(kb.symbols.intern(&req.decl.name), req.args.to_vec());
+        self.actions.push(call.show(&kb.symbols).to_string());
+        Ok(if req.decl.name == "fails" { Outcome::Failed("told to".into()) } else { Outcome::Done })
+    }
+    fn guard(&mut self, _: &mut Knowledge, _: u32, _: &[Term]) -> Result<bool, Fault> {
+        unreachable!("no Rust guards here")
+    }
+}
+
+/// Runs `agent` to the end; what it printed, with the clock stepping 10 ms a cycle.
+fn run(agent: &syntax::Agent) -> (Vec<String>, Agent) {
+    let mut agent = Agent::new(agent).expect("valid program");
+    let mut world = World::default();
+    let mut printed = Vec::new();
+    for cycle in 0..10_000u64 {
+        agent.set_clock(Clock { ms: cycle * 10, nanos: 0 });
+        agent.cycle(&mut world).expect("no fault");
+        for entry in agent.take_trace() {
+            if let Trace::Print(line) = entry {
+                printed.push(line);
+            }
+        }
+        if agent.is_finished() {
+            break;
+        }
+    }
+    (printed, agent)
+}
+
+fn prints(agent: &syntax::Agent) -> Vec<String> {
+    run(agent).0
+}
+
+#[test]
+fn print_concatenates_and_unquotes_strings() {
+    let plan = achieve("start", |c| {
+        (vec![], vec![c.print(&["\"x = \"", "1 + 1", "\" \"", "f(\"s\", 2.0)"])])
+    });
+    assert_eq!(prints(&program(&[], vec![plan])), ["x = 2 f(\"s\",2.0)"]);
+}
+
+/// `parent(tom, bob). parent(bob, ann). parent(ann, joe).` and the ancestor rules.
+fn family() -> syntax::Agent {
+    let mut agent = program(&["parent(tom, bob)", "parent(bob, ann)", "parent(ann, joe)"], vec![]);
+    let mut base = Clause::default();
+    let head = base.t("ancestor(X, Y)");
+    let body = vec![base.belief("parent(X, Y)")];
+    agent.rules.push(syntax::Rule { head, body, var_names: base.names });
+    let mut step = Clause::default();
+    let head = step.t("ancestor(X, Y)");
+    let body = vec![step.belief("parent(X, Z)"), step.belief("ancestor(Z, Y)")];
+    agent.rules.push(syntax::Rule { head, body, var_names: step.names });
+    agent
+}
+
+#[test]
+fn recursive_rules_backtrack_in_contexts_and_findall() {
+    let mut agent = family();
+    agent.plans.push(achieve("start", |c| {
+        let context = vec![c.belief("ancestor(tom, joe)")];
+        let findall = c.ia("findall", &["Y", "ancestor(tom, Y)", "L"]);
+        (context, vec![Step::Internal(findall), c.print(&["L"])])
+    }));
+    assert_eq!(prints(&agent), ["[bob,ann,joe]"]);
+}
+
+#[test]
+fn a_rule_that_does_not_hold_leaves_the_next_plan() {
+    let mut agent = family();
+    agent.plans.push(achieve("start", |c| {
+        (vec![c.belief("ancestor(joe, tom)")], vec![c.print(&["wrong"])])
+    }));
+    agent.plans.push(achieve("start", |c| (vec![], vec![c.print(&["right"])])));
+    assert_eq!(prints(&agent), ["right"]);
+}
+
+#[test]
+fn disjunction_and_negated_conjunction() {
+    let plan = achieve("start", |c| {
+        let or =
+            Literal::Or(vec![vec![c.belief("a(X)"), c.relation("X > 5")], vec![c.belief("b(X)")]]);
+        let not = Literal::Not(vec![c.belief("a(Y)"), c.relation("Y > 100")]);
+        (vec![or, not], vec![c.print(&["X"])])
+    });
+    assert_eq!(prints(&program(&["a(1)", "b(7)"], vec![plan])), ["7"]);
+}
+
+#[test]
+fn internal_actions_answer_in_contexts_and_bodies() {
+    let plan = achieve("start", |c| {
+        let context =
+            vec![Literal::Internal(c.ia("member", &["X", "[3, 1, 2]"])), c.relation("X < 3")];
+        let body = vec![
+            Step::Internal(c.ia("length", &["[a, b, c]", "N"])),
+            Step::Internal(c.ia("sort", &["[c, a, b, a]", "S"])),
+            Step::Internal(c.ia("concat", &["[1]", "[2, 3]", "L"])),
+            Step::Internal(c.ia("nth", &["1", "L", "Second"])),
+            Step::Internal(c.ia("max", &["[4, 9, 2]", "Max"])),
+            Step::Internal(c.ia("count", &["b(_)", "Count"])),
+            c.print(&[
+                "X", "\" \"", "N", "\" \"", "S", "\" \"", "L", "\" \"", "Second", "\" \"", "Max",
+                "\" \"", "Count",
+            ]),
+        ];
+        (context, body)
+    });
+    assert_eq!(prints(&program(&["b(1)", "b(2)"], vec![plan])), ["1 3 [a,b,c] [1,2,3] 2 9 2"]);
+}
+
+#[test]
+fn a_failing_internal_action_fails_the_plan() {
+    let start = achieve("start", |c| {
+        (vec![], vec![Step::Internal(c.ia("nth", &["5", "[a]", "X"])), c.print(&["unreached"])])
+    });
+    let mut c = Clause::default();
+    let goal = c.t("start");
+    let recover = c.plan(
+        TriggerOp::Del,
+        goal,
+        vec![],
+        vec![Step::Internal(InternalCall {
+            name: "print".into(),
+            args: vec![syntax::Term::Str("recovered".into())],
+        })],
+    );
+    assert_eq!(prints(&program(&[], vec![start, recover])), ["recovered"]);
+}
+
+#[test]
+fn replace_add_last_and_new_intentions() {
+    let start = achieve("start", |c| {
+        let body = vec![
+            Step::AddBelief(c.t("n(1)")),
+            Step::AddBeliefLast(c.t("n(0)")),
+            Step::ReplaceBelief(c.t("c(5)")),
+            Step::AchieveNew(c.t("other")),
+            Step::Internal(c.ia("findall", &["X", "n(X)", "L"])),
+            Step::Internal(c.ia("findall", &["Y", "c(Y)", "M"])),
+            c.print(&["L", "M"]),
+        ];
+        (vec![], body)
+    });
+    let other = achieve("other", |c| (vec![], vec![c.print(&["\"other\""])]));
+    // `-+c(5)` replaces the first `c` (the beliefs keep source order): `c(1)`. `other` runs
+    // in an intention of its own, which gets its plan after `start`'s next step.
+    let printed = prints(&program(&["c(1)", "c(2)"], vec![start, other]));
+    assert_eq!(printed, ["other", "[1,0][5,2]"]);
+}
+
+#[test]
+fn if_elif_else_while_and_for() {
+    let start = achieve("start", |c| {
+        let branch = |c: &mut Clause, cond: &str, text: &str| Branch {
+            condition: vec![c.relation(cond)],
+            body: vec![c.print(&[text])],
+        };
+        let choose = Step::If {
+            branches: vec![branch(c, "2 > 3", "\"if\""), branch(c, "2 > 1", "\"elif\"")],
+            otherwise: vec![c.print(&["\"else\""])],
+        };
+        let count = Step::While(Branch {
+            condition: vec![c.belief("k(K)"), c.relation("K < 3")],
+            body: vec![c.print(&["K"]), Step::ReplaceBelief(c.t("k(K + 1)"))],
+        });
+        let each = Step::For(Branch {
+            condition: vec![Literal::Internal(c.ia("member", &["M", "[x, y]"]))],
+            body: vec![c.print(&["M"])],
+        });
+        (vec![], vec![choose, count, each, c.print(&["\"done\""])])
+    });
+    assert_eq!(prints(&program(&["k(0)"], vec![start])), ["elif", "0", "1", "2", "x", "y", "done"]);
+}
+
+#[test]
+fn wait_suspends_only_its_intention() {
+    let start = achieve("start", |c| {
+        (vec![], vec![Step::AchieveNew(c.t("slow")), Step::AchieveNew(c.t("fast"))])
+    });
+    let slow = achieve("slow", |c| {
+        (vec![], vec![Step::Internal(c.ia("wait", &["50"])), c.print(&["\"slow\""])])
+    });
+    let fast = achieve("fast", |c| (vec![], vec![c.print(&["\"fast\""])]));
+    assert_eq!(prints(&program(&[], vec![start, slow, fast])), ["fast", "slow"]);
+}
+
+#[test]
+fn an_atomic_plan_runs_alone() {
+    let start = achieve("start", |c| {
+        (vec![], vec![Step::AchieveNew(c.t("a")), Step::AchieveNew(c.t("b"))])
+    });
+    let a = |atomic: bool| {
+        let mut plan =
+            achieve("a", |c| (vec![], vec![c.print(&["a1"]), c.print(&["a2"]), c.print(&["a3"])]));
+        if atomic {
+            plan.label = Some("l".into());
+            plan.annots = vec![syntax::Term::Atom("atomic".into())];
+        }
+        plan
+    };
+    let b = achieve("b", |c| (vec![], vec![c.print(&["b1"]), c.print(&["b2"])]));
+    let plain = prints(&program(&[], vec![start.clone(), a(false), b.clone()]));
+    assert_ne!(plain, ["a1", "a2", "a3", "b1", "b2"], "without atomic the intentions interleave");
+    assert_eq!(prints(&program(&[], vec![start, a(true), b])), ["a1", "a2", "a3", "b1", "b2"]);
+}
+
+#[test]
+fn stop_mas_ends_the_run() {
+    let start = achieve("start", |c| {
+        (vec![], vec![c.print(&["1"]), Step::Internal(c.ia("stopMAS", &[])), c.print(&["2"])])
+    });
+    let (printed, agent) = run(&program(&[], vec![start]));
+    assert_eq!(printed, ["1"]);
+    assert!(agent.is_stopped());
+}
+
+#[test]
+fn drop_and_succeed_goals() {
+    let start = achieve("start", |c| {
+        (
+            vec![],
+            vec![
+                Step::AchieveNew(c.t("forever")),
+                Step::Achieve(c.t("quit")),
+                c.print(&["\"after\""]),
+            ],
+        )
+    });
+    let forever = achieve("forever", |c| {
+        (vec![], vec![Step::Internal(c.ia("wait", &["1000"])), c.print(&["\"woke\""])])
+    });
+    let quit = achieve("quit", |c| {
+        (
+            vec![],
+            vec![
+                Step::Internal(c.ia("drop_intention", &["forever"])),
+                Step::Internal(c.ia("succeed_goal", &["quit"])),
+                c.print(&["\"unreached\""]),
+            ],
+        )
+    });
+    assert_eq!(prints(&program(&[], vec![start, forever, quit])), ["after"]);
+}
+
+#[test]
+fn unknown_internal_actions_are_refused_at_load() {
+    let start = achieve("start", |c| (vec![], vec![Step::Internal(c.ia("teleport", &["1"]))]));
+    let error = Agent::new(&program(&[], vec![start])).err().expect("refused").to_string();
+    assert!(
+        error.contains("`.teleport` with 1 argument(s), which is not in the library"),
+        "{error}"
+    );
+}
+
+#[test]
+fn random_is_seeded() {
+    let start = achieve("start", |c| {
+        (vec![], vec![Step::Internal(c.ia("random", &["R"])), c.print(&["R"])])
+    });
+    let p = program(&[], vec![start]);
+    let draw = |seed| {
+        let mut agent = Agent::new(&p).unwrap();
+        agent.seed(seed);
+        let mut world = World::default();
+        let mut out = Vec::new();
+        for _ in 0..10 {
+            agent.cycle(&mut world).unwrap();
+            out.extend(
+                agent
+                    .take_trace()
+                    .into_iter()
+                    .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
+            );
+        }
+        out
+    };
+    assert_eq!(draw(1), draw(1));
+    assert_ne!(draw(1), draw(2));
+    let value: f64 = draw(3)[0].parse().unwrap();
+    assert!((0.0..1.0).contains(&value));
+}
