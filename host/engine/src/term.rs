@@ -25,7 +25,22 @@ pub enum Term {
     Struct(Arc<Struct>),
     /// A list.
     List(Arc<[Term]>),
+    /// A list with a tail, `[a, b | T]` (at least one item); see [`Term::cons`].
+    Cons(Arc<Cons>),
 }
+
+/// The inside of a list with a tail.
+#[derive(Debug, PartialEq)]
+pub struct Cons {
+    /// The first items (at least one).
+    pub items: Box<[Term]>,
+    /// The rest: a variable, a list, or another list with a tail.
+    pub tail: Term,
+}
+
+/// The children of a term, in order.
+pub type Children<'a> =
+    std::iter::Chain<std::slice::Iter<'a, Term>, std::option::IntoIter<&'a Term>>;
 
 /// The inside of a compound term.
 #[derive(Debug, PartialEq)]
@@ -63,6 +78,34 @@ impl Term {
         }
     }
 
+    /// `[items | tail]`, normalised: a list when the tail is a list, one list with a tail when
+    /// the tail is one, the tail itself when there are no items.
+    pub fn cons(mut items: Vec<Term>, tail: Term) -> Term {
+        match tail {
+            Term::List(rest) => {
+                items.extend(rest.iter().cloned());
+                Term::List(items.into())
+            }
+            Term::Cons(rest) => {
+                items.extend(rest.items.iter().cloned());
+                Term::cons(items, rest.tail.clone())
+            }
+            tail if items.is_empty() => tail,
+            tail => Term::Cons(Arc::new(Cons { items: items.into(), tail })),
+        }
+    }
+
+    /// The term's direct children: arguments, list items, and a list's tail.
+    pub fn children(&self) -> Children<'_> {
+        let (items, tail): (&[Term], Option<&Term>) = match self {
+            Term::Struct(s) => (&s.args, None),
+            Term::List(items) => (items, None),
+            Term::Cons(c) => (&c.items, Some(&c.tail)),
+            _ => (&[], None),
+        };
+        items.iter().chain(tail)
+    }
+
     /// The items of a list (empty for anything else).
     pub fn list_items(&self) -> &[Term] {
         match self {
@@ -75,12 +118,7 @@ impl Term {
     pub fn nodes_up_to(&self, cap: usize) -> usize {
         fn count(t: &Term, n: &mut usize, cap: usize) {
             *n += 1;
-            let children: &[Term] = match t {
-                Term::Struct(s) => &s.args,
-                Term::List(items) => items,
-                _ => &[],
-            };
-            for child in children {
+            for child in t.children() {
                 if *n >= cap {
                     return;
                 }
@@ -97,21 +135,14 @@ impl Term {
         if cap == 0 {
             return 0;
         }
-        let children: &[Term] = match self {
-            Term::Struct(s) => &s.args,
-            Term::List(items) => items,
-            _ => return 1,
-        };
-        1 + children.iter().map(|c| c.depth_up_to(cap - 1)).max().unwrap_or(0)
+        1 + self.children().map(|c| c.depth_up_to(cap - 1)).max().unwrap_or(0)
     }
 
     /// Whether the term has no variables.
     pub fn is_ground(&self) -> bool {
         match self {
             Term::Var(_) => false,
-            Term::Struct(s) => s.args.iter().all(Term::is_ground),
-            Term::List(items) => items.iter().all(Term::is_ground),
-            _ => true,
+            _ => self.children().all(Term::is_ground),
         }
     }
 
@@ -124,6 +155,10 @@ impl Term {
                 Term::structure(s.functor, args)
             }
             Term::List(items) => Term::List(items.iter().map(|a| a.map_vars(f)).collect()),
+            Term::Cons(c) => {
+                let items = c.items.iter().map(|a| a.map_vars(f)).collect();
+                Term::cons(items, c.tail.map_vars(f))
+            }
             other => other.clone(),
         }
     }
@@ -146,12 +181,14 @@ impl Term {
             syntax::Term::List(items) => {
                 Term::List(items.iter().map(|a| Term::from_syntax(a, symbols)).collect())
             }
+            syntax::Term::Cons { items, tail } => {
+                let items = items.iter().map(|a| Term::from_syntax(a, symbols)).collect();
+                Term::cons(items, Term::from_syntax(tail, symbols))
+            }
             // Not yet in the engine (programs using them are refused at load); a guest may
             // still send them through an import: they become terms that match nothing a
             // program holds.
-            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => {
-                Term::Str("<unsupported term>".into())
-            }
+            syntax::Term::Annotated { .. } => Term::Str("<unsupported term>".into()),
         }
     }
 
@@ -172,7 +209,10 @@ impl Term {
                 Term::structure(symbols.get(functor)?, all(args)?)
             }
             syntax::Term::List(items) => Term::List(all(items)?.into()),
-            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => return None,
+            syntax::Term::Cons { items, tail } => {
+                Term::cons(all(items)?, Term::from_syntax_known(tail, symbols)?)
+            }
+            syntax::Term::Annotated { .. } => return None,
         })
     }
 
@@ -191,6 +231,10 @@ impl Term {
             Term::List(items) => {
                 syntax::Term::List(items.iter().map(|a| a.to_syntax(symbols)).collect())
             }
+            Term::Cons(c) => syntax::Term::Cons {
+                items: c.items.iter().map(|a| a.to_syntax(symbols)).collect(),
+                tail: Box::new(c.tail.to_syntax(symbols)),
+            },
         }
     }
 

@@ -1,5 +1,7 @@
 //! Unification, instantiation and expression evaluation over one frame's bindings.
 
+use std::sync::Arc;
+
 use crate::symbol::{Sym, Symbols, op};
 use crate::term::Term;
 
@@ -35,8 +37,34 @@ pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bo
         (Term::List(s), Term::List(t)) => {
             s.len() == t.len() && s.iter().zip(t.iter()).all(|(x, y)| unify(x, y, env, trail))
         }
+        (Term::Cons(_), Term::List(_) | Term::Cons(_)) | (Term::List(_), Term::Cons(_)) => {
+            unify_lists(&a, &b, env, trail)
+        }
         _ => same_constant(&a, &b),
     }
+}
+
+/// Unifies two lists at least one of which has a tail: item by item while both have items,
+/// then what remains of one with the other's tail.
+fn unify_lists(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
+    let split = |t: &Term| -> (Vec<Term>, Term) {
+        match t {
+            Term::Cons(c) => (c.items.to_vec(), c.tail.clone()),
+            Term::List(items) => (items.to_vec(), Term::List(Arc::from([]))),
+            _ => unreachable!("lists only"),
+        }
+    };
+    let ((xs, x_tail), (ys, y_tail)) = (split(a), split(b));
+    let n = xs.len().min(ys.len());
+    if n == 0 {
+        // The empty list against a list with at least one item.
+        return false;
+    }
+    if !xs.iter().zip(&ys).all(|(x, y)| unify(x, y, env, trail)) {
+        return false;
+    }
+    let rest = |items: &[Term], tail: Term| Term::cons(items.to_vec(), tail);
+    unify(&rest(&xs[n..], x_tail), &rest(&ys[n..], y_tail), env, trail)
 }
 
 fn bind(var: u32, value: Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
@@ -59,7 +87,7 @@ fn occurs(var: u32, term: &Term, env: &Bindings) -> bool {
     match deref(term, env) {
         Term::Var(v) => *v == var,
         Term::Struct(s) => s.args.iter().any(|a| occurs(var, a, env)),
-        Term::List(items) => items.iter().any(|a| occurs(var, a, env)),
+        t @ (Term::List(_) | Term::Cons(_)) => t.children().any(|a| occurs(var, a, env)),
         _ => false,
     }
 }
@@ -101,6 +129,10 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
             arithmetic(s.functor, &args).unwrap_or_else(|| Term::structure(s.functor, args))
         }
         Term::List(items) => Term::List(items.iter().map(|a| instantiate(a, env)).collect()),
+        Term::Cons(c) => {
+            let items = c.items.iter().map(|a| instantiate(a, env)).collect();
+            Term::cons(items, instantiate(&c.tail, env))
+        }
         other => other.clone(),
     }
 }
@@ -189,7 +221,7 @@ pub fn order(a: &Term, b: &Term, symbols: &Symbols) -> std::cmp::Ordering {
             Term::Int(_) | Term::Float(_) => 0,
             Term::Atom(_) => 1,
             Term::Str(_) => 2,
-            Term::List(_) => 3,
+            Term::List(_) | Term::Cons(_) => 3,
             Term::Struct(_) => 4,
             Term::Var(_) => 5,
         }
@@ -288,5 +320,29 @@ mod tests {
         // An unbound operand has no order.
         let open = Term::structure(op::LT, vec![Term::Var(5), Term::Int(1)]);
         assert_eq!(relation(&open, &mut vec![None; 6], &mut Vec::new(), &s), None);
+    }
+
+    #[test]
+    fn lists_with_tails_unify_item_by_item() {
+        let list = |items: &[i64]| Term::List(items.iter().map(|i| Term::Int(*i)).collect());
+        let (mut env, mut trail) = (vec![None; 3], Vec::new());
+        // [X | T] = [1, 2, 3]
+        let head_tail = Term::cons(vec![Term::Var(0)], Term::Var(1));
+        assert!(unify(&head_tail, &list(&[1, 2, 3]), &mut env, &mut trail));
+        assert_eq!(
+            (instantiate(&Term::Var(0), &env), instantiate(&Term::Var(1), &env)),
+            (Term::Int(1), list(&[2, 3]))
+        );
+        undo(&mut env, &mut trail, 0);
+        assert!(!unify(&head_tail, &list(&[]), &mut env, &mut trail), "[] has no head");
+        // [1, 2 | T] = [1 | U] binds U to [2 | T]
+        let long = Term::cons(vec![Term::Int(1), Term::Int(2)], Term::Var(1));
+        let short = Term::cons(vec![Term::Int(1)], Term::Var(2));
+        assert!(unify(&long, &short, &mut env, &mut trail));
+        let u = instantiate(&Term::Var(2), &env);
+        assert_eq!(u, Term::cons(vec![Term::Int(2)], Term::Var(1)));
+        // Binding the tail turns the whole into a plain list.
+        env[1] = Some(list(&[3]));
+        assert_eq!(instantiate(&long, &env), list(&[1, 2, 3]));
     }
 }

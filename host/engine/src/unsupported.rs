@@ -34,7 +34,6 @@ pub fn first_unsupported(agent: &Agent) -> Option<String> {
 
 fn in_term(term: &Term) -> Option<String> {
     match term {
-        Term::Cons { .. } => Some("lists with a tail (`[H|T]`)".into()),
         Term::Annotated { .. } => Some("annotations (`b[source(self)]`)".into()),
         _ => term.children().into_iter().find_map(in_term),
     }

@@ -375,3 +375,23 @@ fn random_is_seeded() {
     let value: f64 = draw(3)[0].parse().unwrap();
     assert!((0.0..1.0).contains(&value));
 }
+
+#[test]
+fn lists_with_a_tail_take_lists_apart_and_build_them() {
+    // +!sum([H|T], A) <- !sum(T, A + H).   +!sum([], A) <- .print(A).
+    let sum = |c: &mut Clause| {
+        let list = syntax::Term::Cons { items: vec![c.t("H")], tail: Box::new(c.t("T")) };
+        syntax::Term::compound("sum", vec![list, c.t("A")])
+    };
+    let mut c = Clause::default();
+    let trigger = sum(&mut c);
+    let recurse = vec![Step::Achieve(c.t("sum(T, A + H)"))];
+    let step = c.plan(TriggerOp::Add, trigger, vec![], recurse);
+    let done = achieve("sum([], A)", |c| (vec![], vec![c.print(&["A"])]));
+    let start = achieve("start", |c| {
+        let built = syntax::Term::Cons { items: vec![c.t("0")], tail: Box::new(c.t("[1, 2]")) };
+        let bind = Step::Check(syntax::Term::compound("=", vec![c.t("L"), built]));
+        (vec![], vec![bind, c.print(&["L"]), Step::Achieve(c.t("sum(L, 0)"))])
+    });
+    assert_eq!(prints(&program(&[], vec![start, step, done])), ["[0,1,2]", "3"]);
+}
