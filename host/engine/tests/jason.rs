@@ -395,3 +395,43 @@ fn lists_with_a_tail_take_lists_apart_and_build_them() {
     });
     assert_eq!(prints(&program(&[], vec![start, step, done])), ["[0,1,2]", "3"]);
 }
+
+#[test]
+fn wait_for_an_event_resumes_with_its_bindings_or_times_out() {
+    let event =
+        |c: &mut Clause| syntax::Term::trigger(TriggerOp::Add, TriggerKind::Belief, c.t("go(X)"));
+    let start = achieve("start", |c| {
+        (
+            vec![],
+            vec![
+                Step::AchieveNew(c.t("listen")),
+                Step::AchieveNew(c.t("impatient")),
+                Step::Internal(c.ia("wait", &["30"])),
+                Step::AddBelief(c.t("go(7)")),
+            ],
+        )
+    });
+    let listen = achieve("listen", |c| {
+        let wait = InternalCall { name: "wait".into(), args: vec![event(c)] };
+        (vec![], vec![Step::Internal(wait), c.print(&["\"heard \"", "X"])])
+    });
+    let impatient = achieve("impatient", |c| {
+        let wait = InternalCall { name: "wait".into(), args: vec![event(c), c.t("10")] };
+        (vec![], vec![Step::Internal(wait), c.print(&["\"unreached\""])])
+    });
+    let mut c = Clause::default();
+    let goal = c.t("impatient");
+    let gave_up = c.plan(
+        TriggerOp::Del,
+        goal,
+        vec![],
+        vec![Step::Internal(InternalCall {
+            name: "print".into(),
+            args: vec![syntax::Term::Str("timed out".into())],
+        })],
+    );
+    assert_eq!(
+        prints(&program(&[], vec![start, listen, impatient, gave_up])),
+        ["timed out", "heard 7"]
+    );
+}

@@ -193,6 +193,30 @@ impl Agent {
                 self.advance(id, env)
             }
             ("fail", _) => self.fail(id, ".fail".into(), None, env),
+            ("wait", [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 1 => {
+                let timeout = match rest {
+                    [Term::Int(ms)] if *ms >= 0 => Some(*ms as u64),
+                    [] => None,
+                    _ => {
+                        return self.fail(
+                            id,
+                            ".wait: the timeout is not a number of ms".into(),
+                            None,
+                            env,
+                        );
+                    }
+                };
+                if self.wait_for_event(id, trigger, timeout) {
+                    Ok(())
+                } else {
+                    self.fail(
+                        id,
+                        format!(".wait: {} is not an event such as {{+b}}", self.show(trigger)),
+                        None,
+                        env,
+                    )
+                }
+            }
             ("wait", [Term::Int(ms)]) if *ms >= 0 => {
                 let until = self.clock.ms.saturating_add(*ms as u64);
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingTime(until);

@@ -3,6 +3,7 @@
 mod blocks;
 mod internal;
 mod solve;
+mod wait;
 
 pub(crate) use internal::known as internal_known;
 
@@ -286,6 +287,8 @@ enum State {
     AwaitingAction(u64),
     /// Waiting (`.wait(ms)`) until the clock reads this many milliseconds.
     AwaitingTime(u64),
+    /// Waiting for an event (`.wait({+b})`; see `wait.rs`).
+    AwaitingEvent,
 }
 
 /// A loop under way in a frame (`while`, `for`).
@@ -336,6 +339,8 @@ pub struct Agent {
     clock: Clock,
     /// The state of `.random`'s generator.
     random: u64,
+    /// Intentions waiting for an event, by id.
+    waiters: BTreeMap<u64, wait::Waiter>,
 }
 
 impl Agent {
@@ -381,6 +386,7 @@ impl Agent {
             stopped: false,
             clock: Clock::default(),
             random: 0,
+            waiters: BTreeMap::new(),
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
@@ -456,7 +462,7 @@ impl Agent {
                     State::Runnable => IntentionStatus::Runnable,
                     State::AwaitingPlan => IntentionStatus::AwaitingPlan,
                     State::AwaitingAction(_) => IntentionStatus::AwaitingAction,
-                    State::AwaitingTime(_) => IntentionStatus::AwaitingTime,
+                    State::AwaitingTime(_) | State::AwaitingEvent => IntentionStatus::AwaitingTime,
                 },
                 stack: intention.frames.iter().map(frame).collect(),
             })
@@ -481,21 +487,13 @@ impl Agent {
         self.stopped || (self.is_idle() && self.intentions.is_empty())
     }
 
-    /// When the first intention waiting for time (`.wait`) wakes up, in clock milliseconds.
-    pub fn next_wake(&self) -> Option<u64> {
-        let wake = |i: &Intention| match i.state {
-            State::AwaitingTime(t) => Some(t),
-            _ => None,
-        };
-        self.intentions.values().filter_map(wake).min()
-    }
-
     /// Posts an external achievement goal (`!g` from outside, like PROFETA's
     /// `generate_external_event(+~go())`).
     pub fn post_goal(&mut self, goal: Term) {
         let (atom, links) = compact(&goal);
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.trace.push(Trace::Event(self.show_event(op, kind, &atom)));
+        self.notify_waiters(op, kind, &atom);
         self.events.push_back(Event { op, kind, atom, links, intention: None, result: None });
     }
 
@@ -582,19 +580,6 @@ impl Agent {
         self.intentions.iter().find(|(_, i)| atomic(i)).map(|(id, _)| *id)
     }
 
-    /// Intentions whose `.wait` is over go on, in order of id.
-    fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
-        let now = self.clock.ms;
-        let due: Vec<u64> = (self.intentions.iter())
-            .filter(|(_, i)| matches!(i.state, State::AwaitingTime(t) if t <= now))
-            .map(|(id, _)| *id)
-            .collect();
-        for id in due {
-            self.advance(id, env)?;
-        }
-        Ok(())
-    }
-
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
     fn check_quotas(&mut self, place: &str) -> Result<(), Fault> {
         if let Some(fault) = self.breach.take() {
@@ -654,6 +639,8 @@ impl Agent {
                 TriggerOp::Add => Trace::BeliefAdded(shown),
                 TriggerOp::Del => Trace::BeliefRemoved(shown),
             });
+            // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
+            self.notify_waiters(op, TriggerKind::Belief, &belief);
             let Some(event) = event else { continue };
             self.trace.push(Trace::Event(event));
             let intention = if waits { None } else { focus };
@@ -933,6 +920,7 @@ impl Agent {
         intention.state = State::AwaitingPlan;
         let shown = self.show_event(event.op, event.kind, &event.atom);
         self.trace.push(Trace::Event(shown));
+        self.notify_waiters(event.op, event.kind, &event.atom.clone());
         self.events.push_back(event);
         Ok(())
     }

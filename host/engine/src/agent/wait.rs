@@ -1,0 +1,104 @@
+//! `.wait`: an intention that sleeps until a time, or until an event (`.wait({+b(X)}, 500)`).
+
+use profeta_syntax::{TriggerKind, TriggerOp};
+
+use super::{Agent, Environment, Fault, Intention, State};
+use crate::term::Term;
+use crate::unify::unify;
+
+/// What a waiting intention waits for.
+#[derive(Debug, Clone)]
+pub(super) struct Waiter {
+    op: TriggerOp,
+    kind: TriggerKind,
+    /// The event's atom, in the waiting frame's variables.
+    pattern: Term,
+    /// When it gives up, in clock milliseconds.
+    deadline: Option<u64>,
+}
+
+impl Agent {
+    /// Suspends intention `id` until an event matching `trigger` (a `{+b}` term) happens, or
+    /// `timeout` ms pass (then the `.wait` fails). False if `trigger` is not a trigger.
+    pub(super) fn wait_for_event(&mut self, id: u64, trigger: &Term, timeout: Option<u64>) -> bool {
+        let Term::Struct(s) = trigger else { return false };
+        let (op, kind) = match self.knowledge.symbols.name(s.functor) {
+            "{+}" => (TriggerOp::Add, TriggerKind::Belief),
+            "{-}" => (TriggerOp::Del, TriggerKind::Belief),
+            "{+!}" => (TriggerOp::Add, TriggerKind::Achieve),
+            "{-!}" => (TriggerOp::Del, TriggerKind::Achieve),
+            "{+?}" => (TriggerOp::Add, TriggerKind::Test),
+            "{-?}" => (TriggerOp::Del, TriggerKind::Test),
+            _ => return false,
+        };
+        let [pattern] = &s.args[..] else { return false };
+        let deadline = timeout.map(|ms| self.clock.ms.saturating_add(ms));
+        self.waiters.insert(id, Waiter { op, kind, pattern: pattern.clone(), deadline });
+        self.intentions.get_mut(&id).expect("live").state = State::AwaitingEvent;
+        true
+    }
+
+    /// An event happened: every intention waiting for one like it goes on, with the event's
+    /// bindings.
+    pub(super) fn notify_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
+        let matching: Vec<u64> = (self.waiters.iter())
+            .filter(|(_, w)| (w.op, w.kind) == (op, kind))
+            .map(|(id, _)| *id)
+            .collect();
+        for id in matching {
+            let Some(intention) = self.intentions.get_mut(&id) else { continue };
+            if intention.state != State::AwaitingEvent {
+                continue;
+            }
+            let frame = intention.frames.last_mut().expect("a waiting intention has a plan");
+            // The event's variables get fresh slots above the frame's.
+            let base = frame.env.len() as u32;
+            let event = atom.map_vars(&mut |v| Term::Var(base + v));
+            let mut env = frame.env.clone();
+            env.resize(base as usize + atom.nodes_up_to(usize::MAX), None);
+            let pattern = self.waiters[&id].pattern.clone();
+            if unify(&pattern, &event, &mut env, &mut Vec::new()) {
+                frame.env = env;
+                frame.pc += 1;
+                intention.state = State::Runnable;
+                self.waiters.remove(&id);
+                self.runnable.push_back(id);
+            }
+        }
+    }
+
+    /// Wakes the intentions whose `.wait(ms)` is over and fails those whose `.wait` for an
+    /// event timed out, in order of id.
+    pub(super) fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
+        let now = self.clock.ms;
+        self.waiters.retain(|id, _| self.intentions.contains_key(id));
+        let due: Vec<u64> = (self.intentions.iter())
+            .filter(|(_, i)| matches!(i.state, State::AwaitingTime(t) if t <= now))
+            .map(|(id, _)| *id)
+            .collect();
+        for id in due {
+            self.advance(id, env)?;
+        }
+        let timed_out: Vec<u64> = (self.waiters.iter())
+            .filter(|(_, w)| w.deadline.is_some_and(|d| d <= now))
+            .map(|(id, _)| *id)
+            .collect();
+        for id in timed_out {
+            self.waiters.remove(&id);
+            self.intentions.get_mut(&id).expect("live").state = State::Runnable;
+            self.fail(id, ".wait timed out".into(), None, env)?;
+        }
+        Ok(())
+    }
+
+    /// When the first intention waiting for time (`.wait`) wakes up or gives up, in clock
+    /// milliseconds.
+    pub fn next_wake(&self) -> Option<u64> {
+        let wake = |i: &Intention| match i.state {
+            State::AwaitingTime(t) => Some(t),
+            _ => None,
+        };
+        let sleepers = self.intentions.values().filter_map(wake);
+        sleepers.chain(self.waiters.values().filter_map(|w| w.deadline)).min()
+    }
+}
