@@ -93,9 +93,11 @@ fn a_scenario_that_does_not_parse() {
 
 #[test]
 fn bad_arguments() {
-    let out = profeta(&["run", "x.wasm"]);
+    let out = profeta(&["run"]);
     assert_eq!(out.code, 2);
-    assert!(out.stderr.contains("--scenario"), "{}", out.stderr);
+    assert!(out.stderr.contains("<STRATEGY>"), "{}", out.stderr);
+    let out = profeta(&["run", "x.wasm"]);
+    assert!(one_error_line(&out).contains("cannot read x.wasm"), "{}", out.stderr);
     let out = profeta(&["fly"]);
     assert_eq!(out.code, 2);
     assert!(out.stderr.contains("unrecognized subcommand 'fly'"), "{}", out.stderr);
