@@ -266,7 +266,7 @@ impl Scenario {
                         rule.source
                     ));
                 }
-                kb.add(belief);
+                kb.add_from(belief, profeta_engine::Source::Percept);
             }
             return Ok(Outcome::Done);
         }

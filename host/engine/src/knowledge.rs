@@ -4,9 +4,28 @@
 use profeta_syntax::TriggerOp;
 
 use crate::belief_base::BeliefBase;
-use crate::symbol::Symbols;
+use crate::symbol::{Symbols, op};
 use crate::term::Term;
-use crate::unify::{Bindings, undo, unify};
+use crate::unify::{Bindings, instantiate, undo};
+
+/// Where a belief comes from, for its `source(..)` annotation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// The agent itself: its plans, its Rust actions (`source(self)`).
+    Agent,
+    /// Its perception, or the world it acts in (`source(percept)`).
+    Percept,
+}
+
+/// A change to the belief base, for the event it raises.
+#[derive(Debug, Clone)]
+pub(crate) struct Change {
+    pub op: TriggerOp,
+    /// The belief's formula.
+    pub belief: Term,
+    /// Its annotations (the added ones, or all of them when it goes).
+    pub annots: Vec<Term>,
+}
 
 /// The belief base, the symbol table, and the changes not yet turned into events.
 ///
@@ -18,7 +37,7 @@ pub struct Knowledge {
     pub beliefs: BeliefBase,
     /// The agent's names.
     pub symbols: Symbols,
-    changes: Vec<(TriggerOp, Term)>,
+    changes: Vec<Change>,
     /// Beliefs added since the engine last reset the count (once per cycle).
     pub(crate) added: usize,
     /// The agent's quota on `added`; see [`Knowledge::may_add`].
@@ -44,34 +63,58 @@ impl Knowledge {
         if self.added < self.added_limit { Ok(()) } else { Err((self.added_limit, self.added)) }
     }
 
-    /// Adds a ground belief, recording a `+b` event; false if already held.
+    /// Adds a ground belief from `source` (annotated `source(self)` or `source(percept)`),
+    /// recording a `+b` event; false if already held.
+    pub fn add_from(&mut self, belief: Term, source: Source) -> bool {
+        let from = match source {
+            Source::Agent => op::SELF,
+            Source::Percept => op::PERCEPT,
+        };
+        let annot = Term::structure(op::SOURCE, vec![Term::Atom(from)]);
+        self.add_with(belief, vec![annot], false)
+    }
+
+    /// Adds a ground belief with no annotations, recording a `+b` event; false if already held.
     pub fn add(&mut self, belief: Term) -> bool {
-        let added = self.beliefs.add(belief.clone());
-        if added {
-            self.added += 1;
-            self.changes.push((TriggerOp::Add, belief));
-        }
-        added
+        self.add_with(belief, Vec::new(), false)
     }
 
     /// Adds a ground belief after the others of its kind (`+>b`), recording a `+b` event;
     /// false if already held.
     pub fn add_last(&mut self, belief: Term) -> bool {
-        let added = self.beliefs.add_last(belief.clone());
+        self.add_with(belief, Vec::new(), true)
+    }
+
+    /// Adds a ground belief with annotations (first, or `last`), recording a `+b` event if
+    /// the formula is new; if it is held, the annotations join its own.
+    pub fn add_with(&mut self, belief: Term, annots: Vec<Term>, last: bool) -> bool {
+        let added = self.beliefs.add_annotated(belief.clone(), annots.clone(), last);
         if added {
             self.added += 1;
-            self.changes.push((TriggerOp::Add, belief));
+            self.changes.push(Change { op: TriggerOp::Add, belief, annots });
         }
         added
     }
 
-    /// Removes the first belief unifying with `pattern` (binding its variables in `env`),
-    /// recording a `-b` event; the removed belief, if any.
+    /// Removes the first belief matching `pattern` (binding its variables in `env`), recording
+    /// a `-b` event; the removed belief, if any. A pattern with annotations (`-b[source(self)]`)
+    /// removes just those, and the belief only when it has none left.
     pub fn remove_matching(&mut self, pattern: &Term, env: &mut Bindings) -> Option<Term> {
         let mut trail = Vec::new();
         let found = self.beliefs.query(pattern, env, &mut trail)?;
-        self.beliefs.remove(&found);
-        self.changes.push((TriggerOp::Del, found.clone()));
+        let (_, wanted) = pattern.split_annots();
+        let removed = if wanted.is_empty() {
+            self.beliefs.take(&found)
+        } else {
+            let wanted: Vec<Term> = wanted.iter().map(|a| instantiate(a, env)).collect();
+            self.beliefs.remove_annots(&found, &wanted)
+        };
+        let removed = removed?;
+        self.changes.push(Change {
+            op: TriggerOp::Del,
+            belief: removed.term,
+            annots: removed.annots,
+        });
         Some(found)
     }
 
@@ -81,21 +124,21 @@ impl Knowledge {
             return Vec::new();
         };
         let (mut env, mut trail) = (Bindings::new(), Vec::new());
-        let matches = |b: &&Term| {
-            let ok = unify(pattern, b, &mut env, &mut trail);
+        let matches = |b: &&crate::belief_base::Belief| {
+            let ok = b.matches(pattern, &mut env, &mut trail);
             undo(&mut env, &mut trail, 0);
             ok
         };
-        self.beliefs.candidates(sig).filter(matches).cloned().collect()
+        self.beliefs.beliefs(sig).filter(matches).map(|b| b.term.clone()).collect()
     }
 
     /// Records a change again (used to put changes back in a chosen order).
-    pub(crate) fn replay(&mut self, change: (TriggerOp, Term)) {
+    pub(crate) fn replay(&mut self, change: Change) {
         self.changes.push(change);
     }
 
     /// Takes the changes recorded since the last call.
-    pub(crate) fn take_changes(&mut self) -> Vec<(TriggerOp, Term)> {
+    pub(crate) fn take_changes(&mut self) -> Vec<Change> {
         std::mem::take(&mut self.changes)
     }
 }

@@ -24,7 +24,7 @@ pub use agent::{
     Outcome, ProgramError, Quotas, Trace,
 };
 pub use belief_base::BeliefBase;
-pub use knowledge::Knowledge;
+pub use knowledge::{Knowledge, Source};
 pub use program::Program;
 pub use symbol::{Sym, Symbols};
 pub use term::Term;

@@ -124,6 +124,8 @@ pub struct Plan {
     pub kind: TriggerKind,
     /// The trigger's atomic formula.
     pub trigger: Term,
+    /// The annotations the trigger asks of the event (`-!g[error(E)]`).
+    pub trigger_annots: Box<[Term]>,
     /// The context, a conjunction.
     pub context: Conjunction,
     /// The body, compiled.
@@ -244,10 +246,14 @@ impl Compiler<'_> {
         let mut body = Vec::new();
         self.body(&plan.body, &mut body);
         let atomic = plan.annots.iter().any(|a| *a == syntax::Term::Atom("atomic".into()));
+        let trigger = self.term(&plan.trigger.atom);
+        let (trigger, trigger_annots) = trigger.split_annots();
+        let (trigger, trigger_annots) = (trigger.clone(), trigger_annots.into());
         Plan {
             op: plan.trigger.op,
             kind: plan.trigger.kind,
-            trigger: self.term(&plan.trigger.atom),
+            trigger,
+            trigger_annots,
             context: self.conjunction(&plan.context),
             body: body.into(),
             vars: plan.var_names.len() as u32,

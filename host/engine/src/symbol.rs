@@ -10,8 +10,31 @@ pub struct Sym(pub(crate) u32);
 
 /// Names every table interns first, so the engine can test for them by constant.
 const BUILTIN: &[&str] = &[
-    "+", "-", "*", "/", "div", "mod", "**", ">", ">=", "<", "<=", "==", "\\==", "=", "true",
-    "false", "&", "|", "not", "=..",
+    "+",
+    "-",
+    "*",
+    "/",
+    "div",
+    "mod",
+    "**",
+    ">",
+    ">=",
+    "<",
+    "<=",
+    "==",
+    "\\==",
+    "=",
+    "true",
+    "false",
+    "&",
+    "|",
+    "not",
+    "=..",
+    "source",
+    "self",
+    "percept",
+    "error",
+    "error_msg",
 ];
 
 /// Symbols of the operators and constants the engine evaluates itself.
@@ -38,6 +61,11 @@ pub mod op {
     pub const OR: Sym = Sym(17);
     pub const NOT: Sym = Sym(18);
     pub const UNIV: Sym = Sym(19);
+    pub const SOURCE: Sym = Sym(20);
+    pub const SELF: Sym = Sym(21);
+    pub const PERCEPT: Sym = Sym(22);
+    pub const ERROR: Sym = Sym(23);
+    pub const ERROR_MSG: Sym = Sym(24);
 
     /// Whether `f` is a relational operator the engine evaluates (`<`, `==`, `=`, ...).
     pub fn is_relation(f: Sym) -> bool {

@@ -27,6 +27,18 @@ pub enum Term {
     List(Arc<[Term]>),
     /// A list with a tail, `[a, b | T]` (at least one item); see [`Term::cons`].
     Cons(Arc<Cons>),
+    /// An atomic formula with annotations, as a pattern: `b(X)[source(S)]`. Beliefs and
+    /// events keep their annotations beside their term instead.
+    Annotated(Arc<Annotated>),
+}
+
+/// The inside of an annotated formula.
+#[derive(Debug, PartialEq)]
+pub struct Annotated {
+    /// The formula.
+    pub term: Term,
+    /// Its annotations.
+    pub annots: Box<[Term]>,
 }
 
 /// The inside of a list with a tail.
@@ -61,12 +73,30 @@ impl Term {
         }
     }
 
-    /// Functor and arity of an atomic formula.
+    /// Functor and arity of an atomic formula (annotations aside).
     pub fn signature(&self) -> Option<(Sym, usize)> {
         match self {
             Term::Atom(a) => Some((*a, 0)),
             Term::Struct(s) => Some((s.functor, s.args.len())),
+            Term::Annotated(a) => a.term.signature(),
             _ => None,
+        }
+    }
+
+    /// `term[annots]`, or just `term` when there are none.
+    pub fn annotated(term: Term, annots: Vec<Term>) -> Term {
+        if annots.is_empty() {
+            term
+        } else {
+            Term::Annotated(Arc::new(Annotated { term, annots: annots.into() }))
+        }
+    }
+
+    /// The formula and its annotations (none for a term that is not annotated).
+    pub fn split_annots(&self) -> (&Term, &[Term]) {
+        match self {
+            Term::Annotated(a) => (&a.term, &a.annots),
+            other => (other, &[]),
         }
     }
 
@@ -101,6 +131,7 @@ impl Term {
             Term::Struct(s) => (&s.args, None),
             Term::List(items) => (items, None),
             Term::Cons(c) => (&c.items, Some(&c.tail)),
+            Term::Annotated(a) => (&a.annots, Some(&a.term)),
             _ => (&[], None),
         };
         items.iter().chain(tail)
@@ -159,6 +190,10 @@ impl Term {
                 let items = c.items.iter().map(|a| a.map_vars(f)).collect();
                 Term::cons(items, c.tail.map_vars(f))
             }
+            Term::Annotated(a) => {
+                let term = a.term.map_vars(f);
+                Term::annotated(term, a.annots.iter().map(|t| t.map_vars(f)).collect())
+            }
             other => other.clone(),
         }
     }
@@ -185,10 +220,10 @@ impl Term {
                 let items = items.iter().map(|a| Term::from_syntax(a, symbols)).collect();
                 Term::cons(items, Term::from_syntax(tail, symbols))
             }
-            // Not yet in the engine (programs using them are refused at load); a guest may
-            // still send them through an import: they become terms that match nothing a
-            // program holds.
-            syntax::Term::Annotated { .. } => Term::Str("<unsupported term>".into()),
+            syntax::Term::Annotated { term, annots } => {
+                let annots = annots.iter().map(|a| Term::from_syntax(a, symbols)).collect();
+                Term::annotated(Term::from_syntax(term, symbols), annots)
+            }
         }
     }
 
@@ -212,7 +247,9 @@ impl Term {
             syntax::Term::Cons { items, tail } => {
                 Term::cons(all(items)?, Term::from_syntax_known(tail, symbols)?)
             }
-            syntax::Term::Annotated { .. } => return None,
+            syntax::Term::Annotated { term, annots } => {
+                Term::annotated(Term::from_syntax_known(term, symbols)?, all(annots)?)
+            }
         })
     }
 
@@ -234,6 +271,10 @@ impl Term {
             Term::Cons(c) => syntax::Term::Cons {
                 items: c.items.iter().map(|a| a.to_syntax(symbols)).collect(),
                 tail: Box::new(c.tail.to_syntax(symbols)),
+            },
+            Term::Annotated(a) => syntax::Term::Annotated {
+                term: Box::new(a.term.to_syntax(symbols)),
+                annots: a.annots.iter().map(|t| t.to_syntax(symbols)).collect(),
             },
         }
     }

@@ -40,8 +40,34 @@ pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bo
         (Term::Cons(_), Term::List(_) | Term::Cons(_)) | (Term::List(_), Term::Cons(_)) => {
             unify_lists(&a, &b, env, trail)
         }
+        // Annotations are a pattern's: `a`'s must be among `b`'s.
+        (Term::Annotated(x), _) => {
+            let (term, annots) = b.split_annots();
+            unify(&x.term, term, env, trail) && unify_annots(&x.annots, annots, env, trail)
+        }
+        (_, Term::Annotated(y)) => unify(&a, &y.term, env, trail),
         _ => same_constant(&a, &b),
     }
+}
+
+/// Whether every annotation in `wanted` unifies with one in `held` (the first that does, in
+/// order), binding variables as it goes.
+pub fn unify_annots(
+    wanted: &[Term],
+    held: &[Term],
+    env: &mut Bindings,
+    trail: &mut Vec<u32>,
+) -> bool {
+    wanted.iter().all(|w| {
+        held.iter().any(|h| {
+            let mark = trail.len();
+            let ok = unify(w, h, env, trail);
+            if !ok {
+                undo(env, trail, mark);
+            }
+            ok
+        })
+    })
 }
 
 /// Unifies two lists at least one of which has a tail: item by item while both have items,
@@ -87,7 +113,9 @@ fn occurs(var: u32, term: &Term, env: &Bindings) -> bool {
     match deref(term, env) {
         Term::Var(v) => *v == var,
         Term::Struct(s) => s.args.iter().any(|a| occurs(var, a, env)),
-        t @ (Term::List(_) | Term::Cons(_)) => t.children().any(|a| occurs(var, a, env)),
+        t @ (Term::List(_) | Term::Cons(_) | Term::Annotated(_)) => {
+            t.children().any(|a| occurs(var, a, env))
+        }
         _ => false,
     }
 }
@@ -132,6 +160,10 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
         Term::Cons(c) => {
             let items = c.items.iter().map(|a| instantiate(a, env)).collect();
             Term::cons(items, instantiate(&c.tail, env))
+        }
+        Term::Annotated(a) => {
+            let annots = a.annots.iter().map(|t| instantiate(t, env)).collect();
+            Term::annotated(instantiate(&a.term, env), annots)
         }
         other => other.clone(),
     }
@@ -222,7 +254,7 @@ pub fn order(a: &Term, b: &Term, symbols: &Symbols) -> std::cmp::Ordering {
             Term::Atom(_) => 1,
             Term::Str(_) => 2,
             Term::List(_) | Term::Cons(_) => 3,
-            Term::Struct(_) => 4,
+            Term::Struct(_) | Term::Annotated(_) => 4,
             Term::Var(_) => 5,
         }
     }

@@ -28,6 +28,12 @@ impl Clause {
         })
     }
 
+    /// `text[annots]`.
+    fn ann(&mut self, text: &str, annots: &[&str]) -> syntax::Term {
+        let term = Box::new(self.t(text));
+        syntax::Term::Annotated { term, annots: annots.iter().map(|a| self.t(a)).collect() }
+    }
+
     fn belief(&mut self, text: &str) -> Literal {
         Literal::Belief(self.t(text))
     }
@@ -434,4 +440,107 @@ fn wait_for_an_event_resumes_with_its_bindings_or_times_out() {
         prints(&program(&[], vec![start, listen, impatient, gave_up])),
         ["timed out", "heard 7"]
     );
+}
+
+#[test]
+fn beliefs_know_their_source() {
+    let start = achieve("start", |c| {
+        let seen = Literal::Belief(c.ann("b(X)", &["source(S)"]));
+        (vec![seen], vec![c.print(&["X", "\" from \"", "S"])])
+    });
+    let p = program(&["b(1)"], vec![start.clone()]);
+    assert_eq!(prints(&p), ["1 from self"]);
+    // A perceived belief is `source(percept)`.
+    let mut agent = Agent::new(&program(&[], vec![start])).unwrap();
+    let b2 = Term::structure(agent.knowledge.symbols.intern("b"), vec![Term::Int(2)]);
+    agent.perceive(b2);
+    let mut world = World::default();
+    let mut printed = Vec::new();
+    for _ in 0..20 {
+        agent.cycle(&mut world).unwrap();
+        printed.extend(
+            agent
+                .take_trace()
+                .into_iter()
+                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
+        );
+    }
+    assert_eq!(printed, ["2 from percept"]);
+}
+
+#[test]
+fn removing_one_source_keeps_a_belief_held_for_another() {
+    let start = achieve("start", |c| {
+        let body = vec![
+            Step::AddBelief(c.ann("b(1)", &["source(radio)"])),
+            Step::DelBelief(c.ann("b(1)", &["source(self)"])),
+            Step::Internal(c.ia("count", &["b(_)", "N"])),
+            Step::Test(c.ann("b(1)", &["source(W)"])),
+            Step::DelBelief(c.ann("b(1)", &["source(radio)"])),
+            Step::Internal(c.ia("count", &["b(_)", "M"])),
+            c.print(&["N", "W", "M"]),
+        ];
+        (vec![], body)
+    });
+    assert_eq!(prints(&program(&["b(1)"], vec![start])), ["1radio0"]);
+}
+
+#[test]
+fn failure_events_say_what_failed() {
+    let failing = |goal: &str, step: Step| achieve(goal, |_| (vec![], vec![step]));
+    let mut c = Clause::default();
+    let a = failing("a", Step::Act { action: 0, args: vec![] });
+    let b = failing("b", Step::Internal(c.ia("fail", &[])));
+    let start = achieve("start", |c| {
+        (
+            vec![],
+            vec![Step::Achieve(c.t("a")), Step::Achieve(c.t("b")), Step::Achieve(c.t("nothing"))],
+        )
+    });
+    let handler = |goal: &str| {
+        let mut c = Clause::default();
+        let trigger = c.ann(goal, &["error(E)"]);
+        let print = Step::Internal(InternalCall {
+            name: "print".into(),
+            args: vec![c.t(goal), c.t("\" \""), c.t("E")],
+        });
+        c.plan(TriggerOp::Del, trigger, vec![], vec![print])
+    };
+    let mut p = program(&[], vec![start, a, b, handler("a"), handler("b"), handler("nothing")]);
+    p.actions.push(syntax::ActionDecl { name: "fails".into(), arity: 0, rust: false });
+    assert_eq!(prints(&p), ["a action_failed", "b ia_failed", "nothing no_relevant"]);
+}
+
+#[test]
+fn a_trigger_can_ask_for_the_source() {
+    let mut c = Clause::default();
+    let trigger = c.ann("seen(X)", &["source(percept)"]);
+    let react = c.plan(
+        TriggerOp::Add,
+        trigger,
+        vec![],
+        vec![Step::Internal(InternalCall {
+            name: "print".into(),
+            args: vec![syntax::Term::Var(0)],
+        })],
+    );
+    let mut react = react;
+    react.trigger.kind = TriggerKind::Belief;
+    let start = achieve("start", |c| (vec![], vec![Step::AddBelief(c.t("seen(self_made)"))]));
+    let mut agent = Agent::new(&program(&[], vec![start, react])).unwrap();
+    let seen = agent.knowledge.symbols.intern("seen");
+    let eye = Term::Atom(agent.knowledge.symbols.intern("eye"));
+    agent.perceive(Term::structure(seen, vec![eye]));
+    let mut world = World::default();
+    let mut printed = Vec::new();
+    for _ in 0..20 {
+        agent.cycle(&mut world).unwrap();
+        printed.extend(
+            agent
+                .take_trace()
+                .into_iter()
+                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
+        );
+    }
+    assert_eq!(printed, ["eye"]);
 }

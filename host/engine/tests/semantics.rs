@@ -454,7 +454,7 @@ fn external_goal_without_plan_warns() {
     let s = Strategy::new().goal(start()).plan(!a() >> ());
     let (mut agent, _) = execute(s);
     let w = warnings(&mut agent);
-    assert!(w.iter().any(|w| w.contains("no applicable plan for external event +!start")), "{w:?}");
+    assert!(w.iter().any(|w| w.contains("no relevant plan for external event +!start")), "{w:?}");
 }
 
 fn quiet_run(strategy: Strategy, quotas: profeta_engine::Quotas) -> (Agent, World, Vec<String>) {

@@ -211,7 +211,7 @@ impl knowledge::Host for GuestState {
                 "tried to add `{shown}`, which is not a ground atomic formula"
             )));
         }
-        Ok(self.knowledge.add(belief))
+        Ok(self.knowledge.add_from(belief, profeta_engine::Source::Agent))
     }
 
     fn remove_belief(&mut self, pattern: types::Term) -> wasmtime::Result<bool> {

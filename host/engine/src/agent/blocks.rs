@@ -130,7 +130,8 @@ impl Agent {
         }
         let any = Term::structure(functor, (0..arity as u32).map(Term::Var).collect());
         self.knowledge.remove_matching(&any, &mut vec![None; arity]);
-        self.knowledge.add(belief);
+        let (belief, annots) = super::with_source(&belief, crate::symbol::op::SELF);
+        self.knowledge.add_with(belief, annots, false);
         if !self.raise_belief_events_in(Some(id)) {
             self.advance(id, env)?;
         }

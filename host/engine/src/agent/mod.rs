@@ -14,8 +14,9 @@ use profeta_syntax::{self as syntax, ActionDecl, TriggerKind, TriggerOp};
 use crate::belief_base::signature;
 use crate::knowledge::Knowledge;
 use crate::program::{Plan, Program, Step, TriggerKey};
+use crate::symbol::op;
 use crate::term::Term;
-use crate::unify::{Bindings, instantiate, relation, unify};
+use crate::unify::{Bindings, instantiate, relation, unify, unify_annots};
 
 /// A fault in the strategy's code (a trap, an exhausted budget): the agent cannot go on.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -252,6 +253,14 @@ struct Event {
     intention: Option<u64>,
     /// For a tail call: what flows back to the caller when the goal is achieved.
     result: Option<Term>,
+    /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
+    /// trigger may ask for.
+    annots: Vec<Term>,
+}
+
+/// `source(S)`.
+pub(crate) fn source(of: crate::Sym) -> Term {
+    Term::structure(op::SOURCE, vec![Term::Atom(of)])
 }
 
 /// A goal that failed: what to look for a failure plan for.
@@ -391,7 +400,8 @@ impl Agent {
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
         for belief in me.program.beliefs.clone().into_iter().rev() {
-            me.knowledge.add(belief);
+            let (belief, annots) = with_source(&belief, op::SELF);
+            me.knowledge.add_with(belief, annots, false);
         }
         me.knowledge
             .take_changes()
@@ -494,12 +504,15 @@ impl Agent {
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.trace.push(Trace::Event(self.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        self.events.push_back(Event { op, kind, atom, links, intention: None, result: None });
+        let (atom, annots) = with_source(&atom, op::SELF);
+        let event = Event { op, kind, atom, links, intention: None, result: None, annots };
+        self.events.push_back(event);
     }
 
-    /// A perception: adds a belief (raising `+b` if it is new).
+    /// A perception: adds a belief (raising `+b` if it is new), annotated `source(percept)`.
     pub fn perceive(&mut self, belief: Term) {
-        self.knowledge.add(belief);
+        let (belief, annots) = with_source(&belief, op::PERCEPT);
+        self.knowledge.add_with(belief, annots, false);
         self.raise_belief_events();
     }
 
@@ -625,7 +638,7 @@ impl Agent {
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
         let mut waits = false;
-        for (op, belief) in self.knowledge.take_changes() {
+        for crate::knowledge::Change { op, belief, annots } in self.knowledge.take_changes() {
             let shown = belief.show(&self.knowledge.symbols).to_string();
             // As in Jason, an event no plan could handle is not queued at all.
             let relevant = signature(&belief).is_some_and(|sig| {
@@ -649,8 +662,15 @@ impl Agent {
                 waits = true;
             }
             let kind = TriggerKind::Belief;
-            let event =
-                Event { op, kind, atom: belief, links: Vec::new(), intention, result: None };
+            let event = Event {
+                op,
+                kind,
+                atom: belief,
+                links: Vec::new(),
+                intention,
+                result: None,
+                annots,
+            };
             self.events.push_back(event);
         }
         waits
@@ -668,6 +688,7 @@ impl Agent {
         key: TriggerKey,
         atom: &Term,
         links: &[u32],
+        annots: &[Term],
         env: &mut dyn Environment,
     ) -> Result<Option<Frame>, Fault> {
         for i in 0..self.program.relevant(&key).len() {
@@ -678,7 +699,9 @@ impl Agent {
             let event = atom.map_vars(&mut |v| Term::Var(base + v));
             let mut bindings: Bindings = vec![None; base as usize + links.len()];
             let mut trail = Vec::new();
-            if !unify(&plan.trigger, &event, &mut bindings, &mut trail) {
+            if !unify(&plan.trigger, &event, &mut bindings, &mut trail)
+                || !unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail)
+            {
                 continue;
             }
             let context = plan.context.clone();
@@ -702,7 +725,7 @@ impl Agent {
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
         let sig = signature(&event.atom).expect("events are posted for atomic formulas only");
         let key = (event.op, event.kind, sig);
-        if let Some(mut frame) = self.select(key, &event.atom, &event.links, env)? {
+        if let Some(mut frame) = self.select(key, &event.atom, &event.links, &event.annots, env)? {
             frame.result = event.result;
             let plan = frame.plan as usize;
             let id = match event.intention {
@@ -730,16 +753,36 @@ impl Agent {
             };
         }
         let shown = self.show_event(event.op, event.kind, &event.atom);
+        // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
+        let none = if self.program.relevant(&key).is_empty() { "relevant" } else { "applicable" };
         let (id, reason) = match event.intention {
-            Some(id) => (id, format!("no applicable plan for {shown}")),
-            None => {
-                (self.start_intention(), format!("no applicable plan for external event {shown}"))
-            }
+            Some(id) => (id, format!("no {none} plan for {shown}")),
+            None => (self.start_intention(), format!("no {none} plan for external event {shown}")),
         };
         // Back in the poster's variable space, where failure handling looks for it.
         let goal = event.atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
         let (kind, result) = (event.kind, event.result);
         self.fail(id, reason, Some(Failed { kind, goal, result }), env)
+    }
+
+    /// The annotations of a `-!g` event, as Jason 2.5 gives them: `error(kind)` (what
+    /// failed), `error_msg(text)` and `source(self)`.
+    fn failure_annots(&mut self, reason: &str) -> Vec<Term> {
+        let kind = match reason {
+            r if r.starts_with("action ") => "action_failed",
+            r if r.starts_with('.') => "ia_failed",
+            r if r.starts_with("no relevant plan") => "no_relevant",
+            r if r.starts_with("no applicable plan") => "no_applicable",
+            r if r.starts_with("test goal") => "test_goal_failed",
+            r if r.contains("does not hold") => "constraint_failed",
+            _ => "unknown",
+        };
+        let kind = Term::Atom(self.knowledge.symbols.intern(kind));
+        vec![
+            Term::structure(op::ERROR, vec![kind]),
+            Term::structure(op::ERROR_MSG, vec![Term::Str(reason.into())]),
+            source(op::SELF),
+        ]
     }
 
     fn start_intention(&mut self) -> u64 {
@@ -790,11 +833,8 @@ impl Agent {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
-                if last {
-                    self.knowledge.add_last(belief);
-                } else {
-                    self.knowledge.add(belief);
-                }
+                let (belief, annots) = with_source(&belief, op::SELF);
+                self.knowledge.add_with(belief, annots, last);
                 if !self.raise_belief_events_in(Some(id)) {
                     self.advance(id, env)?;
                 }
@@ -900,8 +940,16 @@ impl Agent {
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = compact(&atom);
         let intention = self.intentions.get_mut(&id).expect("live");
-        let mut event =
-            Event { op: TriggerOp::Add, kind, atom, links, intention: Some(id), result: None };
+        let (atom, annots) = with_source(&atom, op::SELF);
+        let mut event = Event {
+            op: TriggerOp::Add,
+            kind,
+            atom,
+            links,
+            intention: Some(id),
+            result: None,
+            annots,
+        };
         let frames = &mut intention.frames;
         let bottom = frames.len() == 1;
         let top = frames.last().expect("a posting intention has a plan");
@@ -1017,7 +1065,10 @@ impl Agent {
                 // failure; if none of its failure plans applies, the intention is dropped.
                 let relevant = !self.program.relevant(&key).is_empty();
                 let (atom, links) = compact(&f.goal);
-                if relevant && let Some(mut frame) = self.select(key, &atom, &links, env)? {
+                let annots = self.failure_annots(&reason);
+                if relevant
+                    && let Some(mut frame) = self.select(key, &atom, &links, &annots, env)?
+                {
                     frame.result = f.result;
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
                     self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
@@ -1108,4 +1159,16 @@ fn compact(term: &Term) -> (Term, Vec<u32>) {
         Term::Var(i as u32)
     });
     (atom, links)
+}
+
+/// A belief or goal's formula and its annotations, with `source(from)` added unless it names
+/// a source already (`+b[source(other)]`).
+pub(crate) fn with_source(term: &Term, from: crate::Sym) -> (Term, Vec<Term>) {
+    let (term, annots) = term.split_annots();
+    let mut annots = annots.to_vec();
+    let named = annots.iter().any(|a| matches!(a, Term::Struct(s) if s.functor == op::SOURCE));
+    if !named {
+        annots.push(source(from));
+    }
+    (term.clone(), annots)
 }

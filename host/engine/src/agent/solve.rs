@@ -203,7 +203,7 @@ impl Agent {
         while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
             k += 1;
             self.count_match(search.place)?;
-            if unify(&pattern, &belief, env, trail)
+            if belief.matches(&pattern, env, trail)
                 && self.solve(next, env, trail, world, search, found)?
             {
                 return Ok(true);
