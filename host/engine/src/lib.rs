@@ -20,8 +20,8 @@ pub mod unify;
 mod unsupported;
 
 pub use agent::{
-    ActionRequest, Agent, Clock, Environment, Fault, FrameView, IntentionStatus, IntentionView,
-    Outcome, ProgramError, Quotas, Trace,
+    ActionRequest, Agent, Clock, Environment, EventInfo, Fault, FrameView, IntentionStatus,
+    IntentionView, JasonSelection, Outcome, ProgramError, Quotas, Selection, Trace,
 };
 pub use belief_base::BeliefBase;
 pub use knowledge::{Knowledge, Source};

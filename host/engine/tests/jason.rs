@@ -544,3 +544,40 @@ fn a_trigger_can_ask_for_the_source() {
     }
     assert_eq!(printed, ["eye"]);
 }
+
+/// Runs the last applicable plan and always the newest runnable intention.
+struct Contrary;
+
+impl profeta_engine::Selection for Contrary {
+    fn option(&mut self, plans: &[usize]) -> usize {
+        plans.len() - 1
+    }
+    fn chooses_options(&self) -> bool {
+        true
+    }
+    fn intention(&mut self, runnable: &[u64]) -> usize {
+        runnable.len() - 1
+    }
+}
+
+#[test]
+fn selection_functions_can_be_replaced_from_rust() {
+    let first = achieve("start", |c| (vec![], vec![c.print(&["first"])]));
+    let second = achieve("start", |c| (vec![], vec![c.print(&["second"])]));
+    let p = program(&[], vec![first, second]);
+    assert_eq!(prints(&p), ["first"], "Jason's default: the first applicable plan");
+    let mut agent = Agent::new(&p).unwrap();
+    agent.set_selection(Box::new(Contrary));
+    let mut world = World::default();
+    let mut printed = Vec::new();
+    for _ in 0..20 {
+        agent.cycle(&mut world).unwrap();
+        printed.extend(
+            agent
+                .take_trace()
+                .into_iter()
+                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
+        );
+    }
+    assert_eq!(printed, ["second"]);
+}

@@ -2,10 +2,12 @@
 
 mod blocks;
 mod internal;
+mod selection;
 mod solve;
 mod wait;
 
 pub(crate) use internal::known as internal_known;
+pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
 
@@ -350,6 +352,8 @@ pub struct Agent {
     random: u64,
     /// Intentions waiting for an event, by id.
     waiters: BTreeMap<u64, wait::Waiter>,
+    /// Replaced selection functions; `None` is Jason's, without the cost of asking.
+    selection: Option<Box<dyn Selection>>,
 }
 
 impl Agent {
@@ -396,6 +400,7 @@ impl Agent {
             clock: Clock::default(),
             random: 0,
             waiters: BTreeMap::new(),
+            selection: None,
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
@@ -565,7 +570,7 @@ impl Agent {
         let atomic = self.atomic_intention();
         let event = match atomic {
             Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
-            None => (!self.events.is_empty()).then_some(0),
+            None => self.choose_event(),
         };
         if let Some(event) = event.and_then(|i| self.events.remove(i)) {
             self.handle(event, env)?;
@@ -573,7 +578,7 @@ impl Agent {
         }
         let next = match atomic {
             Some(a) => self.runnable.iter().position(|r| *r == a),
-            None => (!self.runnable.is_empty()).then_some(0),
+            None => self.choose_intention(),
         };
         if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
             self.execute(id, env)?;
@@ -581,6 +586,35 @@ impl Agent {
         }
         self.check_quotas("")?;
         Ok(worked)
+    }
+
+    fn choose_event(&mut self) -> Option<usize> {
+        let Some(selection) = self.selection.as_mut() else {
+            return (!self.events.is_empty()).then_some(0);
+        };
+        if self.events.is_empty() {
+            return None;
+        }
+        let info: Vec<EventInfo<'_>> = (self.events.iter())
+            .map(|e| EventInfo { op: e.op, kind: e.kind, atom: &e.atom, intention: e.intention })
+            .collect();
+        Some(selection.event(&info).min(self.events.len() - 1))
+    }
+
+    fn choose_intention(&mut self) -> Option<usize> {
+        let Some(selection) = self.selection.as_mut() else {
+            return (!self.runnable.is_empty()).then_some(0);
+        };
+        if self.runnable.is_empty() {
+            return None;
+        }
+        let runnable: Vec<u64> = self.runnable.iter().copied().collect();
+        Some(selection.intention(&runnable).min(runnable.len() - 1))
+    }
+
+    /// Replaces the selection functions (Jason's by default).
+    pub fn set_selection(&mut self, selection: Box<dyn Selection>) {
+        self.selection = Some(selection);
     }
 
     /// The intention running an atomic plan, if any (the oldest, should there be several).
@@ -691,6 +725,8 @@ impl Agent {
         annots: &[Term],
         env: &mut dyn Environment,
     ) -> Result<Option<Frame>, Fault> {
+        let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
+        let mut options = Vec::new();
         for i in 0..self.program.relevant(&key).len() {
             let id = self.program.relevant(&key)[i];
             let plan = &self.program.plans[id as usize];
@@ -716,10 +752,18 @@ impl Agent {
                     result: None,
                     loops: Vec::new(),
                 };
-                return Ok(Some(frame));
+                if !every {
+                    return Ok(Some(frame));
+                }
+                options.push(frame);
             }
         }
-        Ok(None)
+        let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
+            return Ok(options.pop());
+        };
+        let plans: Vec<usize> = options.iter().map(|f| f.plan as usize).collect();
+        let chosen = selection.option(&plans).min(options.len() - 1);
+        Ok(Some(options.swap_remove(chosen)))
     }
 
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
