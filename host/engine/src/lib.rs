@@ -20,11 +20,11 @@ pub mod unify;
 mod unsupported;
 
 pub use agent::{
-    ActionRequest, Agent, Environment, Fault, FrameView, IntentionStatus, IntentionView, Outcome,
-    ProgramError, Quotas, Trace,
+    ActionRequest, Agent, Clock, Environment, EventInfo, Fault, FrameView, IntentionStatus,
+    IntentionView, JasonSelection, Outcome, ProgramError, Quotas, Selection, Trace,
 };
 pub use belief_base::BeliefBase;
-pub use knowledge::Knowledge;
+pub use knowledge::{Knowledge, Source};
 pub use program::Program;
 pub use symbol::{Sym, Symbols};
 pub use term::Term;

@@ -25,7 +25,34 @@ pub enum Term {
     Struct(Arc<Struct>),
     /// A list.
     List(Arc<[Term]>),
+    /// A list with a tail, `[a, b | T]` (at least one item); see [`Term::cons`].
+    Cons(Arc<Cons>),
+    /// An atomic formula with annotations, as a pattern: `b(X)[source(S)]`. Beliefs and
+    /// events keep their annotations beside their term instead.
+    Annotated(Arc<Annotated>),
 }
+
+/// The inside of an annotated formula.
+#[derive(Debug, PartialEq)]
+pub struct Annotated {
+    /// The formula.
+    pub term: Term,
+    /// Its annotations.
+    pub annots: Box<[Term]>,
+}
+
+/// The inside of a list with a tail.
+#[derive(Debug, PartialEq)]
+pub struct Cons {
+    /// The first items (at least one).
+    pub items: Box<[Term]>,
+    /// The rest: a variable, a list, or another list with a tail.
+    pub tail: Term,
+}
+
+/// The children of a term, in order.
+pub type Children<'a> =
+    std::iter::Chain<std::slice::Iter<'a, Term>, std::option::IntoIter<&'a Term>>;
 
 /// The inside of a compound term.
 #[derive(Debug, PartialEq)]
@@ -46,12 +73,30 @@ impl Term {
         }
     }
 
-    /// Functor and arity of an atomic formula.
+    /// Functor and arity of an atomic formula (annotations aside).
     pub fn signature(&self) -> Option<(Sym, usize)> {
         match self {
             Term::Atom(a) => Some((*a, 0)),
             Term::Struct(s) => Some((s.functor, s.args.len())),
+            Term::Annotated(a) => a.term.signature(),
             _ => None,
+        }
+    }
+
+    /// `term[annots]`, or just `term` when there are none.
+    pub fn annotated(term: Term, annots: Vec<Term>) -> Term {
+        if annots.is_empty() {
+            term
+        } else {
+            Term::Annotated(Arc::new(Annotated { term, annots: annots.into() }))
+        }
+    }
+
+    /// The formula and its annotations (none for a term that is not annotated).
+    pub fn split_annots(&self) -> (&Term, &[Term]) {
+        match self {
+            Term::Annotated(a) => (&a.term, &a.annots),
+            other => (other, &[]),
         }
     }
 
@@ -63,16 +108,48 @@ impl Term {
         }
     }
 
+    /// `[items | tail]`, normalised: a list when the tail is a list, one list with a tail when
+    /// the tail is one, the tail itself when there are no items.
+    pub fn cons(mut items: Vec<Term>, tail: Term) -> Term {
+        match tail {
+            Term::List(rest) => {
+                items.extend(rest.iter().cloned());
+                Term::List(items.into())
+            }
+            Term::Cons(rest) => {
+                items.extend(rest.items.iter().cloned());
+                Term::cons(items, rest.tail.clone())
+            }
+            tail if items.is_empty() => tail,
+            tail => Term::Cons(Arc::new(Cons { items: items.into(), tail })),
+        }
+    }
+
+    /// The term's direct children: arguments, list items, and a list's tail.
+    pub fn children(&self) -> Children<'_> {
+        let (items, tail): (&[Term], Option<&Term>) = match self {
+            Term::Struct(s) => (&s.args, None),
+            Term::List(items) => (items, None),
+            Term::Cons(c) => (&c.items, Some(&c.tail)),
+            Term::Annotated(a) => (&a.annots, Some(&a.term)),
+            _ => (&[], None),
+        };
+        items.iter().chain(tail)
+    }
+
+    /// The items of a list (empty for anything else).
+    pub fn list_items(&self) -> &[Term] {
+        match self {
+            Term::List(items) => items,
+            _ => &[],
+        }
+    }
+
     /// How many nodes the term has, counting no further than `cap`.
     pub fn nodes_up_to(&self, cap: usize) -> usize {
         fn count(t: &Term, n: &mut usize, cap: usize) {
             *n += 1;
-            let children: &[Term] = match t {
-                Term::Struct(s) => &s.args,
-                Term::List(items) => items,
-                _ => &[],
-            };
-            for child in children {
+            for child in t.children() {
                 if *n >= cap {
                     return;
                 }
@@ -89,21 +166,14 @@ impl Term {
         if cap == 0 {
             return 0;
         }
-        let children: &[Term] = match self {
-            Term::Struct(s) => &s.args,
-            Term::List(items) => items,
-            _ => return 1,
-        };
-        1 + children.iter().map(|c| c.depth_up_to(cap - 1)).max().unwrap_or(0)
+        1 + self.children().map(|c| c.depth_up_to(cap - 1)).max().unwrap_or(0)
     }
 
     /// Whether the term has no variables.
     pub fn is_ground(&self) -> bool {
         match self {
             Term::Var(_) => false,
-            Term::Struct(s) => s.args.iter().all(Term::is_ground),
-            Term::List(items) => items.iter().all(Term::is_ground),
-            _ => true,
+            _ => self.children().all(Term::is_ground),
         }
     }
 
@@ -116,6 +186,14 @@ impl Term {
                 Term::structure(s.functor, args)
             }
             Term::List(items) => Term::List(items.iter().map(|a| a.map_vars(f)).collect()),
+            Term::Cons(c) => {
+                let items = c.items.iter().map(|a| a.map_vars(f)).collect();
+                Term::cons(items, c.tail.map_vars(f))
+            }
+            Term::Annotated(a) => {
+                let term = a.term.map_vars(f);
+                Term::annotated(term, a.annots.iter().map(|t| t.map_vars(f)).collect())
+            }
             other => other.clone(),
         }
     }
@@ -138,11 +216,13 @@ impl Term {
             syntax::Term::List(items) => {
                 Term::List(items.iter().map(|a| Term::from_syntax(a, symbols)).collect())
             }
-            // Not yet in the engine (programs using them are refused at load); a guest may
-            // still send them through an import: they become terms that match nothing a
-            // program holds.
-            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => {
-                Term::Str("<unsupported term>".into())
+            syntax::Term::Cons { items, tail } => {
+                let items = items.iter().map(|a| Term::from_syntax(a, symbols)).collect();
+                Term::cons(items, Term::from_syntax(tail, symbols))
+            }
+            syntax::Term::Annotated { term, annots } => {
+                let annots = annots.iter().map(|a| Term::from_syntax(a, symbols)).collect();
+                Term::annotated(Term::from_syntax(term, symbols), annots)
             }
         }
     }
@@ -164,7 +244,12 @@ impl Term {
                 Term::structure(symbols.get(functor)?, all(args)?)
             }
             syntax::Term::List(items) => Term::List(all(items)?.into()),
-            syntax::Term::Cons { .. } | syntax::Term::Annotated { .. } => return None,
+            syntax::Term::Cons { items, tail } => {
+                Term::cons(all(items)?, Term::from_syntax_known(tail, symbols)?)
+            }
+            syntax::Term::Annotated { term, annots } => {
+                Term::annotated(Term::from_syntax_known(term, symbols)?, all(annots)?)
+            }
         })
     }
 
@@ -183,6 +268,14 @@ impl Term {
             Term::List(items) => {
                 syntax::Term::List(items.iter().map(|a| a.to_syntax(symbols)).collect())
             }
+            Term::Cons(c) => syntax::Term::Cons {
+                items: c.items.iter().map(|a| a.to_syntax(symbols)).collect(),
+                tail: Box::new(c.tail.to_syntax(symbols)),
+            },
+            Term::Annotated(a) => syntax::Term::Annotated {
+                term: Box::new(a.term.to_syntax(symbols)),
+                annots: a.annots.iter().map(|t| t.to_syntax(symbols)).collect(),
+            },
         }
     }
 

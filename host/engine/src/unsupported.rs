@@ -1,63 +1,63 @@
-//! The parts of the language the engine does not run yet, found before a program is compiled
-//! so that a strategy using them is refused at load with a message naming the construct.
+//! What the engine refuses to run, found before a program is compiled so that a strategy is
+//! refused at load with a message naming the construct: internal actions outside the library,
+//! and plan annotations the engine does not know.
 
 use profeta_syntax::{Agent, Literal, Step, Term};
 
-/// The first construct in `agent` the engine cannot run yet, named for a message.
-pub fn first_unsupported(agent: &Agent) -> Option<&'static str> {
-    if !agent.rules.is_empty() {
-        return Some("rules (`head :- body`)");
-    }
-    let terms = agent.beliefs.iter().chain(&agent.goals);
-    if let Some(found) = terms.filter_map(in_term).next() {
+use crate::agent::internal_known;
+
+/// The first construct in `agent` the engine cannot run, named for a message.
+pub fn first_unsupported(agent: &Agent) -> Option<String> {
+    let rules = agent.rules.iter().flat_map(|r| &r.body);
+    if let Some(found) = rules.clone().find_map(in_literal) {
         return Some(found);
     }
     for plan in &agent.plans {
-        if !plan.annots.is_empty() {
-            return Some("plan label annotations (`@l[atomic]`)");
+        if let Some(other) = plan.annots.iter().find(|a| **a != Term::Atom("atomic".into())) {
+            return Some(format!("the plan annotation `{other}` (only `atomic` is known)"));
         }
-        let found = in_term(&plan.trigger.atom)
-            .or_else(|| plan.context.iter().find_map(in_literal))
-            .or_else(|| plan.body.iter().find_map(in_step));
+        let found = plan.context.iter().find_map(in_literal);
         if found.is_some() {
             return found;
+        }
+        let mut in_body = None;
+        for step in &plan.body {
+            step.visit(&mut |s| {
+                if in_body.is_none() {
+                    in_body = in_step(s);
+                }
+            });
+        }
+        if in_body.is_some() {
+            return in_body;
         }
     }
     None
 }
 
-fn in_term(term: &Term) -> Option<&'static str> {
-    match term {
-        Term::Cons { .. } => Some("lists with a tail (`[H|T]`)"),
-        Term::Annotated { .. } => Some("annotations (`b[source(self)]`)"),
-        _ => term.children().into_iter().find_map(in_term),
-    }
+fn unknown(name: &str, arity: usize, in_body: bool) -> Option<String> {
+    let known = internal_known(name, arity, in_body);
+    (!known).then(|| {
+        format!(
+            "the internal action `.{name}` with {arity} argument(s), which is not in the library"
+        )
+    })
 }
 
-fn in_literal(literal: &Literal) -> Option<&'static str> {
-    match literal {
-        Literal::Belief(t) | Literal::NotBelief(t) | Literal::Relation(t) => in_term(t),
-        Literal::Guard { .. } => None,
-        Literal::Internal(_) => Some("internal actions in a context (`.member(X, L)`)"),
-        Literal::Not(_) => Some("negated conjunctions (`not (a & b)`)"),
-        Literal::Or(_) => Some("disjunctions (`a | b`)"),
-    }
+fn in_literal(literal: &Literal) -> Option<String> {
+    let mut found = None;
+    literal.visit(&mut |l| {
+        if let (None, Literal::Internal(call)) = (&found, l) {
+            found = unknown(&call.name, call.args.len(), false);
+        }
+    });
+    found
 }
 
-fn in_step(step: &Step) -> Option<&'static str> {
+/// One step (not the steps nested in it, which `visit` reaches).
+fn in_step(step: &Step) -> Option<String> {
     match step {
-        Step::Act { args, .. } => args.iter().find_map(in_term),
-        Step::Achieve(t)
-        | Step::Test(t)
-        | Step::AddBelief(t)
-        | Step::DelBelief(t)
-        | Step::Check(t) => in_term(t),
-        Step::AchieveNew(_) => Some("new intentions (`!!g`)"),
-        Step::ReplaceBelief(_) => Some("belief replacement (`-+b`)"),
-        Step::AddBeliefLast(_) => Some("adding a belief last (`+>b`)"),
-        Step::Internal(_) => Some("internal actions (`.print`)"),
-        Step::If { .. } => Some("`if`"),
-        Step::While(_) => Some("`while`"),
-        Step::For(_) => Some("`for`"),
+        Step::Internal(call) => unknown(&call.name, call.args.len(), true),
+        _ => step.conditions().into_iter().flatten().find_map(in_literal),
     }
 }

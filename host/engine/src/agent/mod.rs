@@ -1,14 +1,24 @@
 //! The reasoning cycle: events, plan selection, intentions, failure handling.
 
+mod blocks;
+mod internal;
+mod selection;
+mod solve;
+mod wait;
+
+pub(crate) use internal::known as internal_known;
+pub use selection::{EventInfo, JasonSelection, Selection};
+
 use std::collections::{BTreeMap, VecDeque};
 
 use profeta_syntax::{self as syntax, ActionDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::signature;
 use crate::knowledge::Knowledge;
-use crate::program::{Literal, Plan, Program, Step, TriggerKey};
+use crate::program::{Plan, Program, Step, TriggerKey};
+use crate::symbol::op;
 use crate::term::Term;
-use crate::unify::{Bindings, instantiate, relation, undo, unify};
+use crate::unify::{Bindings, instantiate, relation, unify, unify_annots};
 
 /// A fault in the strategy's code (a trap, an exhausted budget): the agent cannot go on.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -127,6 +137,10 @@ pub enum Trace {
     },
     /// Something the strategy's author should know (e.g. an external goal with no plan).
     Warning(String),
+    /// A line the program printed (`.print`, `.println`).
+    Print(String),
+    /// The program ended the run (`.stopMAS`).
+    Stopped,
 }
 
 /// A read-only view of an intention, from [`Agent::intentions`].
@@ -152,6 +166,8 @@ pub enum IntentionStatus {
     AwaitingPlan,
     /// It waits for a durative action to end ([`Agent::finish_action`]).
     AwaitingAction,
+    /// It waits for time to pass (`.wait(ms)`).
+    AwaitingTime,
 }
 
 /// One plan instance on an intention's stack.
@@ -215,8 +231,8 @@ pub enum ProgramError {
     #[error("invalid program: {0}")]
     Invalid(#[from] syntax::ValidationError),
     /// A construct this engine does not run yet.
-    #[error("the program uses {0}, which this engine does not run yet")]
-    Unsupported(&'static str),
+    #[error("the program uses {0}, which this engine does not run")]
+    Unsupported(String),
     /// More plans than [`Quotas::plans`].
     #[error("the program has {plans} plans, over the limit of {limit}")]
     TooManyPlans {
@@ -239,6 +255,14 @@ struct Event {
     intention: Option<u64>,
     /// For a tail call: what flows back to the caller when the goal is achieved.
     result: Option<Term>,
+    /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
+    /// trigger may ask for.
+    annots: Vec<Term>,
+}
+
+/// `source(S)`.
+pub(crate) fn source(of: crate::Sym) -> Term {
+    Term::structure(op::SOURCE, vec![Term::Atom(of)])
 }
 
 /// A goal that failed: what to look for a failure plan for.
@@ -261,6 +285,8 @@ struct Frame {
     /// Set when this plan replaced a finished caller (tail call): the caller's result, which
     /// flows back instead of this plan's own trigger.
     result: Option<Term>,
+    /// Loops entered and not yet left, innermost last.
+    loops: Vec<Loop>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -270,6 +296,28 @@ enum State {
     AwaitingPlan,
     /// Waiting for a durative action.
     AwaitingAction(u64),
+    /// Waiting (`.wait(ms)`) until the clock reads this many milliseconds.
+    AwaitingTime(u64),
+    /// Waiting for an event (`.wait({+b})`; see `wait.rs`).
+    AwaitingEvent,
+}
+
+/// A loop under way in a frame (`while`, `for`).
+#[derive(Debug, Clone)]
+struct Loop {
+    /// The bindings when the loop was entered: each iteration starts from them.
+    start: Bindings,
+    /// A `for`'s solutions not yet run.
+    solutions: VecDeque<Bindings>,
+}
+
+/// What the engine knows of time: set by the host before each cycle.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Clock {
+    /// Match (or run) time in milliseconds: `.wait`, `.time`.
+    pub ms: u64,
+    /// What `.nano_time` answers: match time in a match, the wall clock in `profeta run`.
+    pub nanos: i64,
 }
 
 #[derive(Debug, Clone)]
@@ -297,6 +345,15 @@ pub struct Agent {
     next_id: u64,
     cycles: u64,
     trace: Vec<Trace>,
+    /// Set by `.stopMAS`: the agent does nothing more.
+    stopped: bool,
+    clock: Clock,
+    /// The state of `.random`'s generator.
+    random: u64,
+    /// Intentions waiting for an event, by id.
+    waiters: BTreeMap<u64, wait::Waiter>,
+    /// Replaced selection functions; `None` is Jason's, without the cost of asking.
+    selection: Option<Box<dyn Selection>>,
 }
 
 impl Agent {
@@ -339,11 +396,17 @@ impl Agent {
             next_id: 1,
             cycles: 0,
             trace: Vec::new(),
+            stopped: false,
+            clock: Clock::default(),
+            random: 0,
+            waiters: BTreeMap::new(),
+            selection: None,
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
         for belief in me.program.beliefs.clone().into_iter().rev() {
-            me.knowledge.add(belief);
+            let (belief, annots) = with_source(&belief, op::SELF);
+            me.knowledge.add_with(belief, annots, false);
         }
         me.knowledge
             .take_changes()
@@ -355,6 +418,21 @@ impl Agent {
             me.post_goal(goal);
         }
         Ok(me)
+    }
+
+    /// Sets what the clock reads from now on (`.wait`, `.time`, `.nano_time`).
+    pub fn set_clock(&mut self, clock: Clock) {
+        self.clock = clock;
+    }
+
+    /// Seeds `.random`: the same seed, the same numbers.
+    pub fn seed(&mut self, seed: u64) {
+        self.random = seed;
+    }
+
+    /// Whether the program ended the run (`.stopMAS`).
+    pub fn is_stopped(&self) -> bool {
+        self.stopped
     }
 
     /// The agent's name (the strategy's, in the host).
@@ -399,6 +477,7 @@ impl Agent {
                     State::Runnable => IntentionStatus::Runnable,
                     State::AwaitingPlan => IntentionStatus::AwaitingPlan,
                     State::AwaitingAction(_) => IntentionStatus::AwaitingAction,
+                    State::AwaitingTime(_) | State::AwaitingEvent => IntentionStatus::AwaitingTime,
                 },
                 stack: intention.frames.iter().map(frame).collect(),
             })
@@ -412,14 +491,15 @@ impl Agent {
     }
 
     /// Whether there is nothing to do now: no event and no runnable intention (intentions
-    /// may still wait for durative actions; see [`Agent::is_finished`]).
+    /// may still wait for durative actions or for time; see [`Agent::is_finished`]), or the
+    /// program ended the run.
     pub fn is_idle(&self) -> bool {
-        self.events.is_empty() && self.runnable.is_empty()
+        self.stopped || (self.events.is_empty() && self.runnable.is_empty())
     }
 
     /// Whether the agent has nothing to do and nothing under way.
     pub fn is_finished(&self) -> bool {
-        self.is_idle() && self.intentions.is_empty()
+        self.stopped || (self.is_idle() && self.intentions.is_empty())
     }
 
     /// Posts an external achievement goal (`!g` from outside, like PROFETA's
@@ -428,12 +508,16 @@ impl Agent {
         let (atom, links) = compact(&goal);
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.trace.push(Trace::Event(self.show_event(op, kind, &atom)));
-        self.events.push_back(Event { op, kind, atom, links, intention: None, result: None });
+        self.notify_waiters(op, kind, &atom);
+        let (atom, annots) = with_source(&atom, op::SELF);
+        let event = Event { op, kind, atom, links, intention: None, result: None, annots };
+        self.events.push_back(event);
     }
 
-    /// A perception: adds a belief (raising `+b` if it is new).
+    /// A perception: adds a belief (raising `+b` if it is new), annotated `source(percept)`.
     pub fn perceive(&mut self, belief: Term) {
-        self.knowledge.add(belief);
+        let (belief, annots) = with_source(&belief, op::PERCEPT);
+        self.knowledge.add_with(belief, annots, false);
         self.raise_belief_events();
     }
 
@@ -473,20 +557,74 @@ impl Agent {
     /// A fault from the environment, or a [`Quotas`] limit exceeded during the cycle, stops the
     /// agent: the error says which limit, by how much, and where.
     pub fn cycle(&mut self, env: &mut dyn Environment) -> Result<bool, Fault> {
+        if self.stopped {
+            return Ok(false);
+        }
         self.cycles += 1;
         self.knowledge.added = 0;
         self.matches = 0;
+        self.wake_sleepers(env)?;
         let mut worked = false;
-        if let Some(event) = self.events.pop_front() {
+        // While an `@l[atomic]` plan runs, its intention is the only one to advance, and only
+        // its own events are handled.
+        let atomic = self.atomic_intention();
+        let event = match atomic {
+            Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
+            None => self.choose_event(),
+        };
+        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
             self.handle(event, env)?;
             worked = true;
         }
-        if let Some(id) = self.runnable.pop_front() {
+        let next = match atomic {
+            Some(a) => self.runnable.iter().position(|r| *r == a),
+            None => self.choose_intention(),
+        };
+        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
             self.execute(id, env)?;
             worked = true;
         }
         self.check_quotas("")?;
         Ok(worked)
+    }
+
+    fn choose_event(&mut self) -> Option<usize> {
+        let Some(selection) = self.selection.as_mut() else {
+            return (!self.events.is_empty()).then_some(0);
+        };
+        if self.events.is_empty() {
+            return None;
+        }
+        let info: Vec<EventInfo<'_>> = (self.events.iter())
+            .map(|e| EventInfo { op: e.op, kind: e.kind, atom: &e.atom, intention: e.intention })
+            .collect();
+        Some(selection.event(&info).min(self.events.len() - 1))
+    }
+
+    fn choose_intention(&mut self) -> Option<usize> {
+        let Some(selection) = self.selection.as_mut() else {
+            return (!self.runnable.is_empty()).then_some(0);
+        };
+        if self.runnable.is_empty() {
+            return None;
+        }
+        let runnable: Vec<u64> = self.runnable.iter().copied().collect();
+        Some(selection.intention(&runnable).min(runnable.len() - 1))
+    }
+
+    /// Replaces the selection functions (Jason's by default).
+    pub fn set_selection(&mut self, selection: Box<dyn Selection>) {
+        self.selection = Some(selection);
+    }
+
+    /// The intention running an atomic plan, if any (the oldest, should there be several).
+    fn atomic_intention(&self) -> Option<u64> {
+        if !self.program.plans.iter().any(|p| p.atomic) {
+            return None;
+        }
+        let atomic =
+            |i: &Intention| i.frames.iter().any(|f| self.program.plans[f.plan as usize].atomic);
+        self.intentions.iter().find(|(_, i)| atomic(i)).map(|(id, _)| *id)
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
@@ -534,7 +672,7 @@ impl Agent {
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
         let mut waits = false;
-        for (op, belief) in self.knowledge.take_changes() {
+        for crate::knowledge::Change { op, belief, annots } in self.knowledge.take_changes() {
             let shown = belief.show(&self.knowledge.symbols).to_string();
             // As in Jason, an event no plan could handle is not queued at all.
             let relevant = signature(&belief).is_some_and(|sig| {
@@ -548,6 +686,8 @@ impl Agent {
                 TriggerOp::Add => Trace::BeliefAdded(shown),
                 TriggerOp::Del => Trace::BeliefRemoved(shown),
             });
+            // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
+            self.notify_waiters(op, TriggerKind::Belief, &belief);
             let Some(event) = event else { continue };
             self.trace.push(Trace::Event(event));
             let intention = if waits { None } else { focus };
@@ -556,8 +696,15 @@ impl Agent {
                 waits = true;
             }
             let kind = TriggerKind::Belief;
-            let event =
-                Event { op, kind, atom: belief, links: Vec::new(), intention, result: None };
+            let event = Event {
+                op,
+                kind,
+                atom: belief,
+                links: Vec::new(),
+                intention,
+                result: None,
+                annots,
+            };
             self.events.push_back(event);
         }
         waits
@@ -575,8 +722,11 @@ impl Agent {
         key: TriggerKey,
         atom: &Term,
         links: &[u32],
+        annots: &[Term],
         env: &mut dyn Environment,
     ) -> Result<Option<Frame>, Fault> {
+        let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
+        let mut options = Vec::new();
         for i in 0..self.program.relevant(&key).len() {
             let id = self.program.relevant(&key)[i];
             let plan = &self.program.plans[id as usize];
@@ -585,93 +735,41 @@ impl Agent {
             let event = atom.map_vars(&mut |v| Term::Var(base + v));
             let mut bindings: Bindings = vec![None; base as usize + links.len()];
             let mut trail = Vec::new();
-            if !unify(&plan.trigger, &event, &mut bindings, &mut trail) {
+            if !unify(&plan.trigger, &event, &mut bindings, &mut trail)
+                || !unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail)
+            {
                 continue;
             }
-            trail.clear();
-            if self.solve(id, 0, &mut bindings, &mut trail, env)? {
+            let context = plan.context.clone();
+            let place = format!("the context of `{}`", plan.source);
+            if self.solve_first(&context, &mut bindings, env, &place)? {
                 let links = links.to_vec();
-                let frame = Frame { plan: id, pc: 0, env: bindings, links, result: None };
-                return Ok(Some(frame));
-            }
-        }
-        Ok(None)
-    }
-
-    /// Solves plan `plan`'s context from literal `i` on, by backtracking over beliefs; on
-    /// success `env` holds the first solution's bindings.
-    fn solve(
-        &mut self,
-        plan: u32,
-        i: usize,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        world: &mut dyn Environment,
-    ) -> Result<bool, Fault> {
-        let Some(literal) = self.program.plans[plan as usize].context.get(i).cloned() else {
-            return Ok(true);
-        };
-        let mark = trail.len();
-        match literal {
-            Literal::Belief(pattern) => {
-                let Some(sig) = signature(&pattern) else {
-                    return Ok(false);
+                let frame = Frame {
+                    plan: id,
+                    pc: 0,
+                    env: bindings,
+                    links,
+                    result: None,
+                    loops: Vec::new(),
                 };
-                let mut k = 0;
-                while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
-                    k += 1;
-                    self.matches += 1;
-                    if self.matches > self.quotas.matches_per_cycle {
-                        let source = &self.program.plans[plan as usize].source;
-                        let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
-                        let place = format!(" in the context of `{source}`");
-                        return Err(self.over(
-                            "beliefs tried in contexts in one cycle",
-                            n,
-                            limit,
-                            &place,
-                        ));
-                    }
-                    if unify(&pattern, &belief, env, trail)
-                        && self.solve(plan, i + 1, env, trail, world)?
-                    {
-                        return Ok(true);
-                    }
-                    undo(env, trail, mark);
+                if !every {
+                    return Ok(Some(frame));
                 }
-                Ok(false)
-            }
-            Literal::NotBelief(pattern) => {
-                let pattern = instantiate(&pattern, env);
-                let held =
-                    self.knowledge.beliefs.query(&pattern, &mut env.clone(), &mut Vec::new());
-                Ok(held.is_none() && self.solve(plan, i + 1, env, trail, world)?)
-            }
-            Literal::Relation(expr) => {
-                if relation(&expr, env, trail, &self.knowledge.symbols) == Some(true)
-                    && self.solve(plan, i + 1, env, trail, world)?
-                {
-                    return Ok(true);
-                }
-                undo(env, trail, mark);
-                Ok(false)
-            }
-            Literal::Guard { id, args } => {
-                let values: Vec<Term> =
-                    args.iter().map(|v| instantiate(&Term::Var(*v), env)).collect();
-                let holds = world.guard(&mut self.knowledge, id, &values)?;
-                self.raise_belief_events();
-                let name = self.program.guards.get(id as usize).map_or("?", |g| g.name.as_str());
-                self.check_quotas(&format!(" in guard {name}"))?;
-                Ok(holds && self.solve(plan, i + 1, env, trail, world)?)
+                options.push(frame);
             }
         }
+        let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
+            return Ok(options.pop());
+        };
+        let plans: Vec<usize> = options.iter().map(|f| f.plan as usize).collect();
+        let chosen = selection.option(&plans).min(options.len() - 1);
+        Ok(Some(options.swap_remove(chosen)))
     }
 
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
         let sig = signature(&event.atom).expect("events are posted for atomic formulas only");
         let key = (event.op, event.kind, sig);
-        if let Some(mut frame) = self.select(key, &event.atom, &event.links, env)? {
+        if let Some(mut frame) = self.select(key, &event.atom, &event.links, &event.annots, env)? {
             frame.result = event.result;
             let plan = frame.plan as usize;
             let id = match event.intention {
@@ -699,16 +797,36 @@ impl Agent {
             };
         }
         let shown = self.show_event(event.op, event.kind, &event.atom);
+        // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
+        let none = if self.program.relevant(&key).is_empty() { "relevant" } else { "applicable" };
         let (id, reason) = match event.intention {
-            Some(id) => (id, format!("no applicable plan for {shown}")),
-            None => {
-                (self.start_intention(), format!("no applicable plan for external event {shown}"))
-            }
+            Some(id) => (id, format!("no {none} plan for {shown}")),
+            None => (self.start_intention(), format!("no {none} plan for external event {shown}")),
         };
         // Back in the poster's variable space, where failure handling looks for it.
         let goal = event.atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
         let (kind, result) = (event.kind, event.result);
         self.fail(id, reason, Some(Failed { kind, goal, result }), env)
+    }
+
+    /// The annotations of a `-!g` event, as Jason 2.5 gives them: `error(kind)` (what
+    /// failed), `error_msg(text)` and `source(self)`.
+    fn failure_annots(&mut self, reason: &str) -> Vec<Term> {
+        let kind = match reason {
+            r if r.starts_with("action ") => "action_failed",
+            r if r.starts_with('.') => "ia_failed",
+            r if r.starts_with("no relevant plan") => "no_relevant",
+            r if r.starts_with("no applicable plan") => "no_applicable",
+            r if r.starts_with("test goal") => "test_goal_failed",
+            r if r.contains("does not hold") => "constraint_failed",
+            _ => "unknown",
+        };
+        let kind = Term::Atom(self.knowledge.symbols.intern(kind));
+        vec![
+            Term::structure(op::ERROR, vec![kind]),
+            Term::structure(op::ERROR_MSG, vec![Term::Str(reason.into())]),
+            source(op::SELF),
+        ]
     }
 
     fn start_intention(&mut self) -> u64 {
@@ -752,14 +870,15 @@ impl Agent {
             Step::Act { id: action, args } => self.act(id, action, &args, env)?,
             Step::Achieve(goal) => self.post_subgoal(id, TriggerKind::Achieve, &goal, env)?,
             Step::Test(pattern) => self.test(id, &pattern, env)?,
-            Step::AddBelief(belief) => {
+            Step::AddBelief { belief, last } => {
                 let belief = instantiate(&belief, &self.top(id).env);
                 self.check_size(&belief, id)?;
                 if !belief.is_ground() {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
-                self.knowledge.add(belief);
+                let (belief, annots) = with_source(&belief, op::SELF);
+                self.knowledge.add_with(belief, annots, last);
                 if !self.raise_belief_events_in(Some(id)) {
                     self.advance(id, env)?;
                 }
@@ -785,6 +904,7 @@ impl Agent {
                     self.fail(id, reason, None, env)?;
                 }
             }
+            other => self.execute_extended(id, other, env)?,
         }
         Ok(())
     }
@@ -864,8 +984,16 @@ impl Agent {
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = compact(&atom);
         let intention = self.intentions.get_mut(&id).expect("live");
-        let mut event =
-            Event { op: TriggerOp::Add, kind, atom, links, intention: Some(id), result: None };
+        let (atom, annots) = with_source(&atom, op::SELF);
+        let mut event = Event {
+            op: TriggerOp::Add,
+            kind,
+            atom,
+            links,
+            intention: Some(id),
+            result: None,
+            annots,
+        };
         let frames = &mut intention.frames;
         let bottom = frames.len() == 1;
         let top = frames.last().expect("a posting intention has a plan");
@@ -884,6 +1012,7 @@ impl Agent {
         intention.state = State::AwaitingPlan;
         let shown = self.show_event(event.op, event.kind, &event.atom);
         self.trace.push(Trace::Event(shown));
+        self.notify_waiters(event.op, event.kind, &event.atom.clone());
         self.events.push_back(event);
         Ok(())
     }
@@ -940,7 +1069,10 @@ impl Agent {
                 Step::Achieve(t) | Step::Test(t) => instantiate(t, &caller.env),
                 // A `+b` / `-b` plan run in the intention that changed the belief: nothing
                 // flows back.
-                Step::AddBelief(_) | Step::DelBelief(_) => {
+                Step::AddBelief { .. }
+                | Step::DelBelief(_)
+                | Step::ReplaceBelief(_)
+                | Step::Internal { .. } => {
                     caller.pc += 1;
                     continue;
                 }
@@ -977,7 +1109,10 @@ impl Agent {
                 // failure; if none of its failure plans applies, the intention is dropped.
                 let relevant = !self.program.relevant(&key).is_empty();
                 let (atom, links) = compact(&f.goal);
-                if relevant && let Some(mut frame) = self.select(key, &atom, &links, env)? {
+                let annots = self.failure_annots(&reason);
+                if relevant
+                    && let Some(mut frame) = self.select(key, &atom, &links, &annots, env)?
+                {
                     frame.result = f.result;
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
                     self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
@@ -1004,8 +1139,14 @@ impl Agent {
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
-                let mut scratch =
-                    Frame { plan: 0, pc: 0, env: Vec::new(), links: Vec::new(), result: None };
+                let mut scratch = Frame {
+                    plan: 0,
+                    pc: 0,
+                    env: Vec::new(),
+                    links: Vec::new(),
+                    result: None,
+                    loops: Vec::new(),
+                };
                 let caller = intention.frames.last_mut().unwrap_or(&mut scratch);
                 let goal = export(&plan.trigger, plan.vars, &frame.links, &frame.env, caller);
                 failed = Some(Failed { kind: plan.kind, goal, result: frame.result });
@@ -1062,4 +1203,16 @@ fn compact(term: &Term) -> (Term, Vec<u32>) {
         Term::Var(i as u32)
     });
     (atom, links)
+}
+
+/// A belief or goal's formula and its annotations, with `source(from)` added unless it names
+/// a source already (`+b[source(other)]`).
+pub(crate) fn with_source(term: &Term, from: crate::Sym) -> (Term, Vec<Term>) {
+    let (term, annots) = term.split_annots();
+    let mut annots = annots.to_vec();
+    let named = annots.iter().any(|a| matches!(a, Term::Struct(s) if s.functor == op::SOURCE));
+    if !named {
+        annots.push(source(from));
+    }
+    (term.clone(), annots)
 }
