@@ -76,7 +76,8 @@ fn a_scenario_that_does_not_parse() {
         (
             "bad-term.json",
             "{ \"beliefs\": [\"p(1,\"] }",
-            "in beliefs, `p(1,`: expected a term at column 5",
+            "in beliefs, `p(1,`: expected a term: a variable, an atom, a number, a string, a \
+             list or `f(args)`, found the end of the input at 1:5",
         ),
         ("not-ground.json", "{ \"goals\": [\"go(X)\"] }", "must be ground"),
     ];

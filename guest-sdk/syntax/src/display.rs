@@ -5,8 +5,10 @@ use std::fmt::{self, Display, Formatter, Write};
 use crate::{Literal, Plan, Step, Term, Trigger, TriggerKind, TriggerOp};
 
 /// Binary operators written infix.
-const INFIX: &[&str] =
-    &["+", "-", "*", "/", "div", "mod", "**", "<", "<=", ">", ">=", "==", "\\==", "=", "&", "|"];
+const INFIX: &[&str] = &[
+    "+", "-", "*", "/", "div", "mod", "**", "<", "<=", ">", ">=", "==", "\\==", "=", "=..", "&",
+    "|",
+];
 
 /// Whether `functor` is written infix when it has two arguments.
 pub(crate) fn is_infix(functor: &str) -> bool {
@@ -38,8 +40,14 @@ impl Display for Named<'_> {
     }
 }
 
+/// Words the parser reads as operators or statements, so atoms spelt so are quoted.
+const KEYWORDS: &[&str] = &["not", "div", "mod", "if", "elif", "else", "while", "for"];
+
 /// Whether `name` can be written as a bare atom.
 fn is_plain_atom(name: &str) -> bool {
+    if KEYWORDS.contains(&name) {
+        return false;
+    }
     let mut chars = name.chars();
     matches!(chars.next(), Some(c) if c.is_ascii_lowercase())
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
@@ -160,7 +168,7 @@ impl Plan {
         let w = Writer { agent, names: &self.var_names };
         let mut out = String::new();
         if let Some(label) = &self.label {
-            let _ = write!(out, "@{label}");
+            let _ = write!(out, "@{}", Term::Atom(label.clone()));
             if !self.annots.is_empty() {
                 let annots = Term::List(self.annots.clone());
                 let _ = write!(out, "{}", annots.named(w.names));
@@ -175,6 +183,28 @@ impl Plan {
         out.push_str(" <- ");
         w.body(&mut out, &self.body);
         out.push('.');
+        out
+    }
+}
+
+impl crate::Agent {
+    /// The whole agent in AgentSpeak syntax, one clause per line: initial beliefs, rules,
+    /// initial goals, then plans. [`crate::parse_agent`] reads it back into the same agent
+    /// (but for Rust guards, which text cannot name).
+    pub fn to_source(&self) -> String {
+        let mut out = String::new();
+        for belief in &self.beliefs {
+            let _ = writeln!(out, "{belief}.");
+        }
+        for rule in &self.rules {
+            let _ = writeln!(out, "{}", rule.to_source(self));
+        }
+        for goal in &self.goals {
+            let _ = writeln!(out, "!{goal}.");
+        }
+        for plan in &self.plans {
+            let _ = writeln!(out, "{}", plan.to_source(self));
+        }
         out
     }
 }
@@ -347,5 +377,13 @@ mod tests {
         let goal = Term::trigger(TriggerOp::Add, TriggerKind::Achieve, Term::Atom("g".into()));
         assert_eq!(goal.to_string(), "{+!g}");
         assert_eq!(goal.as_trigger().map(|t| t.prefix()), Some("+!"));
+    }
+
+    #[test]
+    fn keywords_and_odd_names_are_quoted_so_they_read_back() {
+        let args = vec![Term::Atom("not".into()), Term::Atom("mod".into()), Term::Atom("é".into())];
+        let t = Term::compound("if", args);
+        assert_eq!(t.to_string(), "'if'('not','mod','é')");
+        assert_eq!(crate::parse_term(&t.to_string()).unwrap().term, t);
     }
 }

@@ -10,10 +10,14 @@
 
 #![forbid(unsafe_code)]
 
+pub mod ast;
 mod display;
 mod flat;
 mod flat_body;
+pub mod lex;
+mod lower;
 mod parse;
+pub mod parser;
 mod validate;
 
 pub use flat::{FlatError, Node, flatten, unflatten};
@@ -24,7 +28,7 @@ pub use flat_body::{
 /// The prefix of a strongly negated functor: `~b(X)` is the compound `~b` with argument `X`,
 /// so `b` and `~b` are different beliefs with different triggers (`+~b`), as in Jason.
 pub const STRONG_NEGATION: char = '~';
-pub use parse::{ParseError, Parsed, parse_term};
+pub use parse::{ParseError, Parsed, Pos, parse_agent, parse_term};
 pub use validate::{Place, ValidationError};
 
 /// A logical term.

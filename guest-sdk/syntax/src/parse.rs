@@ -1,16 +1,40 @@
-//! Reading terms written as AgentSpeak text, such as `object_seen(ball, 1.5, -2)` or
-//! `corns_in_robot(N + 1)`: for scenario files and other data given as text.
+//! Reading AgentSpeak text: whole programs (`.asl` files) with [`parse_agent`], and single
+//! terms such as `object_seen(ball, 1.5, -2)` (scenario files) with [`parse_term`].
 
-use crate::Term;
+use crate::parser::SyntaxError;
+use crate::{Agent, Term, lex, lower, parser};
 
-/// A term that could not be read, with the byte offset where reading stopped.
+/// A place in text: 1-based line and column (columns count characters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pos {
+    /// The line, from 1.
+    pub line: u32,
+    /// The column, from 1.
+    pub column: u32,
+}
+
+/// Text that could not be read: what was expected, and where.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("{message} at column {}", .offset + 1)]
+#[error("{message} at {line}:{column}")]
 pub struct ParseError {
-    /// What was expected.
+    /// What was expected (and what was found).
     pub message: String,
-    /// Byte offset into the text.
-    pub offset: usize,
+    /// The line, from 1.
+    pub line: u32,
+    /// The column, from 1.
+    pub column: u32,
+}
+
+impl ParseError {
+    pub(crate) fn new(message: impl Into<String>, at: Pos) -> ParseError {
+        ParseError { message: message.into(), line: at.line, column: at.column }
+    }
+}
+
+impl From<SyntaxError<Pos>> for ParseError {
+    fn from(e: SyntaxError<Pos>) -> ParseError {
+        ParseError::new(e.message, e.span)
+    }
 }
 
 /// A parsed term and the names of its variables (`Term::Var(i)` is `vars[i]`).
@@ -18,245 +42,30 @@ pub struct ParseError {
 pub struct Parsed {
     /// The term.
     pub term: Term,
-    /// Variable names in order of first appearance; `_` gets a fresh name each time.
+    /// Variable names in order of first appearance; each `_` is named `_N` after its index.
     pub vars: Vec<String>,
 }
 
-/// Parses one term; the whole text must be consumed.
+/// Parses one term (or formula, such as `p(X) & X > 1`); the whole text must be consumed.
 pub fn parse_term(text: &str) -> Result<Parsed, ParseError> {
-    let mut p = Parser { text, pos: 0, vars: Vec::new(), depth: 0 };
-    let term = p.expr()?;
-    p.skip_space();
-    if p.pos < text.len() {
-        return Err(p.error("unexpected text after the term"));
-    }
-    Ok(Parsed { term, vars: p.vars })
+    let tokens = lex::lex(text)?;
+    let expr = parser::expression(&tokens)?;
+    let mut scope = lower::Scope::default();
+    let term = lower::term(&expr, &mut scope)?;
+    Ok(Parsed { term, vars: scope.names() })
 }
 
-struct Parser<'a> {
-    text: &'a str,
-    pos: usize,
-    vars: Vec<String>,
-    depth: usize,
-}
-
-/// How deeply terms and expressions may nest in text (the parser recurses).
-const MAX_DEPTH: usize = 100;
-
-impl Parser<'_> {
-    fn error(&self, message: &str) -> ParseError {
-        ParseError { message: message.to_string(), offset: self.pos }
+/// Parses a whole program in Jason's dialect: initial beliefs, rules, initial goals and plans,
+/// in any order. Actions that are not internal (`.name`) become environment actions
+/// ([`crate::ActionDecl::rust`] false), numbered in order of first use. The first syntax
+/// error is returned.
+pub fn parse_agent(text: &str) -> Result<Agent, ParseError> {
+    let tokens = lex::lex(text)?;
+    let (clauses, errors) = parser::clauses(&tokens);
+    if let Some(first) = errors.into_iter().next() {
+        return Err(first.into());
     }
-
-    fn rest(&self) -> &str {
-        &self.text[self.pos..]
-    }
-
-    fn skip_space(&mut self) {
-        let trimmed = self.rest().trim_start();
-        self.pos = self.text.len() - trimmed.len();
-    }
-
-    fn eat(&mut self, token: &str) -> bool {
-        self.skip_space();
-        if self.rest().starts_with(token) {
-            self.pos += token.len();
-            true
-        } else {
-            false
-        }
-    }
-
-    fn expect(&mut self, token: &str) -> Result<(), ParseError> {
-        if self.eat(token) { Ok(()) } else { Err(self.error(&format!("expected `{token}`"))) }
-    }
-
-    fn expr(&mut self) -> Result<Term, ParseError> {
-        self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            return Err(self.error("nested too deeply"));
-        }
-        let result = self.sum();
-        self.depth -= 1;
-        result
-    }
-
-    fn sum(&mut self) -> Result<Term, ParseError> {
-        let mut lhs = self.product()?;
-        loop {
-            let op = if self.eat("+") {
-                "+"
-            } else if self.eat("-") {
-                "-"
-            } else {
-                return Ok(lhs);
-            };
-            let rhs = self.product()?;
-            lhs = Term::compound(op, vec![lhs, rhs]);
-        }
-    }
-
-    fn product(&mut self) -> Result<Term, ParseError> {
-        let mut lhs = self.unary()?;
-        loop {
-            let op = if self.eat("*") {
-                "*"
-            } else if self.eat("/") {
-                "/"
-            } else if self.eat_word("div") {
-                "div"
-            } else if self.eat_word("mod") {
-                "mod"
-            } else {
-                return Ok(lhs);
-            };
-            let rhs = self.unary()?;
-            lhs = Term::compound(op, vec![lhs, rhs]);
-        }
-    }
-
-    fn eat_word(&mut self, word: &str) -> bool {
-        self.skip_space();
-        let rest = self.rest();
-        let after = rest.get(word.len()..).and_then(|s| s.chars().next());
-        if rest.starts_with(word) && !after.is_some_and(|c| c.is_alphanumeric() || c == '_') {
-            self.pos += word.len();
-            true
-        } else {
-            false
-        }
-    }
-
-    fn unary(&mut self) -> Result<Term, ParseError> {
-        if self.eat("-") {
-            self.depth += 1;
-            if self.depth > MAX_DEPTH {
-                return Err(self.error("nested too deeply"));
-            }
-            let inner = self.unary();
-            self.depth -= 1;
-            return Ok(match inner? {
-                Term::Int(i) => Term::Int(-i),
-                Term::Float(x) => Term::Float(-x),
-                other => Term::compound("-", vec![other]),
-            });
-        }
-        self.primary()
-    }
-
-    fn primary(&mut self) -> Result<Term, ParseError> {
-        self.skip_space();
-        let Some(c) = self.rest().chars().next() else {
-            return Err(self.error("expected a term"));
-        };
-        match c {
-            '(' => {
-                self.pos += 1;
-                let inner = self.expr()?;
-                self.expect(")")?;
-                Ok(inner)
-            }
-            '[' => {
-                self.pos += 1;
-                Ok(Term::List(self.items("]")?))
-            }
-            '"' => Ok(Term::Str(self.quoted('"')?)),
-            '\'' => {
-                let name = self.quoted('\'')?;
-                self.compound(name)
-            }
-            c if c.is_ascii_digit() => self.number(),
-            c if c.is_uppercase() || c == '_' => Ok(self.variable()),
-            c if c.is_lowercase() => {
-                let name = self.identifier().to_string();
-                self.compound(name)
-            }
-            _ => Err(self.error("expected a term")),
-        }
-    }
-
-    fn identifier(&mut self) -> &str {
-        let start = self.pos;
-        let len = self.rest().find(|c: char| !(c.is_alphanumeric() || c == '_'));
-        self.pos += len.unwrap_or(self.rest().len());
-        &self.text[start..self.pos]
-    }
-
-    fn variable(&mut self) -> Term {
-        let name = self.identifier().to_string();
-        let name = if name == "_" { format!("_{}", self.vars.len()) } else { name };
-        let found = self.vars.iter().position(|v| *v == name);
-        let index = found.unwrap_or_else(|| {
-            self.vars.push(name);
-            self.vars.len() - 1
-        });
-        Term::Var(index as u32)
-    }
-
-    fn compound(&mut self, name: String) -> Result<Term, ParseError> {
-        if self.rest().starts_with('(') {
-            self.pos += 1;
-            let args = self.items(")")?;
-            return Ok(Term::compound(name, args));
-        }
-        Ok(Term::Atom(name))
-    }
-
-    fn items(&mut self, close: &str) -> Result<Vec<Term>, ParseError> {
-        let mut items = Vec::new();
-        if self.eat(close) {
-            return Ok(items);
-        }
-        loop {
-            items.push(self.expr()?);
-            if self.eat(close) {
-                return Ok(items);
-            }
-            self.expect(",")?;
-        }
-    }
-
-    fn number(&mut self) -> Result<Term, ParseError> {
-        let start = self.pos;
-        let digits = |s: &str| s.find(|c: char| !c.is_ascii_digit()).unwrap_or(s.len());
-        self.pos += digits(self.rest());
-        let fraction = self.rest().starts_with('.')
-            && self.rest()[1..].starts_with(|c: char| c.is_ascii_digit());
-        if fraction {
-            self.pos += 1;
-            self.pos += digits(self.rest());
-        }
-        let text = &self.text[start..self.pos];
-        let bad = ParseError { message: "number out of range".into(), offset: start };
-        if fraction {
-            text.parse().map(Term::Float).map_err(|_| bad)
-        } else {
-            text.parse().map(Term::Int).map_err(|_| bad)
-        }
-    }
-
-    fn quoted(&mut self, quote: char) -> Result<String, ParseError> {
-        let start = self.pos;
-        self.pos += 1;
-        let mut out = String::new();
-        let mut chars = self.rest().char_indices();
-        while let Some((i, c)) = chars.next() {
-            match c {
-                c if c == quote => {
-                    self.pos += i + 1;
-                    return Ok(out);
-                }
-                '\\' => match chars.next() {
-                    Some((_, 'n')) => out.push('\n'),
-                    Some((_, 't')) => out.push('\t'),
-                    Some((_, c)) => out.push(c),
-                    None => break,
-                },
-                c => out.push(c),
-            }
-        }
-        Err(ParseError { message: "unterminated quoted text".into(), offset: start })
-    }
+    Ok(lower::agent(&clauses)?)
 }
 
 #[cfg(test)]
@@ -268,6 +77,10 @@ mod tests {
         parsed.term.named(&parsed.vars).to_string()
     }
 
+    fn error(text: &str) -> String {
+        parse_agent(text).unwrap_err().to_string()
+    }
+
     #[test]
     fn reads_what_display_writes() {
         assert_eq!(show("object_seen(ball, 1.5, -2)"), "object_seen(ball,1.5,-2)");
@@ -276,19 +89,68 @@ mod tests {
         assert_eq!(show("p([1, X, [a]], 'Big one', X)"), "p([1,X,[a]],'Big one',X)");
         assert_eq!(show("go"), "go");
         assert_eq!(show("f(N mod 3, - X)"), "f(N mod 3,-X)");
+        assert_eq!(show("[H|T]"), "[H|T]");
+        assert_eq!(show("~seen(1)[source(percept)]"), "~seen(1)[source(percept)]");
+        assert_eq!(show("p(X) & not q(X) | r"), "(p(X) & not q(X)) | r");
+        assert_eq!(show("2 ** 3 ** 2"), "2 ** (3 ** 2)");
+        assert_eq!(show("{+!g(X)}"), "{+!g(X)}");
         let parsed = parse_term("p(_, _, X)").unwrap();
         assert_eq!(parsed.vars, ["_0", "_1", "X"]);
+        assert_eq!(parse_term("p(_1, _)").unwrap().vars, ["_1", "__1"]);
     }
 
     #[test]
     fn reports_where_it_stopped() {
         let err = parse_term("p(1,").unwrap_err();
-        assert_eq!(err.offset, 4);
-        assert_eq!(err.to_string(), "expected a term at column 5");
+        assert_eq!((err.line, err.column), (1, 5));
+        assert_eq!(
+            err.to_string(),
+            "expected a term: a variable, an atom, a number, a string, a list or `f(args)`, \
+             found the end of the input at 1:5"
+        );
         assert!(parse_term("p(1) q").is_err());
         assert!(parse_term("\"open").unwrap_err().message.contains("unterminated"));
         let deep = format!("{}1{}", "f(".repeat(1000), ")".repeat(1000));
         assert_eq!(parse_term(&deep).unwrap_err().message, "nested too deeply");
         assert_eq!(parse_term(&"-".repeat(1000)).unwrap_err().message, "nested too deeply");
+        let long = vec!["1"; 5000].join(" + ");
+        assert_eq!(parse_term(&long).unwrap_err().message, "too many `+` in a row");
+    }
+
+    #[test]
+    fn deep_programs_are_refused_not_overflowed() {
+        let plan = format!("+!g <- {}a{}.", "if (true) { ".repeat(500), " }".repeat(500));
+        assert!(error(&plan).starts_with("nested too deeply at 1:"));
+        let context = format!("+!g : {}a{} <- b.", "(".repeat(500), ")".repeat(500));
+        assert!(error(&context).starts_with("nested too deeply at 1:"));
+        let wide = format!("+!g : {} <- b.", vec!["a"; 900].join(" & "));
+        assert_eq!(parse_agent(&wide).unwrap().plans[0].context.len(), 900);
+    }
+
+    #[test]
+    fn errors_name_line_and_column() {
+        assert_eq!(
+            error("!start.\n+!start <- a b."),
+            "expected `;` or `.` at the end of the plan, found `b` at 2:14"
+        );
+        assert_eq!(
+            error("go <- wait."),
+            "expected a trigger (`+!g`, `-!g`, `+b`, `-b`, `+?g`, `-?g`) at 1:1"
+        );
+        assert!(error("+!go <- X = .").ends_with("or `f(args)`, found `.` at 1:13"));
+        assert_eq!(
+            error("+!go <- wait"),
+            "expected `;` or `.` at the end of the plan, found the end of the input at 1:13"
+        );
+        assert_eq!(error("b(X)."), "initial beliefs must be ground: no variables at 1:3");
+        assert_eq!(error("+!X <- a."), "`X` is a variable; expected a name at 1:3");
+        assert_eq!(
+            error("+!g : 3 <- a."),
+            "expected a belief, `not`, a relation or an internal action in the condition at 1:7"
+        );
+        assert!(error("+!g <- 3.").starts_with("expected a body step"));
+        assert!(error("+!g <- 3.").ends_with("at 1:8"));
+        assert_eq!(error("/* never closed\n+!g."), "unclosed comment (`/*` without `*/`) at 1:1");
+        assert_eq!(error("+!g <- .print(\"\\x\")."), "unknown escape `\\x` at 1:16");
     }
 }
