@@ -49,7 +49,7 @@ pub mod bindings {
 
 pub use glue::host;
 pub use plan::{Action, Atom, Guard, Plan, guard, kind, not, test};
-pub use profeta_macros::agentspeak;
+pub use profeta_macros::{agentspeak, include_asl};
 pub use profeta_syntax as syntax;
 pub use strategy::{Compiled, Strategy};
 pub use term::{Expr, FromTerm, IntoExpr, Relate, Var, atom, list, var};

@@ -5,9 +5,14 @@ use syntax::{ActionDecl, GuardDecl, Term};
 
 use crate::plan::{ActionFn, Atom, GuardFn, Plan, ground, kind};
 
-/// An agent under construction. Both the operator builder and `agentspeak!` produce one.
+/// An agent under construction. The operator builder, `agentspeak!` and `include_asl!` all
+/// produce one.
 #[derive(Default)]
 pub struct Strategy {
+    /// A program given whole (`include_asl!`); the builder's clauses come after it.
+    base: syntax::Agent,
+    /// Rust code for actions the program calls, by name and arity.
+    rust_actions: Vec<(String, u32, ActionFn)>,
     beliefs: Vec<Term>,
     goals: Vec<Term>,
     plans: Vec<Plan>,
@@ -17,6 +22,37 @@ impl Strategy {
     /// An empty strategy.
     pub fn new() -> Strategy {
         Strategy::default()
+    }
+
+    /// A strategy starting from a whole program, such as one parsed by `include_asl!`: its
+    /// beliefs, rules, goals, plans and actions are kept as they are, and whatever the builder
+    /// adds comes after them.
+    ///
+    /// # Panics
+    ///
+    /// If the agent declares guards: their Rust code cannot come with plain data.
+    pub fn from_agent(agent: syntax::Agent) -> Strategy {
+        assert!(
+            agent.guards.is_empty(),
+            "Strategy::from_agent: an agent given as data has no guard code"
+        );
+        Strategy { base: agent, ..Strategy::default() }
+    }
+
+    /// Implements action `name/arity` in Rust: the program's steps calling it run `code` in
+    /// the strategy instead of asking the environment. `code` gets the evaluated arguments and
+    /// fails the action with `Err(reason)`.
+    ///
+    /// [`Strategy::compile`] panics if no plan calls `name` with `arity` arguments, so a
+    /// misspelt name is caught at load (and by a native test calling `compile`).
+    pub fn rust_action(
+        mut self,
+        name: &str,
+        arity: u32,
+        code: impl Fn(&[Term]) -> Result<(), String> + 'static,
+    ) -> Strategy {
+        self.rust_actions.push((name.to_string(), arity, std::rc::Rc::new(code)));
+        self
     }
 
     /// Adds an initial belief (ground: no variables).
@@ -44,17 +80,23 @@ impl Strategy {
     }
 
     /// Numbers everything: the program as data, and the code its guards and actions run.
+    ///
+    /// # Panics
+    ///
+    /// If a [`Strategy::rust_action`] names an action no plan calls.
     pub fn compile(self) -> Compiled {
-        let mut tables = Tables::default();
-        let plans = self.plans.into_iter().map(|p| p.compile(&mut tables)).collect();
-        let program = syntax::Agent {
-            beliefs: self.beliefs,
-            rules: Vec::new(),
-            goals: self.goals,
-            plans,
-            actions: tables.actions,
-            guards: tables.guards,
-        };
+        let mut program = self.base;
+        let mut tables = Tables::with_actions(std::mem::take(&mut program.actions));
+        program.plans.extend(self.plans.into_iter().map(|p| p.compile(&mut tables)));
+        for (name, arity, code) in self.rust_actions {
+            if !tables.implement(&name, arity, code) {
+                panic!("rust_action: no plan calls the action `{name}` with {arity} argument(s)");
+            }
+        }
+        program.beliefs.extend(self.beliefs);
+        program.goals.extend(self.goals);
+        program.actions = tables.actions;
+        program.guards = tables.guards;
         Compiled { program, guards: tables.guard_code, actions: tables.action_code }
     }
 }
@@ -82,21 +124,9 @@ impl Compiled {
         }
     }
 
-    /// The program in AgentSpeak syntax, one plan per line (for docs, tests and logs).
+    /// The program in AgentSpeak syntax, one clause per line (for docs, tests and logs).
     pub fn to_source(&self) -> String {
-        let p = &self.program;
-        let mut out = String::new();
-        for b in &p.beliefs {
-            out.push_str(&format!("{b}.\n"));
-        }
-        for g in &p.goals {
-            out.push_str(&format!("!{g}.\n"));
-        }
-        for plan in &p.plans {
-            out.push_str(&plan.to_source(p));
-            out.push('\n');
-        }
-        out
+        self.program.to_source()
     }
 }
 
@@ -110,6 +140,21 @@ pub(crate) struct Tables {
 }
 
 impl Tables {
+    /// Tables starting with the environment actions of a program given whole.
+    fn with_actions(actions: Vec<ActionDecl>) -> Tables {
+        let action_code = actions.iter().map(|_| None).collect();
+        Tables { actions, action_code, ..Tables::default() }
+    }
+
+    /// Gives action `name/arity` Rust code; false if the program has no such action.
+    fn implement(&mut self, name: &str, arity: u32, code: ActionFn) -> bool {
+        let same = |a: &ActionDecl| a.name == name && a.arity == arity;
+        let Some(i) = self.actions.iter().position(same) else { return false };
+        self.actions[i].rust = true;
+        self.action_code[i] = Some(code);
+        true
+    }
+
     /// The id of action `name/arity`, registering it on first use.
     pub(crate) fn action(&mut self, name: &str, arity: u32, code: Option<ActionFn>) -> u32 {
         let same = |a: &ActionDecl| a.name == name && a.arity == arity;

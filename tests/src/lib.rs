@@ -10,6 +10,7 @@ use std::sync::OnceLock;
 /// The strategy packages the tests use, built together in one cargo invocation.
 const GUESTS: &[&str] = &[
     "arms",
+    "asl-hello",
     "bench-guards",
     "corn2010",
     "figure6",

@@ -4,6 +4,7 @@
 //! on the functions the strategy declared with `profeta_sdk::declare!` (module `expand`), so the Rust
 //! type checker does the semantic checks: names, arities, and what each functor may be used as.
 
+mod asl;
 mod ast;
 mod expand;
 mod parse;
@@ -71,4 +72,30 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn agentspeak(input: TokenStream) -> TokenStream {
     expand::expand(input.into()).into()
+}
+
+/// Includes a strategy written in an `.asl` file (Jason's dialect of AgentSpeak), parsed at
+/// compile time, and evaluates to a `profeta_sdk::Strategy`.
+///
+/// The path is relative to the crate's `CARGO_MANIFEST_DIR` (else to the directory of the
+/// file calling the macro). A syntax error is a compile error naming `file:line:column`; the
+/// file is tracked, so cargo rebuilds the crate when it changes. The parsed agent is written
+/// out as Rust code, so the component does no parsing at load: the program the host gets is
+/// exactly the parsed one. Every action the file calls that is not internal (`.print`) is an
+/// environment action, unless the strategy gives it Rust code with
+/// `Strategy::rust_action`:
+///
+/// ```ignore
+/// fn strategy() -> profeta_sdk::Strategy {
+///     profeta_sdk::include_asl!("hello.asl")
+///         .rust_action("log_count", 1, |args| Ok(profeta_sdk::host::info(&format!("{args:?}"))))
+/// }
+/// ```
+///
+/// Unlike `agentspeak!`, names are not checked against `declare!`: the file is plain
+/// AgentSpeak, and it may use all of it (rules, annotations, `if`/`while`/`for`, internal
+/// actions, `!!`, `-+`, strong negation, quoted atoms).
+#[proc_macro]
+pub fn include_asl(input: TokenStream) -> TokenStream {
+    asl::expand(input.into()).into()
 }

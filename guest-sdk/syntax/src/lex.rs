@@ -21,6 +21,9 @@ pub enum Tok {
     Float(f64),
     /// A string literal, escapes resolved.
     Str(String),
+    /// `.name` written without space: an internal action's name, without its dot. (Token
+    /// streams without spacing information may give `.` then [`Tok::Name`] instead.)
+    Internal(String),
     /// An operator or delimiter, one of [`PUNCTS`].
     Punct(&'static str),
     /// The end of the input.
@@ -124,6 +127,13 @@ impl Lexer {
             '\'' => self.quoted('\'').map(Tok::Quoted),
             c if c.is_ascii_digit() => self.number(),
             c if c.is_alphabetic() || c == '_' => Ok(self.identifier()),
+            '.' if self.peek(1).is_some_and(|c| c.is_lowercase()) => {
+                self.bump();
+                match self.identifier() {
+                    Tok::Name(name) => Ok(Tok::Internal(name)),
+                    _ => unreachable!("a lower-case letter starts a name"),
+                }
+            }
             _ => self.punct(),
         }
     }
@@ -189,7 +199,8 @@ impl Lexer {
         }
         let bad = || ParseError::new(format!("number `{text}` out of range"), start);
         if float {
-            text.parse().map(Tok::Float).map_err(|_| bad())
+            let x: f64 = text.parse().map_err(|_| bad())?;
+            if x.is_finite() { Ok(Tok::Float(x)) } else { Err(bad()) }
         } else {
             text.parse().map(Tok::Int).map_err(|_| bad())
         }
@@ -242,7 +253,7 @@ mod tests {
     fn splits_operators_longest_first() {
         use Tok::Punct as P;
         assert_eq!(
-            toks("X \\== Y =.. L <- a :- b<=c -+d"),
+            toks("X \\== Y =.. L <- a :- b<=c -+d.e. f"),
             [
                 Tok::Var("X".into()),
                 P("\\=="),
@@ -258,6 +269,9 @@ mod tests {
                 P("-"),
                 P("+"),
                 name("d"),
+                Tok::Internal("e".into()),
+                P("."),
+                name("f"),
                 Tok::End
             ]
         );

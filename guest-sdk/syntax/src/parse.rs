@@ -142,6 +142,10 @@ mod tests {
             error("+!go <- wait"),
             "expected `;` or `.` at the end of the plan, found the end of the input at 1:13"
         );
+        assert_eq!(
+            error("+!g <- .print(a) .print(b)."),
+            "expected `;` or `.` at the end of the plan, found `.print` at 1:18"
+        );
         assert_eq!(error("b(X)."), "initial beliefs must be ground: no variables at 1:3");
         assert_eq!(error("+!X <- a."), "`X` is a variable; expected a name at 1:3");
         assert_eq!(

@@ -114,6 +114,7 @@ impl<'t, S: Copy> Parser<'t, S> {
         let found = match self.peek() {
             Tok::Name(s) | Tok::Var(s) => format!("`{s}`"),
             Tok::Quoted(s) => format!("`'{s}'`"),
+            Tok::Internal(s) => format!("`.{s}`"),
             Tok::Int(i) => format!("`{i}`"),
             Tok::Float(x) => format!("`{x}`"),
             Tok::Str(_) => "a string".to_string(),
@@ -418,6 +419,7 @@ impl<'t, S: Copy> Parser<'t, S> {
             }
             Tok::Punct("[") => return self.list(),
             Tok::Punct("{") => return self.trigger_term(),
+            Tok::Internal(_) => return self.internal(),
             Tok::Punct(".") if matches!(self.token(1).tok, Tok::Name(_)) => {
                 return self.internal();
             }
@@ -509,8 +511,14 @@ impl<'t, S: Copy> Parser<'t, S> {
 
     /// `.name` or `.name(args)`.
     fn internal(&mut self) -> PResult<Expr<S>, S> {
-        let span = self.bump().span;
-        let Tok::Name(name) = &self.bump().tok else { unreachable!("checked by the caller") };
+        let span = self.span();
+        let name = match &self.bump().tok {
+            Tok::Internal(name) => name,
+            _ => match &self.bump().tok {
+                Tok::Name(name) => name,
+                _ => unreachable!("checked by the caller"),
+            },
+        };
         let args = match self.eat("(") {
             Some(_) => self.items(")", "expected `,` or `)` after the argument")?,
             None => Vec::new(),

@@ -1,0 +1,3 @@
+fn main() {
+    let _ = profeta_sdk::include_asl!("include_asl_error.asl");
+}
