@@ -5,9 +5,8 @@
 //! type checker does the semantic checks: names, arities, and what each functor may be used as.
 
 mod asl;
-mod ast;
 mod expand;
-mod parse;
+mod tokens;
 
 use proc_macro::TokenStream;
 
@@ -48,7 +47,8 @@ use proc_macro::TokenStream;
 ///
 /// # Grammar
 ///
-/// A sequence of clauses, each ending with `.`:
+/// The macro reads its input with the same parser as `include_asl!` (`profeta_syntax::parser`,
+/// fed Rust tokens with their spans), then expands the constructs the operator builder has:
 ///
 /// | clause                                   | expands to                            |
 /// |------------------------------------------|---------------------------------------|
@@ -67,8 +67,14 @@ use proc_macro::TokenStream;
 ///   compound terms (`pos(1, 2)`), and arithmetic with `+ - * / mod` and parentheses.
 ///
 /// A functor without arguments may drop its parentheses (`+!go`). A plan's variables are its
-/// own. Lists have no tail syntax (`[H|T]`), and Jason's internal actions (`.print`) are not
-/// supported. Write `X < -1` with a space: `<-` always starts the body.
+/// own. Write `X < -1` with a space: `<-` always starts the body (Rust joins `<` and `-`).
+///
+/// The rest of Jason's language parses but is a compile error here, because the builder has no
+/// operator for it: rules, annotations, strong negation, `|` and `not (..)` in contexts,
+/// internal actions (`.print`), `!!g`, `-+b`, `+>b`, `-?g` triggers, `if`/`while`/`for`, list
+/// tails `[H|T]`, `div` and `**`, trigger terms. Rust's tokenizer cannot express quoted atoms
+/// (`'Big'` is a char literal) nor `\==`. Write such programs in an `.asl` file and use
+/// [`include_asl!`].
 #[proc_macro]
 pub fn agentspeak(input: TokenStream) -> TokenStream {
     expand::expand(input.into()).into()

@@ -191,7 +191,7 @@ pub struct Plan<S> {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Clause<S> {
     /// `b(args).`: an initial belief.
-    Belief(Expr<S>),
+    InitialBelief(Expr<S>),
     /// `head :- body.`
     Rule {
         /// The head.
@@ -200,7 +200,7 @@ pub enum Clause<S> {
         body: Expr<S>,
     },
     /// `!g.`: an initial goal.
-    Goal(Expr<S>),
+    InitialGoal(Expr<S>),
     /// A plan.
     Plan(Plan<S>),
 }

@@ -69,11 +69,11 @@ struct Lower {
 impl Lower {
     fn clause<S: Copy>(&mut self, clause: &Clause<S>) -> PResult<(), S> {
         match clause {
-            Clause::Belief(b) => {
+            Clause::InitialBelief(b) => {
                 let belief = ground(b, "initial beliefs")?;
                 self.agent.beliefs.push(belief);
             }
-            Clause::Goal(g) => {
+            Clause::InitialGoal(g) => {
                 let goal = ground(g, "initial goals")?;
                 self.agent.goals.push(goal);
             }

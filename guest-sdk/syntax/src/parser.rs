@@ -163,7 +163,7 @@ impl<'t, S: Copy> Parser<'t, S> {
         if self.eat("!").is_some() {
             let goal = self.literal()?;
             self.end("initial goal")?;
-            return Ok(Clause::Goal(goal));
+            return Ok(Clause::InitialGoal(goal));
         }
         let start = self.span();
         if !matches!(self.peek(), Tok::Name(_) | Tok::Quoted(_) | Tok::Punct("~")) {
@@ -179,7 +179,7 @@ impl<'t, S: Copy> Parser<'t, S> {
             return Err(SyntaxError { message: TRIGGER.into(), span: start });
         }
         self.end("initial belief")?;
-        Ok(Clause::Belief(head))
+        Ok(Clause::InitialBelief(head))
     }
 
     fn end(&mut self, what: &str) -> PResult<S, S> {
