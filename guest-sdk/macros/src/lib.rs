@@ -4,9 +4,9 @@
 //! on the functions the strategy declared with `profeta_sdk::declare!` (module `expand`), so the Rust
 //! type checker does the semantic checks: names, arities, and what each functor may be used as.
 
-mod ast;
+mod asl;
 mod expand;
-mod parse;
+mod tokens;
 
 use proc_macro::TokenStream;
 
@@ -47,7 +47,8 @@ use proc_macro::TokenStream;
 ///
 /// # Grammar
 ///
-/// A sequence of clauses, each ending with `.`:
+/// The macro reads its input with the same parser as `include_asl!` (`profeta_syntax::parser`,
+/// fed Rust tokens with their spans), then expands the constructs the operator builder has:
 ///
 /// | clause                                   | expands to                            |
 /// |------------------------------------------|---------------------------------------|
@@ -66,9 +67,41 @@ use proc_macro::TokenStream;
 ///   compound terms (`pos(1, 2)`), and arithmetic with `+ - * / mod` and parentheses.
 ///
 /// A functor without arguments may drop its parentheses (`+!go`). A plan's variables are its
-/// own. Lists have no tail syntax (`[H|T]`), and Jason's internal actions (`.print`) are not
-/// supported. Write `X < -1` with a space: `<-` always starts the body.
+/// own. Write `X < -1` with a space: `<-` always starts the body (Rust joins `<` and `-`).
+///
+/// The rest of Jason's language parses but is a compile error here, because the builder has no
+/// operator for it: rules, annotations, strong negation, `|` and `not (..)` in contexts,
+/// internal actions (`.print`), `!!g`, `-+b`, `+>b`, `-?g` triggers, `if`/`while`/`for`, list
+/// tails `[H|T]`, `div` and `**`, trigger terms. Rust's tokenizer cannot express quoted atoms
+/// (`'Big'` is a char literal) nor `\==`. Write such programs in an `.asl` file and use
+/// [`include_asl!`].
 #[proc_macro]
 pub fn agentspeak(input: TokenStream) -> TokenStream {
     expand::expand(input.into()).into()
+}
+
+/// Includes a strategy written in an `.asl` file (Jason's dialect of AgentSpeak), parsed at
+/// compile time, and evaluates to a `profeta_sdk::Strategy`.
+///
+/// The path is relative to the crate's `CARGO_MANIFEST_DIR` (else to the directory of the
+/// file calling the macro). A syntax error is a compile error naming `file:line:column`; the
+/// file is tracked, so cargo rebuilds the crate when it changes. The parsed agent is written
+/// out as Rust code, so the component does no parsing at load: the program the host gets is
+/// exactly the parsed one. Every action the file calls that is not internal (`.print`) is an
+/// environment action, unless the strategy gives it Rust code with
+/// `Strategy::rust_action`:
+///
+/// ```ignore
+/// fn strategy() -> profeta_sdk::Strategy {
+///     profeta_sdk::include_asl!("hello.asl")
+///         .rust_action("log_count", 1, |args| Ok(profeta_sdk::host::info(&format!("{args:?}"))))
+/// }
+/// ```
+///
+/// Unlike `agentspeak!`, names are not checked against `declare!`: the file is plain
+/// AgentSpeak, and it may use all of it (rules, annotations, `if`/`while`/`for`, internal
+/// actions, `!!`, `-+`, strong negation, quoted atoms).
+#[proc_macro]
+pub fn include_asl(input: TokenStream) -> TokenStream {
+    asl::expand(input.into()).into()
 }
