@@ -68,7 +68,26 @@ pub fn component(package: &str) -> PathBuf {
     path
 }
 
+/// The component of conformance program `name` (`strategies/conformance/asl/NAME.asl`),
+/// building them all on first use.
+pub fn conformance_component(name: &str) -> PathBuf {
+    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    let dir = BUILT
+        .get_or_init(|| cargo_build(&["-p", "conformance", "--examples"]))
+        .as_ref()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let path = dir.join("examples").join(format!("{name}.wasm"));
+    assert!(path.exists(), "{} was not built", path.display());
+    path
+}
+
 fn build_guests() -> Result<PathBuf, String> {
+    let packages: Vec<&str> = GUESTS.iter().flat_map(|p| ["-p", p]).collect();
+    cargo_build(&packages)
+}
+
+/// Builds guests for wasm32-wasip2 (release) with `args` selecting what.
+fn cargo_build(args: &[&str]) -> Result<PathBuf, String> {
     let target_dir = guest_target_dir();
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut command = Command::new(cargo);
@@ -80,9 +99,7 @@ fn build_guests() -> Result<PathBuf, String> {
         "wasm32-wasip2",
     ]);
     command.arg("--target-dir").arg(&target_dir);
-    GUESTS.iter().for_each(|p| {
-        command.args(["-p", p]);
-    });
+    command.args(args);
     let output = command.output().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !output.status.success() {
         let stderr = String::from_utf8_lossy(&output.stderr);

@@ -137,9 +137,10 @@ fn prints(agent: &syntax::Agent) -> Vec<String> {
 #[test]
 fn print_concatenates_and_unquotes_strings() {
     let plan = achieve("start", |c| {
-        (vec![], vec![c.print(&["\"x = \"", "1 + 1", "\" \"", "f(\"s\", 2.0)"])])
+        (vec![], vec![c.print(&["\"x = \"", "1 + 1", "\" \"", "f(\"s\", 2.0, 2.5)"])])
     });
-    assert_eq!(prints(&program(&[], vec![plan])), ["x = 2 f(\"s\",2.0)"]);
+    // Whole numbers print without a fraction, as Jason's doubles do.
+    assert_eq!(prints(&program(&[], vec![plan])), ["x = 2 f(\"s\",2,2.5)"]);
 }
 
 /// `parent(tom, bob). parent(bob, ann). parent(ann, joe).` and the ancestor rules.
@@ -207,7 +208,7 @@ fn internal_actions_answer_in_contexts_and_bodies() {
         ];
         (context, body)
     });
-    assert_eq!(prints(&program(&["b(1)", "b(2)"], vec![plan])), ["1 3 [a,b,c] [1,2,3] 2 9 2"]);
+    assert_eq!(prints(&program(&["b(1)", "b(2)"], vec![plan])), ["1 3 [a,a,b,c] [1,2,3] 2 9 2"]);
 }
 
 #[test]

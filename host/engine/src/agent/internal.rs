@@ -102,7 +102,6 @@ impl Agent {
                 Term::List(items) => {
                     let mut items = items.to_vec();
                     items.sort_by(|a, b| order(a, b, &self.knowledge.symbols));
-                    items.dedup();
                     one(sorted, Term::List(items.into()))
                 }
                 _ => Err(format!("{} is not a list", self.show(list))),
@@ -203,13 +202,13 @@ impl Agent {
     }
 
     /// What `.print` writes for `args`: Jason's way, the arguments one after the other,
-    /// strings without their quotes, whole floats without a fraction.
+    /// strings without their quotes (quoted inside terms), whole numbers without a fraction
+    /// (Jason's numbers are all doubles, shown as integers when they are whole).
     pub(super) fn print_text(&self, args: &[Term]) -> String {
         args.iter()
-            .map(|a| match a {
+            .map(|a| match whole_numbers(a) {
                 Term::Str(s) => s.to_string(),
-                Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => format!("{}", *x as i64),
-                other => self.show(other),
+                other => self.show(&other),
             })
             .collect()
     }
@@ -230,4 +229,14 @@ fn concat(parts: &[Term]) -> Option<Term> {
         })
         .collect();
     text.map(|t| Term::Str(t.into()))
+}
+
+/// `term` with every whole float as an integer.
+fn whole_numbers(term: &Term) -> Term {
+    match term {
+        Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Term::Int(*x as i64),
+        Term::Struct(s) => Term::structure(s.functor, s.args.iter().map(whole_numbers).collect()),
+        Term::List(items) => Term::List(items.iter().map(whole_numbers).collect()),
+        other => other.clone(),
+    }
 }

@@ -1021,9 +1021,12 @@ impl Agent {
     fn test(&mut self, id: u64, pattern: &Term, env: &mut dyn Environment) -> Result<(), Fault> {
         let mut frame_env = std::mem::take(&mut self.top_mut(id).env);
         let pattern = instantiate(pattern, &frame_env);
-        let found = self.knowledge.beliefs.query(&pattern, &mut frame_env, &mut Vec::new());
+        // The beliefs and the rules, as in a context.
+        let query = [crate::program::Literal::Belief(pattern.clone())];
+        let place = format!("the test goal ?{}", pattern.show(&self.knowledge.symbols));
+        let found = self.solve_first(&query, &mut frame_env, env, &place);
         self.top_mut(id).env = frame_env;
-        if found.is_some() {
+        if found? {
             return self.advance(id, env);
         }
         let relevant = signature(&pattern).is_some_and(|sig| {
