@@ -67,6 +67,11 @@ pub mod op {
     pub const ERROR: Sym = Sym(23);
     pub const ERROR_MSG: Sym = Sym(24);
 
+    /// Whether `f` is an arithmetic operator (`+`, `-`, `*`, `/`, `div`, `mod`, `**`).
+    pub fn is_arithmetic(f: Sym) -> bool {
+        (ADD.0..=POW.0).contains(&f.0)
+    }
+
     /// Whether `f` is a relational operator the engine evaluates (`<`, `==`, `=`, ...).
     pub fn is_relation(f: Sym) -> bool {
         (GT.0..=UNIFY.0).contains(&f.0) || f == UNIV

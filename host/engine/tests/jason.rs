@@ -582,3 +582,16 @@ fn selection_functions_can_be_replaced_from_rust() {
     }
     assert_eq!(printed, ["second"]);
 }
+
+#[test]
+fn expressions_in_a_belief_pattern_are_evaluated_first() {
+    let plan = achieve("start", |c| {
+        let n = c.t("N");
+        let context = vec![
+            Literal::Relation(syntax::Term::compound("=", vec![n, c.t("7")])),
+            c.belief("fact(N mod 5, V)"),
+        ];
+        (context, vec![c.print(&["V"])])
+    });
+    assert_eq!(prints(&program(&["fact(2, two)", "fact(7, seven)"], vec![plan])), ["two"]);
+}

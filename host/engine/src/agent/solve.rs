@@ -192,7 +192,16 @@ impl Agent {
         found: &mut Found<'_>,
     ) -> Result<bool, Fault> {
         // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it.
-        let pattern = deref(pattern, env).clone();
+        let mut pattern = deref(pattern, env).clone();
+        // Arguments that are expressions (`fact(C mod 10000, V)`) are evaluated first, as
+        // Jason does.
+        if pattern
+            .args()
+            .iter()
+            .any(|a| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor)))
+        {
+            pattern = instantiate(&pattern, env);
+        }
         if let Some(formula) = formula(&pattern) {
             let goals = Goals { literals: &formula, then: Some(&next) };
             return self.solve(goals, env, trail, world, search, found);
