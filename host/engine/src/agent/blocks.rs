@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 use profeta_syntax::{TriggerKind, TriggerOp};
 
 use super::internal::ACTING;
-use super::solve::Search;
+use super::solve::{Search, Where};
 use super::{Agent, Environment, Fault, Loop, State, Trace};
 use crate::program::Step;
 use crate::term::Term;
@@ -40,7 +40,7 @@ impl Agent {
             Step::Branch { condition, otherwise } => {
                 let mut bindings = std::mem::take(&mut self.top_mut(id).env);
                 let place = self.place(id, "an `if` condition");
-                let holds = self.solve_first(&condition, &mut bindings, env, &place);
+                let holds = self.solve_first(&condition, &mut bindings, env, place);
                 self.top_mut(id).env = bindings;
                 if holds? { self.advance(id, env) } else { self.jump(id, otherwise, env) }
             }
@@ -54,14 +54,14 @@ impl Agent {
             Step::WhileTest { condition, exit } => {
                 let mut bindings = self.loop_start(id);
                 let place = self.place(id, "a `while` condition");
-                let holds = self.solve_first(&condition, &mut bindings, env, &place)?;
+                let holds = self.solve_first(&condition, &mut bindings, env, place)?;
                 self.top_mut(id).env = bindings;
                 if holds { self.advance(id, env) } else { self.jump(id, exit, env) }
             }
             Step::ForSolve(condition) => {
                 let mut bindings = self.loop_start(id);
                 let place = self.place(id, "a `for` condition");
-                let solutions = self.solve_all(&condition, &mut bindings, env, &place)?;
+                let solutions = self.solve_all(&condition, &mut bindings, env, place)?;
                 let top = self.top_mut(id);
                 top.loops.last_mut().expect("entered").solutions = solutions.into();
                 self.advance(id, env)
@@ -103,9 +103,8 @@ impl Agent {
         self.advance_finished(id, env)
     }
 
-    fn place(&self, id: u64, what: &str) -> String {
-        let plan = &self.program.plans[self.top(id).plan as usize];
-        format!("{what} of `{}`", plan.source)
+    fn place<'w>(&self, id: u64, what: &'w str) -> Where<'w> {
+        Where::Body(self.top(id).plan, what)
     }
 
     /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes.
@@ -151,8 +150,8 @@ impl Agent {
             return self.act_internally(id, name, &args, env);
         }
         let mut bindings = std::mem::take(&mut self.top_mut(id).env);
-        let place = self.place(id, &format!("`.{name}`"));
-        let answer = self.query_internal(name, &args, &mut bindings, env, &mut Search::new(&place));
+        let place = self.place(id, "an internal action");
+        let answer = self.query_internal(name, &args, &mut bindings, env, &mut Search::new(place));
         let mut trail = Vec::new();
         let bound = match answer? {
             Ok(solutions) => solutions

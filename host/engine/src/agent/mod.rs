@@ -741,8 +741,8 @@ impl Agent {
                 continue;
             }
             let context = plan.context.clone();
-            let place = format!("the context of `{}`", plan.source);
-            if self.solve_first(&context, &mut bindings, env, &place)? {
+            let place = solve::Where::Context(id);
+            if self.solve_first(&context, &mut bindings, env, place)? {
                 let links = links.to_vec();
                 let frame = Frame {
                     plan: id,
@@ -1023,8 +1023,7 @@ impl Agent {
         let pattern = instantiate(pattern, &frame_env);
         // The beliefs and the rules, as in a context.
         let query = [crate::program::Literal::Belief(pattern.clone())];
-        let place = format!("the test goal ?{}", pattern.show(&self.knowledge.symbols));
-        let found = self.solve_first(&query, &mut frame_env, env, &place);
+        let found = self.solve_first(&query, &mut frame_env, env, solve::Where::TestGoal);
         self.top_mut(id).env = frame_env;
         if found? {
             return self.advance(id, env);

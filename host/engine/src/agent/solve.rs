@@ -32,16 +32,27 @@ impl<'a> Goals<'a> {
 /// What to do with a solution: `Ok(true)` stops the search (keeping its bindings).
 pub(super) type Found<'f> = dyn FnMut(&mut Agent, &mut Bindings) -> Result<bool, Fault> + 'f;
 
-/// Where a search is, for messages about quotas.
+/// Where a search runs, for messages about quotas; named only when a message needs it (the
+/// search itself must not pay for it).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Where<'a> {
+    /// Plan `.0`'s context.
+    Context(u32),
+    /// Something in plan `.0`'s body, e.g. "an `if` condition" or "`.count`".
+    Body(u32, &'a str),
+    /// A test goal.
+    TestGoal,
+}
+
+/// A search under way: where, and how deeply rules call rules.
 pub(super) struct Search<'a> {
-    /// E.g. "the context of `+!g : p <- q.`".
-    pub place: &'a str,
+    pub at: Where<'a>,
     depth: usize,
 }
 
 impl<'a> Search<'a> {
-    pub fn new(place: &'a str) -> Search<'a> {
-        Search { place, depth: 0 }
+    pub fn new(at: Where<'a>) -> Search<'a> {
+        Search { at, depth: 0 }
     }
 }
 
@@ -53,10 +64,10 @@ impl Agent {
         literals: &[Literal],
         env: &mut Bindings,
         world: &mut dyn Environment,
-        place: &str,
+        at: Where<'_>,
     ) -> Result<bool, Fault> {
         let mut trail = Vec::new();
-        let mut search = Search::new(place);
+        let mut search = Search::new(at);
         self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| Ok(true))
     }
 
@@ -67,11 +78,11 @@ impl Agent {
         literals: &[Literal],
         env: &mut Bindings,
         world: &mut dyn Environment,
-        place: &str,
+        at: Where<'_>,
     ) -> Result<Vec<Bindings>, Fault> {
         let mut solutions = Vec::new();
         let mut trail = Vec::new();
-        let mut search = Search::new(place);
+        let mut search = Search::new(at);
         let size = env.len();
         self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, env| {
             solutions.push(env.clone());
@@ -211,7 +222,7 @@ impl Agent {
         let mut k = 0;
         while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
             k += 1;
-            self.count_match(search.place)?;
+            self.count_match(search.at)?;
             if belief.matches(&pattern, env, trail)
                 && self.solve(next, env, trail, world, search, found)?
             {
@@ -224,13 +235,13 @@ impl Agent {
             return Ok(false);
         }
         if search.depth >= MAX_RULE_DEPTH {
-            let (name, place) = (&self.name, search.place);
+            let (name, place) = (&self.name, self.describe(search.at));
             return Err(Fault(format!(
                 "strategy `{name}`: rules call rules more than {MAX_RULE_DEPTH} deep in {place}"
             )));
         }
         for rule in rules {
-            self.count_match(search.place)?;
+            self.count_match(search.at)?;
             // The rule's variables, renamed into fresh slots above the frame's.
             let base = env.len() as u32;
             env.resize(env.len() + rule.vars as usize, None);
@@ -253,11 +264,21 @@ impl Agent {
         Ok(false)
     }
 
-    fn count_match(&mut self, place: &str) -> Result<(), Fault> {
+    /// Where `at` is, in words.
+    fn describe(&self, at: Where<'_>) -> String {
+        let source = |plan: u32| &self.program.plans[plan as usize].source;
+        match at {
+            Where::Context(plan) => format!("the context of `{}`", source(plan)),
+            Where::Body(plan, what) => format!("{what} of `{}`", source(plan)),
+            Where::TestGoal => "a test goal".into(),
+        }
+    }
+
+    fn count_match(&mut self, at: Where<'_>) -> Result<(), Fault> {
         self.matches += 1;
         if self.matches > self.quotas.matches_per_cycle {
             let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
-            let place = format!(" in {place}");
+            let place = format!(" in {}", self.describe(at));
             return Err(self.over("beliefs tried in contexts in one cycle", n, limit, &place));
         }
         Ok(())
