@@ -26,6 +26,10 @@
 //! The host runs the reasoning cycle; the component only hands over its program at load and
 //! answers calls to Rust guards and Rust actions.
 
+mod body;
+mod compile;
+mod context;
+pub mod ia;
 pub mod plan;
 pub mod robot;
 mod strategy;
@@ -48,16 +52,24 @@ pub mod bindings {
 }
 
 pub use glue::host;
-pub use plan::{Action, Atom, Guard, Plan, guard, kind, not, test};
+pub use plan::{
+    Action, Atom, Guard, Plan, add_last, event, for_each, guard, kind, not, or, repeat_while,
+    replace, strong_not, test, when,
+};
 pub use profeta_macros::{agentspeak, include_asl};
 pub use profeta_syntax as syntax;
 pub use strategy::{Compiled, Strategy};
-pub use term::{Expr, FromTerm, IntoExpr, Relate, Var, atom, list, var};
+pub use term::{
+    Arith, Expr, FromTerm, IntoArgs, IntoExpr, Relate, Var, atom, compound, cons, list, source, var,
+};
 
 /// Everything a strategy file needs in scope.
 pub mod prelude {
-    pub use crate::plan::{guard, not, test};
-    pub use crate::{Relate, Strategy, atom, list, var};
+    pub use crate::ia;
+    pub use crate::plan::{
+        add_last, event, for_each, guard, not, or, repeat_while, replace, strong_not, test, when,
+    };
+    pub use crate::{Arith, Relate, Strategy, atom, compound, cons, list, source, var};
 }
 
 /// Declares a strategy's vocabulary: one function per belief, goal, action and named guard,

@@ -1,17 +1,25 @@
-//! The operator builder: the paper's method in Rust.
+//! The operator builder: the paper's method in Rust, extended to Jason's language.
 //!
-//! | AgentSpeak        | builder                                   |
-//! |-------------------|-------------------------------------------|
-//! | `+!g`  (trigger)  | `!g()`                                    |
-//! | `-!g`  (trigger)  | `-!g()`                                   |
-//! | `+b` / `-b`       | `b()` / `-b()`                            |
-//! | `+?b`             | `test(b())`                               |
-//! | `t : c1 & c2`     | `t \| c1 & c2`                            |
-//! | `not b`           | `not(b())`                                |
-//! | `X > 1`           | `x.gt(1)`, or a Rust guard `guard(x, \|n: i64\| n > 1)` |
-//! | `<- s1; s2`       | `>> (s1, s2)`; `<- true` is `>> ()`       |
-//! | `!g` / `?b` (body)| `!g()` / `test(b())`                      |
-//! | `+b` / `-b` (body)| `b()` / `-b()`                            |
+//! | AgentSpeak          | builder                                               |
+//! |---------------------|-------------------------------------------------------|
+//! | `+!g` / `-!g`       | `!g()` / `-!g()` (triggers)                           |
+//! | `+b` / `-b`         | `b()` / `-b()` (triggers and body steps)              |
+//! | `+?b` / `-?b`       | `test(b())` / `-test(b())` (triggers)                 |
+//! | `t : c1 & c2`       | `t \| c1 & c2`                                        |
+//! | `t : c1 \| c2`      | `t \| c1 \| c2`; nested: `or(c1, c2)`                 |
+//! | `not b`, `not (a & b)` | `not(b())`, `not(a() & b())`                       |
+//! | `X > 1`             | `x.gt(1)`, or a Rust guard `guard(x, \|n: i64\| n > 1)` |
+//! | `<- s1; s2`         | `>> (s1, s2)`; `<- true` is `>> ()`                   |
+//! | `!g` / `!!g` / `?b` | `!g()` / `!!g()` / `test(b())` (body steps)           |
+//! | `-+b` / `+>b`       | `replace(b())` / `add_last(b())`                      |
+//! | `.print(X)`, `.member(X, L)` | `ia::print(x)`, `ia::member(x, l)` (see [`crate::ia`]) |
+//! | `if (c) {..} elif (c) {..} else {..}` | `when(c, (..)).elif(c, (..)).otherwise((..))` |
+//! | `while (c) {..}` / `for (c) {..}` | `repeat_while(c, (..))` / `for_each(c, (..))` |
+//! | `@l[atomic] +!g ..` | `(!g() >> ..).label("l").atomic()`                    |
+//! | `b(X)[source(S)]`   | `b(x).annotated(source(s))`                           |
+//! | `~b`                | `strong_not(b())`                                     |
+//! | `{+b}` (a term)     | `event(b())`                                          |
+//! | `head :- body.`     | `Strategy::rule(head, body)`                          |
 //!
 //! Rust has no unary `+`, so **a bare belief or goal means addition** everywhere (addition is
 //! what nearly every trigger and belief update is); unary `-` marks deletion (or goal failure).
@@ -19,13 +27,16 @@
 //! parentheses before `>>`: `(!grab_corn(x) | white_corn(x)) >> (reach_corn(x), pick_corn())`.
 
 use std::marker::PhantomData;
-use std::ops::{BitAnd, BitOr, Neg, Not, Shr};
+use std::ops::{BitOr, Neg, Not, Shr};
 use std::rc::Rc;
 
 use profeta_syntax as syntax;
 use syntax::{Term, TriggerKind, TriggerOp};
 
-use crate::term::{Expr, IntoExpr, Relation, Var, VarTable};
+pub use crate::body::{If, IntoBody, IntoStep, Step, add_last, for_each, repeat_while, replace};
+pub use crate::body::{added, when};
+pub use crate::context::{Condition, Context, IntoContext, not, or};
+use crate::term::{Expr, IntoArgs, IntoExpr, Var, VarTable};
 
 /// Marker types saying what a declared functor may be used as.
 pub mod kind {
@@ -50,34 +61,58 @@ pub mod kind {
 pub struct Atom<K> {
     functor: &'static str,
     args: Vec<Expr>,
+    /// Strong negation: `~functor(args)`.
+    negated: bool,
+    annots: Vec<Expr>,
     kind: PhantomData<K>,
 }
 
 impl<K> Atom<K> {
     /// An atom; normally called by the functions that [`declare!`](crate::declare) generates.
     pub fn new(functor: &'static str, args: Vec<Expr>) -> Self {
-        Atom { functor, args, kind: PhantomData }
+        Atom { functor, args, negated: false, annots: Vec::new(), kind: PhantomData }
     }
 
-    fn expr(self) -> Expr {
-        Expr::Compound(self.functor.to_string(), self.args)
+    /// The atom with Jason annotations, `b(X)[source(S)]`: one annotation or a tuple of them.
+    /// As a pattern (trigger, context, test goal) its annotations must be among the belief's.
+    pub fn annotated(mut self, annots: impl IntoArgs) -> Self {
+        self.annots.extend(annots.into_args());
+        self
+    }
+
+    pub(crate) fn expr(self) -> Expr {
+        let functor = match self.negated {
+            true => format!("{}{}", syntax::STRONG_NEGATION, self.functor),
+            false => self.functor.to_string(),
+        };
+        Expr::Compound(functor, self.args).annotated(self.annots)
     }
 }
 
+/// `~b`: the strong negation of `b`, a belief (or goal) of its own with its own events
+/// (`+~b`), as in Jason. The negation of a negation is the atom itself.
+pub fn strong_not<K>(mut atom: Atom<K>) -> Atom<K> {
+    atom.negated = !atom.negated;
+    atom
+}
+
 /// `!g`: an achievement goal, as a trigger (`+!g`) or a body step.
-pub struct Achieve(Expr);
+pub struct Achieve(pub(crate) Expr);
+
+/// `!!g`: an achievement goal posted as a new intention, as a body step.
+pub struct AchieveNew(pub(crate) Expr);
 
 /// `-!g`: the failure of an achievement goal, as a trigger.
 pub struct GoalFailure(Expr);
 
 /// `-b`: a belief deletion, as a trigger or a body step.
-pub struct Deletion(Expr);
+pub struct Deletion(pub(crate) Expr);
 
 /// `?b`: a test goal, as a trigger (`+?b`) or a body step.
-pub struct TestGoal(Expr);
+pub struct TestGoal(pub(crate) Expr);
 
-/// `not b`: negation as failure in a context.
-pub struct NotBelief(Expr);
+/// `-?b`: the failure of a test goal, as a trigger.
+pub struct TestFailure(Expr);
 
 impl<K: kind::IsGoal> Not for Atom<K> {
     type Output = Achieve;
@@ -86,10 +121,24 @@ impl<K: kind::IsGoal> Not for Atom<K> {
     }
 }
 
+impl Not for Achieve {
+    type Output = AchieveNew;
+    fn not(self) -> AchieveNew {
+        AchieveNew(self.0)
+    }
+}
+
 impl Neg for Achieve {
     type Output = GoalFailure;
     fn neg(self) -> GoalFailure {
         GoalFailure(self.0)
+    }
+}
+
+impl Neg for TestGoal {
+    type Output = TestFailure;
+    fn neg(self) -> TestFailure {
+        TestFailure(self.0)
     }
 }
 
@@ -105,17 +154,6 @@ pub fn test<K: kind::IsBelief>(belief: Atom<K>) -> TestGoal {
     TestGoal(belief.expr())
 }
 
-/// `+b` as a body step; what `agentspeak!` writes for `+b`, so that only a belief fits.
-#[doc(hidden)]
-pub fn added<K: kind::IsBelief>(belief: Atom<K>) -> Step {
-    Step::AddBelief(belief.expr())
-}
-
-/// `not b`.
-pub fn not<K: kind::IsBelief>(belief: Atom<K>) -> NotBelief {
-    NotBelief(belief.expr())
-}
-
 /// A guard's code: receives the values of its variables, in order.
 pub type GuardFn = Rc<dyn Fn(&[Term]) -> bool>;
 
@@ -127,9 +165,9 @@ pub(crate) const CLOSURE_GUARD: &str = "guard";
 
 /// A Rust guard in a context: code that runs in the strategy with the current bindings.
 pub struct Guard {
-    name: String,
-    vars: Vec<&'static str>,
-    code: GuardFn,
+    pub(crate) name: String,
+    pub(crate) vars: Vec<&'static str>,
+    pub(crate) code: GuardFn,
 }
 
 impl Guard {
@@ -182,9 +220,9 @@ pub fn guard<V: GuardVars<F, Args>, F, Args>(vars: V, code: F) -> Guard {
 
 /// An action step: performed by the environment, or by Rust code in the strategy.
 pub struct Action {
-    name: &'static str,
-    args: Vec<Expr>,
-    code: Option<ActionFn>,
+    pub(crate) name: &'static str,
+    pub(crate) args: Vec<Expr>,
+    pub(crate) code: Option<ActionFn>,
 }
 
 impl Action {
@@ -199,77 +237,11 @@ impl Action {
     }
 }
 
-/// One literal of a context.
-pub enum Condition {
-    /// `b`.
-    Belief(Expr),
-    /// `not b`.
-    NotBelief(Expr),
-    /// `X > 1`.
-    Relation(Expr),
-    /// A Rust guard.
-    Guard(Guard),
-}
-
-/// A conjunction of context literals, built with `&`.
-pub struct Context(Vec<Condition>);
-
-/// What can stand in a context.
-pub trait IntoContext {
-    /// Converts into a conjunction.
-    fn into_context(self) -> Context;
-}
-
-impl IntoContext for Context {
-    fn into_context(self) -> Context {
-        self
-    }
-}
-
-impl<K: kind::IsBelief> IntoContext for Atom<K> {
-    fn into_context(self) -> Context {
-        Context(vec![Condition::Belief(self.expr())])
-    }
-}
-
-impl IntoContext for NotBelief {
-    fn into_context(self) -> Context {
-        Context(vec![Condition::NotBelief(self.0)])
-    }
-}
-
-impl IntoContext for Relation {
-    fn into_context(self) -> Context {
-        Context(vec![Condition::Relation(self.0)])
-    }
-}
-
-impl IntoContext for Guard {
-    fn into_context(self) -> Context {
-        Context(vec![Condition::Guard(self)])
-    }
-}
-
-/// `c1 & c2` for every context literal type.
-macro_rules! conjunction {
-    ($([$($g:tt)*] $t:ty),*) => {$(
-        impl<$($g)* R: IntoContext> BitAnd<R> for $t {
-            type Output = Context;
-            fn bitand(self, rhs: R) -> Context {
-                let mut all = self.into_context();
-                all.0.extend(rhs.into_context().0);
-                all
-            }
-        }
-    )*};
-}
-conjunction!([] Context, [K: kind::IsBelief,] Atom<K>, [] NotBelief, [] Relation, [] Guard);
-
 /// A triggering event with its variables still named.
 pub struct Trigger {
-    op: TriggerOp,
-    kind: TriggerKind,
-    atom: Expr,
+    pub(crate) op: TriggerOp,
+    pub(crate) kind: TriggerKind,
+    pub(crate) atom: Expr,
 }
 
 /// What can trigger a plan.
@@ -295,7 +267,7 @@ macro_rules! trigger {
         impl<$($g)* B: IntoBody> Shr<B> for $t {
             type Output = Plan;
             fn shr(self, body: B) -> Plan {
-                Head { trigger: self.into_trigger(), context: Context(Vec::new()) } >> body
+                Head { trigger: self.into_trigger(), context: Context::default() } >> body
             }
         }
     )*};
@@ -305,127 +277,45 @@ trigger!(
     [] GoalFailure => Del Achieve |s| s.0,
     [K: kind::IsBelief,] Atom<K> => Add Belief |s| s.expr(),
     [] Deletion => Del Belief |s| s.0,
-    [] TestGoal => Add Test |s| s.0
+    [] TestGoal => Add Test |s| s.0,
+    [] TestFailure => Del Test |s| s.0
 );
+
+/// A trigger written as a term, `{+b}`, for internal actions that take events:
+/// `ia::wait(event(b()))` is `.wait({+b})`, `event(!g())` is `{+!g}`.
+pub fn event(trigger: impl IntoTrigger) -> Expr {
+    let Trigger { op, kind, atom } = trigger.into_trigger();
+    let prefix = syntax::Trigger { op, kind, atom: Term::Int(0) }.prefix();
+    Expr::Compound(format!("{{{prefix}}}"), vec![atom])
+}
 
 /// `trigger | context`, waiting for its body.
 pub struct Head {
-    trigger: Trigger,
-    context: Context,
+    pub(crate) trigger: Trigger,
+    pub(crate) context: Context,
 }
 
-/// One body step.
-pub enum Step {
-    /// An action.
-    Act(Action),
-    /// `!g`.
-    Achieve(Expr),
-    /// `?b`.
-    Test(Expr),
-    /// `+b`.
-    AddBelief(Expr),
-    /// `-b`.
-    DelBelief(Expr),
-    /// A relation that must hold.
-    Check(Expr),
-}
-
-/// What can be a body step.
-pub trait IntoStep {
-    /// Converts into a step.
-    fn into_step(self) -> Step;
-}
-
-impl IntoStep for Step {
-    fn into_step(self) -> Step {
-        self
+/// `trigger | c1 | c2`: the context so far, or another alternative (`+t : c1 | c2`).
+impl<C: IntoContext> BitOr<C> for Head {
+    type Output = Head;
+    fn bitor(self, alternative: C) -> Head {
+        Head { trigger: self.trigger, context: or(self.context, alternative) }
     }
 }
-impl IntoStep for Action {
-    fn into_step(self) -> Step {
-        Step::Act(self)
-    }
-}
-impl IntoStep for Achieve {
-    fn into_step(self) -> Step {
-        Step::Achieve(self.0)
-    }
-}
-impl IntoStep for TestGoal {
-    fn into_step(self) -> Step {
-        Step::Test(self.0)
-    }
-}
-impl<K: kind::IsBelief> IntoStep for Atom<K> {
-    fn into_step(self) -> Step {
-        Step::AddBelief(self.expr())
-    }
-}
-impl IntoStep for Deletion {
-    fn into_step(self) -> Step {
-        Step::DelBelief(self.0)
-    }
-}
-impl IntoStep for Relation {
-    fn into_step(self) -> Step {
-        Step::Check(self.0)
-    }
-}
-
-/// A plan body: `()` for `true`, a tuple of steps, or a `Vec<Step>`.
-pub trait IntoBody {
-    /// Converts into the list of steps.
-    fn into_body(self) -> Vec<Step>;
-}
-
-impl IntoBody for Vec<Step> {
-    fn into_body(self) -> Vec<Step> {
-        self
-    }
-}
-
-impl IntoBody for () {
-    fn into_body(self) -> Vec<Step> {
-        Vec::new()
-    }
-}
-
-macro_rules! body_tuples {
-    ($(($($t:ident $i:tt),+))*) => {$(
-        impl<$($t: IntoStep),+> IntoBody for ($($t,)+) {
-            fn into_body(self) -> Vec<Step> {
-                vec![$(self.$i.into_step()),+]
-            }
-        }
-    )*};
-}
-body_tuples!(
-    (A 0)
-    (A 0, B 1)
-    (A 0, B 1, C 2)
-    (A 0, B 1, C 2, D 3)
-    (A 0, B 1, C 2, D 3, E 4)
-    (A 0, B 1, C 2, D 3, E 4, F 5)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10, L 11)
-);
 
 impl<B: IntoBody> Shr<B> for Head {
     type Output = Plan;
     fn shr(self, body: B) -> Plan {
-        Plan { label: None, head: self, body: body.into_body() }
+        Plan { label: None, annots: Vec::new(), head: self, body: body.into_body() }
     }
 }
 
 /// A plan, ready to join a [`Strategy`](crate::Strategy).
 pub struct Plan {
-    label: Option<String>,
-    head: Head,
-    body: Vec<Step>,
+    pub(crate) label: Option<String>,
+    pub(crate) annots: Vec<Expr>,
+    pub(crate) head: Head,
+    pub(crate) body: Vec<Step>,
 }
 
 impl Plan {
@@ -435,44 +325,16 @@ impl Plan {
         self
     }
 
-    /// Numbers this plan's variables and actions, registering guards and actions in `tables`.
-    pub(crate) fn compile(self, tables: &mut crate::strategy::Tables) -> syntax::Plan {
-        let mut vars = VarTable::default();
-        let trigger = syntax::Trigger {
-            op: self.head.trigger.op,
-            kind: self.head.trigger.kind,
-            atom: self.head.trigger.atom.to_term(&mut vars),
-        };
-        let context = self.head.context.0.into_iter().map(|c| match c {
-            Condition::Belief(e) => syntax::Literal::Belief(e.to_term(&mut vars)),
-            Condition::NotBelief(e) => syntax::Literal::NotBelief(e.to_term(&mut vars)),
-            Condition::Relation(e) => syntax::Literal::Relation(e.to_term(&mut vars)),
-            Condition::Guard(g) => syntax::Literal::Guard {
-                args: g.vars.iter().map(|v| vars.index(v)).collect(),
-                guard: tables.guard(g.name, g.vars.len() as u32, g.code),
-            },
-        });
-        let context = context.collect();
-        let body = self.body.into_iter().map(|s| match s {
-            Step::Act(a) => syntax::Step::Act {
-                args: a.args.iter().map(|e| e.to_term(&mut vars)).collect(),
-                action: tables.action(a.name, a.args.len() as u32, a.code),
-            },
-            Step::Achieve(e) => syntax::Step::Achieve(e.to_term(&mut vars)),
-            Step::Test(e) => syntax::Step::Test(e.to_term(&mut vars)),
-            Step::AddBelief(e) => syntax::Step::AddBelief(e.to_term(&mut vars)),
-            Step::DelBelief(e) => syntax::Step::DelBelief(e.to_term(&mut vars)),
-            Step::Check(e) => syntax::Step::Check(e.to_term(&mut vars)),
-        });
-        let body = body.collect();
-        syntax::Plan {
-            label: self.label,
-            annots: Vec::new(),
-            trigger,
-            context,
-            body,
-            var_names: vars.0,
-        }
+    /// Annotates the plan's label (`@name[annots]`): one annotation or a tuple of them. The
+    /// engine runs `atomic` (see [`Plan::atomic`]) and refuses the others at load.
+    pub fn annotated(mut self, annots: impl IntoArgs) -> Plan {
+        self.annots.extend(annots.into_args());
+        self
+    }
+
+    /// `@name[atomic]`: while this plan runs, its intention is the only one to advance.
+    pub fn atomic(self) -> Plan {
+        self.annotated(crate::atom("atomic"))
     }
 }
 

@@ -3,7 +3,10 @@
 use profeta_syntax as syntax;
 use syntax::{ActionDecl, GuardDecl, Term};
 
+use crate::compile;
+use crate::context::{Context, IntoContext};
 use crate::plan::{ActionFn, Atom, GuardFn, Plan, ground, kind};
+use crate::term::Expr;
 
 /// An agent under construction. The operator builder, `agentspeak!` and `include_asl!` all
 /// produce one.
@@ -14,6 +17,7 @@ pub struct Strategy {
     /// Rust code for actions the program calls, by name and arity.
     rust_actions: Vec<(String, u32, ActionFn)>,
     beliefs: Vec<Term>,
+    rules: Vec<(Expr, Context)>,
     goals: Vec<Term>,
     plans: Vec<Plan>,
 }
@@ -61,6 +65,14 @@ impl Strategy {
         self
     }
 
+    /// Adds a rule, `head :- body.`: `head` holds for every solution of `body` (a context,
+    /// `()` for `true`). Rules are tried after the beliefs of the same functor, in the order
+    /// they are added, wherever a belief is looked up (contexts, conditions, test goals).
+    pub fn rule<K: kind::IsBelief>(mut self, head: Atom<K>, body: impl IntoContext) -> Strategy {
+        self.rules.push((head.expr(), body.into_context()));
+        self
+    }
+
     /// Adds an initial achievement goal, posted when the agent starts (`!go.` in Jason).
     pub fn goal<K: kind::IsGoal>(mut self, goal: Atom<K>) -> Strategy {
         self.goals.push(ground(goal));
@@ -87,7 +99,9 @@ impl Strategy {
     pub fn compile(self) -> Compiled {
         let mut program = self.base;
         let mut tables = Tables::with_actions(std::mem::take(&mut program.actions));
-        program.plans.extend(self.plans.into_iter().map(|p| p.compile(&mut tables)));
+        let rules = self.rules.into_iter();
+        program.rules.extend(rules.map(|(head, body)| compile::rule(head, body, &mut tables)));
+        program.plans.extend(self.plans.into_iter().map(|p| compile::plan(p, &mut tables)));
         for (name, arity, code) in self.rust_actions {
             if !tables.implement(&name, arity, code) {
                 panic!("rust_action: no plan calls the action `{name}` with {arity} argument(s)");

@@ -1,7 +1,7 @@
 //! Terms as the builder writes them: variables by name (late binding), constants, and
 //! arithmetic or relational expressions over them.
 
-use std::ops::{Add, Div, Mul, Rem, Sub};
+use std::ops::{Add, Div, Mul, Neg, Rem, Sub};
 
 use profeta_syntax::Term;
 
@@ -11,7 +11,8 @@ use profeta_syntax::Term;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Var(pub(crate) &'static str);
 
-/// A variable named `name`; use upper-case names as AgentSpeak does.
+/// A variable named `name`; use upper-case names as AgentSpeak does. `var("_")` is
+/// anonymous: a fresh variable at each use, as `_` is in AgentSpeak.
 pub fn var(name: &'static str) -> Var {
     Var(name)
 }
@@ -27,6 +28,10 @@ pub enum Expr {
     Compound(String, Vec<Expr>),
     /// `[items]`.
     List(Vec<Expr>),
+    /// `[items | tail]`: at least one item, then the rest of the list.
+    Cons(Vec<Expr>, Box<Expr>),
+    /// `term[annots]`: a formula with Jason annotations, such as `b(X)[source(S)]`.
+    Annotated(Box<Expr>, Vec<Expr>),
 }
 
 /// An atom constant such as `ball` (strings like `"c0"` are string terms, not atoms).
@@ -39,11 +44,74 @@ pub fn list<T: IntoExpr>(items: impl IntoIterator<Item = T>) -> Expr {
     Expr::List(items.into_iter().map(IntoExpr::into_expr).collect())
 }
 
+/// A compound term `functor(args)` that is data, not a declared belief or goal, such as
+/// `pos(1, 2)` or the annotation `source(S)`; `args` is one argument or a tuple of them.
+pub fn compound(functor: &str, args: impl IntoArgs) -> Expr {
+    Expr::Compound(functor.to_string(), args.into_args())
+}
+
+/// The annotation `source(s)`: where a belief came from (`self`, `percept`, or a variable).
+pub fn source(s: impl IntoExpr) -> Expr {
+    compound("source", s)
+}
+
+/// A list with a tail, `[items | tail]`; `items` is one item or a tuple of them.
+///
+/// # Panics
+///
+/// If `items` is empty: `[ | T]` is not a list.
+pub fn cons(items: impl IntoArgs, tail: impl IntoExpr) -> Expr {
+    let items = items.into_args();
+    assert!(!items.is_empty(), "cons: a list with a tail needs at least one item");
+    Expr::Cons(items, Box::new(tail.into_expr()))
+}
+
 /// Anything that can stand as an argument: numbers, strings, variables, expressions.
 pub trait IntoExpr {
     /// Converts into a plan term.
     fn into_expr(self) -> Expr;
 }
+
+/// A list of arguments: nothing `()`, one argument, a tuple of them, or a `Vec<Expr>`. Used
+/// where Jason takes any number of arguments (`.print(..)`, annotations).
+pub trait IntoArgs {
+    /// Converts into the arguments, in order.
+    fn into_args(self) -> Vec<Expr>;
+}
+
+impl<T: IntoExpr> IntoArgs for T {
+    fn into_args(self) -> Vec<Expr> {
+        vec![self.into_expr()]
+    }
+}
+
+impl IntoArgs for Vec<Expr> {
+    fn into_args(self) -> Vec<Expr> {
+        self
+    }
+}
+
+macro_rules! args_tuples {
+    ($(($($t:ident $i:tt),*))*) => {$(
+        impl<$($t: IntoExpr),*> IntoArgs for ($($t,)*) {
+            #[allow(clippy::unused_unit)]
+            fn into_args(self) -> Vec<Expr> {
+                vec![$(self.$i.into_expr()),*]
+            }
+        }
+    )*};
+}
+args_tuples!(
+    ()
+    (A 0)
+    (A 0, B 1)
+    (A 0, B 1, C 2)
+    (A 0, B 1, C 2, D 3)
+    (A 0, B 1, C 2, D 3, E 4)
+    (A 0, B 1, C 2, D 3, E 4, F 5)
+    (A 0, B 1, C 2, D 3, E 4, F 5, G 6)
+    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7)
+);
 
 impl IntoExpr for Expr {
     fn into_expr(self) -> Expr {
@@ -97,31 +165,56 @@ impl Expr {
         Expr::Compound(functor.to_string(), vec![lhs.into_expr(), rhs.into_expr()])
     }
 
+    /// This term with Jason annotations: `b[source(percept)]`; `annots` is one annotation or
+    /// a tuple of them. No annotations leave the term as it is.
+    pub fn annotated(self, annots: impl IntoArgs) -> Expr {
+        let annots = annots.into_args();
+        if annots.is_empty() { self } else { Expr::Annotated(Box::new(self), annots) }
+    }
+
     /// Numbers the variables of this expression through `vars`, giving a syntax term.
     pub(crate) fn to_term(&self, vars: &mut VarTable) -> Term {
         match self {
             Expr::Const(t) => t.clone(),
             Expr::Var(name) => Term::Var(vars.index(name)),
-            Expr::Compound(f, args) => {
-                Term::compound(f.clone(), args.iter().map(|a| a.to_term(vars)).collect())
+            Expr::Compound(f, args) => Term::compound(f.clone(), to_terms(args, vars)),
+            Expr::List(items) => Term::List(to_terms(items, vars)),
+            Expr::Cons(items, tail) => {
+                let items = to_terms(items, vars);
+                Term::Cons { items, tail: Box::new(tail.to_term(vars)) }
             }
-            Expr::List(items) => Term::List(items.iter().map(|a| a.to_term(vars)).collect()),
+            Expr::Annotated(term, annots) => {
+                let term = Box::new(term.to_term(vars));
+                Term::Annotated { term, annots: to_terms(annots, vars) }
+            }
         }
     }
 }
 
-/// The variables of one plan, numbered in order of first appearance.
+/// Numbers the variables of `exprs` in order.
+pub(crate) fn to_terms(exprs: &[Expr], vars: &mut VarTable) -> Vec<Term> {
+    exprs.iter().map(|e| e.to_term(vars)).collect()
+}
+
+/// The variables of one plan or rule, numbered in order of first appearance; `None` for
+/// each anonymous `_`.
 #[derive(Default)]
-pub(crate) struct VarTable(pub(crate) Vec<String>);
+pub(crate) struct VarTable(Vec<Option<String>>);
 
 impl VarTable {
+    /// The number of variable `name`; `_` is a fresh variable at each use.
     pub(crate) fn index(&mut self, name: &str) -> u32 {
-        let found = self.0.iter().position(|n| n == name);
+        let found = self.0.iter().position(|n| name != "_" && n.as_deref() == Some(name));
         let i = found.unwrap_or_else(|| {
-            self.0.push(name.to_string());
+            self.0.push(Some(name).filter(|n| *n != "_").map(str::to_string));
             self.0.len() - 1
         });
         i as u32
+    }
+
+    /// The names, with each `_` named as the parser names it.
+    pub(crate) fn names(self) -> Vec<String> {
+        profeta_syntax::var_names(&self.0)
     }
 }
 
@@ -144,6 +237,34 @@ macro_rules! arithmetic {
     )*};
 }
 arithmetic!(Add add "+", Sub sub "-", Mul mul "*", Div div "/", Rem rem "mod");
+
+/// `-X`: the negation of a variable or an expression, evaluated by the engine.
+macro_rules! negation {
+    ($($t:ty),*) => {$(
+        impl Neg for $t {
+            type Output = Expr;
+            fn neg(self) -> Expr {
+                Expr::Compound("-".to_string(), vec![self.into_expr()])
+            }
+        }
+    )*};
+}
+negation!(Var, Expr);
+
+/// The arithmetic AgentSpeak has and Rust has no operator for.
+pub trait Arith: IntoExpr + Sized {
+    /// `self div rhs`: integer division.
+    fn int_div(self, rhs: impl IntoExpr) -> Expr {
+        Expr::op("div", self, rhs)
+    }
+    /// `self ** rhs`: `self` to the power `rhs`.
+    fn pow(self, rhs: impl IntoExpr) -> Expr {
+        Expr::op("**", self, rhs)
+    }
+}
+
+impl Arith for Var {}
+impl Arith for Expr {}
 
 /// A relational expression (`X > 1`) evaluated by the engine itself, without calling the
 /// strategy: the cheap way to write a numeric guard.
@@ -180,6 +301,10 @@ pub trait Relate: IntoExpr + Sized {
     /// `self = rhs`: unification, binding whichever side is an unbound variable.
     fn unify(self, rhs: impl IntoExpr) -> Relation {
         Relation(Expr::op("=", self, rhs))
+    }
+    /// `self =.. rhs` ("univ"): `rhs` is the list `[functor, [args], [annots]]` of `self`.
+    fn univ(self, rhs: impl IntoExpr) -> Relation {
+        Relation(Expr::op("=..", self, rhs))
     }
 }
 

@@ -120,7 +120,7 @@ fn not_and_relations_in_contexts() {
     let (n, m) = (var("N"), var("M"));
     let from_builder = Strategy::new()
         .plan(
-            (!go() | not(holding(var("_1"))) & count(n) & n.gt(1) & n.le(10) & n.differs(5))
+            (!go() | not(holding(var("_"))) & count(n) & n.gt(1) & n.le(10) & n.differs(5))
                 >> (wait(),),
         )
         .plan(
@@ -130,7 +130,7 @@ fn not_and_relations_in_contexts() {
     assert_eq!(
         same(from_macro, from_builder),
         "\
-+!go : not holding(_1) & count(N) & N > 1 & N <= 10 & N \\== 5 <- wait.
++!go : not holding(_0) & count(N) & N > 1 & N <= 10 & N \\== 5 <- wait.
 +!go : count(N) & N >= (2 * 3) & N < -1 & N == 0 & N = M <- say(M).
 "
     );
@@ -189,14 +189,14 @@ fn failure_deletion_and_test_triggers() {
         .plan(-!go() >> (say("failed"), !go()))
         .plan(-holding(x) >> (say(x),))
         .plan(test(at(p)) >> (test(count(p)),))
-        .plan(!start() >> (test(holding(var("_1"))), -holding(atom("ball"))));
+        .plan(!start() >> (test(holding(var("_"))), -holding(atom("ball"))));
     assert_eq!(
         same(from_macro, from_builder),
         "\
 -!go <- say(\"failed\"); !go.
 -holding(X) <- say(X).
 +?at(P) <- ?count(P).
-+!start <- ?holding(_1); -holding(ball).
++!start <- ?holding(_0); -holding(ball).
 "
     );
 }
@@ -247,10 +247,15 @@ fn anonymous_variables_are_fresh() {
         +pair(_1, _) <- say(_1).
     }
     .compile();
-    assert_eq!(compiled.program.plans[0].var_names, ["_1", "_2", "_3", "Y"]);
+    // Named after their index, as the parser names them, so both give the same program.
+    assert_eq!(compiled.program.plans[0].var_names, ["_0", "_1", "_2", "Y"]);
     // A fresh name never captures a variable the plan names itself.
-    assert_eq!(compiled.program.plans[1].var_names, ["_1", "_2"]);
-    assert_eq!(compiled.program.plans[1].to_source(&compiled.program), "+pair(_1,_2) <- say(_1).");
+    assert_eq!(compiled.program.plans[1].var_names, ["_1", "__1"]);
+    assert_eq!(compiled.program.plans[1].to_source(&compiled.program), "+pair(_1,__1) <- say(_1).");
+    let parsed = profeta_sdk::syntax::parse_agent(
+        "+pair(_, _) : pair(_, Y) <- say(Y).\n+pair(_1, _) <- say(_1).",
+    );
+    assert_eq!(compiled.program, parsed.unwrap());
 }
 
 #[test]

@@ -1,13 +1,11 @@
 //! From the shared parse tree (`profeta_syntax::ast`, with Rust spans) to operator-builder
 //! calls on the functions that `declare!` generated. Every functor keeps the user's span, so
-//! rustc reports an unknown name, a wrong arity or a goal used as a belief at the name itself.
-//! Constructs the builder has no operator for are compile errors pointing to `include_asl!`.
-
-use std::collections::HashSet;
+//! rustc reports an unknown name, a wrong arity or a goal used as a belief at the name itself;
+//! internal actions become calls into `profeta_sdk::ia`, checked the same way.
 
 use proc_macro2::{Delimiter, Group, Ident, Literal, Span, TokenStream, TokenTree};
-use profeta_syntax::ast::{Clause, Expr, ExprKind, Plan, Prefix, Step};
-use profeta_syntax::{TriggerKind, TriggerOp, parser};
+use profeta_syntax::ast::{Block, Clause, Expr, ExprKind, Plan, Prefix, Step};
+use profeta_syntax::{STRONG_NEGATION, TriggerKind, TriggerOp, parser};
 use quote::{quote, quote_spanned};
 
 /// The macro: a `Strategy` expression, or the syntax errors.
@@ -22,8 +20,17 @@ pub fn expand(input: TokenStream) -> TokenStream {
             errors.into_iter().map(|e| syn::Error::new(e.span, e.message).to_compile_error());
         return quote!({ #(#errors)* });
     }
-    let clauses = clauses.iter().map(clause);
-    quote!(::profeta_sdk::Strategy::new() #(#clauses)*)
+    // Hygienic, so no name in the user's program can capture it.
+    let strategy = Ident::new("strategy", Span::mixed_site());
+    let clauses = clauses.iter().map(|c| {
+        let (lets, call) = clause(c);
+        quote!(let #strategy = { #lets #strategy #call };)
+    });
+    quote!({
+        let #strategy = ::profeta_sdk::Strategy::new();
+        #(#clauses)*
+        #strategy
+    })
 }
 
 /// A compile error at `span`, as an expression (so the expansion around it still parses).
@@ -32,103 +39,50 @@ fn error(span: Span, message: &str) -> TokenStream {
     quote!({ #error })
 }
 
-/// A construct `agentspeak!` cannot expand, as a compile error at `span`.
-fn unsupported(span: Span, what: &str) -> TokenStream {
-    let message = format!(
-        "{what} not supported by `agentspeak!` (the builder has no operator for it); write \
-         the program in an .asl file and use `include_asl!`"
-    );
-    error(span, &message)
-}
-
-/// One method call on the `Strategy`.
-fn clause(clause: &Clause<Span>) -> TokenStream {
-    match clause {
+/// One clause: the `let`s declaring its variables, and the method call on the `Strategy`.
+fn clause(clause: &Clause<Span>) -> (TokenStream, TokenStream) {
+    let mut scope = Scope { vars: Vec::new(), ground: true };
+    let call = match clause {
         Clause::InitialBelief(b) => {
-            let (b, span) = call(b, &mut Scope::ground());
+            let (b, span) = call(b, &mut scope);
             quote_spanned!(span=> .belief(#b))
         }
         Clause::InitialGoal(g) => {
-            let (g, span) = call(g, &mut Scope::ground());
+            let (g, span) = call(g, &mut scope);
             quote_spanned!(span=> .goal(#g))
         }
-        Clause::Rule { head, .. } => {
-            let error = unsupported(head.span, "rules are");
-            quote!(.plan(#error))
+        Clause::Rule { head, body } => {
+            scope.ground = false;
+            let (head, span) = call(head, &mut scope);
+            let body = condition_context(body, &mut scope);
+            quote_spanned!(span=> .rule(#head, #body))
         }
         Clause::Plan(p) => {
-            let p = plan(p, &named_vars(p));
+            scope.ground = false;
+            let p = plan(p, &mut scope);
             quote!(.plan(#p))
         }
-    }
-}
-
-/// The variables a plan names (fresh names for `_` must avoid them).
-fn named_vars(plan: &Plan<Span>) -> HashSet<String> {
-    let mut names = HashSet::new();
-    let mut exprs: Vec<&Expr<Span>> = plan.annots.iter().chain([&plan.atom]).collect();
-    exprs.extend(&plan.context);
-    let mut steps: Vec<&Step<Span>> = plan.body.iter().collect();
-    while let Some(step) = steps.pop() {
-        match step {
-            Step::Prefixed(_, _, e) | Step::Expr(e) => exprs.push(e),
-            Step::If { branches, otherwise, .. } => {
-                for b in branches {
-                    exprs.push(&b.condition);
-                    steps.extend(&b.body);
-                }
-                steps.extend(otherwise.iter().flatten());
-            }
-            Step::While(b, _) | Step::For(b, _) => {
-                exprs.push(&b.condition);
-                steps.extend(&b.body);
-            }
-        }
-    }
-    while let Some(e) = exprs.pop() {
-        match &e.kind {
-            ExprKind::Var(name) => {
-                names.insert(name.clone());
-            }
-            ExprKind::Compound { args, .. } | ExprKind::Internal { args, .. } => exprs.extend(args),
-            ExprKind::List { items, tail } => exprs.extend(items.iter().chain(tail.as_deref())),
-            ExprKind::Annotated { term, annots } => exprs.extend(annots.iter().chain([&**term])),
-            ExprKind::Unary { arg, .. } | ExprKind::Trigger { atom: arg, .. } => exprs.push(arg),
-            ExprKind::Binary { lhs, rhs, .. } => exprs.extend([&**lhs, &**rhs]),
-            _ => {}
-        }
-    }
-    names
+    };
+    (scope.declarations(), call)
 }
 
 /// The variables of one clause.
-struct Scope<'a> {
+struct Scope {
     /// Named variables, each as first written.
     vars: Vec<Ident>,
-    /// How many anonymous variables have been numbered.
-    anon: usize,
-    /// Names a fresh anonymous variable must avoid; `None` in a ground clause (an initial
-    /// belief or goal), where variables are errors.
-    taken: Option<&'a HashSet<String>>,
+    /// An initial belief or goal, where variables are errors.
+    ground: bool,
 }
 
-impl<'a> Scope<'a> {
-    fn ground() -> Scope<'a> {
-        Scope { vars: Vec::new(), anon: 0, taken: None }
-    }
-
-    fn plan(taken: &'a HashSet<String>) -> Scope<'a> {
-        Scope { vars: Vec::new(), anon: 0, taken: Some(taken) }
-    }
-
-    /// A use of the named variable `name`, declared once per plan.
+impl Scope {
+    /// A use of the named variable `name`, declared once per clause.
     fn var(&mut self, name: &str, span: Span) -> TokenStream {
-        if self.taken.is_none() {
-            return ground_error(span);
+        if self.ground {
+            return error(span, "initial beliefs and goals must be ground: no variables");
         }
         if name.chars().all(|c| c == '_' || c.is_ascii_digit()) {
-            // `_1` would trip clippy's `just_underscores_and_digits` as a Rust binding, and
-            // `allow` on the `let` does not reach it: name it in place, like `_`.
+            // `_` is anonymous (`var("_")` is fresh at each use); `_1` would trip clippy's
+            // `just_underscores_and_digits` as a Rust binding, so it is named in place too.
             return quote_spanned!(span=> ::profeta_sdk::var(#name));
         }
         let var = Ident::new(name, span);
@@ -136,21 +90,6 @@ impl<'a> Scope<'a> {
             self.vars.push(var.clone());
         }
         quote!(#var)
-    }
-
-    /// A fresh variable for `_`.
-    fn anon(&mut self, span: Span) -> TokenStream {
-        let Some(taken) = self.taken else {
-            return ground_error(span);
-        };
-        let name = loop {
-            self.anon += 1;
-            let name = format!("_{}", self.anon);
-            if !taken.contains(&name) {
-                break name;
-            }
-        };
-        quote_spanned!(span=> ::profeta_sdk::var(#name))
     }
 
     /// `let X = var("X");` for every named variable.
@@ -166,19 +105,12 @@ impl<'a> Scope<'a> {
     }
 }
 
-fn ground_error(span: Span) -> TokenStream {
-    error(span, "initial beliefs and goals must be ground: no variables")
-}
-
-/// A block declaring the plan's variables and building the plan.
-fn plan(plan: &Plan<Span>, taken: &HashSet<String>) -> TokenStream {
-    let mut scope = Scope::plan(taken);
-    if let Some(annot) = plan.annots.first() {
-        return unsupported(annot.span, "plan annotations are");
-    }
-    let (trigger, span) = trigger(plan, &mut scope);
-    let context = plan.context.as_ref().map(|c| context(c, &mut scope));
-    let body = body(&plan.body, plan.arrow.unwrap_or(span), &mut scope);
+/// The plan as a builder expression.
+fn plan(plan: &Plan<Span>, scope: &mut Scope) -> TokenStream {
+    let annots = exprs(&plan.annots, scope);
+    let (trigger, span) = trigger(plan.op, plan.kind, &plan.atom, scope);
+    let context = plan.context.as_ref().map(|c| context(c, scope));
+    let body = body(&plan.body, plan.arrow.unwrap_or(span), scope);
     // Operator errors (a goal used as a belief trigger) point at the trigger's name.
     let mut built = match context {
         Some(Some(context)) => quote_spanned!(span=> (#trigger | #context) >> #body),
@@ -187,20 +119,28 @@ fn plan(plan: &Plan<Span>, taken: &HashSet<String>) -> TokenStream {
     if let Some((label, _)) = &plan.label {
         built = quote!(::profeta_sdk::Plan::label(#built, #label));
     }
-    let lets = scope.declarations();
-    quote!({ #lets #built })
+    if !plan.annots.is_empty() {
+        built = quote!(::profeta_sdk::Plan::annotated(#built, #annots));
+    }
+    built
 }
 
-/// The trigger as a builder expression (`!g`, `-!g`, `b`, `-b`, `test(b)`), and its name's span.
-fn trigger(plan: &Plan<Span>, scope: &mut Scope) -> (TokenStream, Span) {
-    let (atom, span) = call(&plan.atom, scope);
-    let built = match (plan.op, plan.kind) {
+/// A trigger as a builder expression (`!g`, `-!g`, `b`, `-b`, `test(b)`, `-test(b)`), and
+/// its name's span.
+fn trigger(
+    op: TriggerOp,
+    kind: TriggerKind,
+    atom: &Expr<Span>,
+    scope: &mut Scope,
+) -> (TokenStream, Span) {
+    let (atom, span) = call(atom, scope);
+    let built = match (op, kind) {
         (TriggerOp::Add, TriggerKind::Achieve) => quote_spanned!(span=> !#atom),
         (TriggerOp::Del, TriggerKind::Achieve) => quote_spanned!(span=> -!#atom),
         (TriggerOp::Add, TriggerKind::Belief) => atom,
         (TriggerOp::Del, TriggerKind::Belief) => quote_spanned!(span=> -#atom),
         (TriggerOp::Add, TriggerKind::Test) => quote_spanned!(span=> ::profeta_sdk::test(#atom)),
-        (TriggerOp::Del, TriggerKind::Test) => unsupported(plan.trigger_span, "`-?g` triggers are"),
+        (TriggerOp::Del, TriggerKind::Test) => quote_spanned!(span=> -::profeta_sdk::test(#atom)),
     };
     (built, span)
 }
@@ -219,24 +159,31 @@ fn context(e: &Expr<Span>, scope: &mut Scope) -> Option<TokenStream> {
     Some(quote!(#(#conditions)&*))
 }
 
-/// One context literal: a belief or guard, `not` a belief, or a relation.
+/// A condition as something `IntoContext`: the conjunction, or `()` for `true`.
+fn condition_context(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
+    context(e, scope).unwrap_or_else(|| quote_spanned!(e.span=> ()))
+}
+
+/// One context literal: a belief or guard, `not`, `|`, a relation or an internal action.
 fn condition(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
     match &e.kind {
-        ExprKind::Unary { op: "not", arg } if is_functor(arg) => {
-            let (f, _) = call(arg, scope);
-            quote!(::profeta_sdk::not(#f))
+        ExprKind::Unary { op: "not", arg } => {
+            let arg = condition_context(arg, scope);
+            quote_spanned!(e.span=> ::profeta_sdk::not(#arg))
         }
-        ExprKind::Unary { op: "not", .. } => unsupported(e.span, "`not` of a formula is"),
-        ExprKind::Binary { op: "|", op_span, .. } => unsupported(*op_span, "`|` in a context is"),
+        ExprKind::Binary { op: "|", op_span, lhs, rhs } => {
+            let (lhs, rhs) = (condition_context(lhs, scope), condition_context(rhs, scope));
+            quote_spanned!(*op_span=> ::profeta_sdk::or(#lhs, #rhs))
+        }
         ExprKind::Binary { .. } if relation_method(e).is_some() => relation(e, scope),
-        ExprKind::Internal { .. } => unsupported(e.span, "internal actions are"),
-        _ if is_functor(e) => call(e, scope).0,
-        _ => error(e.span, "expected a belief, `not` a belief, a guard or a relation"),
+        ExprKind::Internal { name, args } => internal(name, args, e.span, scope),
+        _ if is_formula(e) => call(e, scope).0,
+        _ => error(e.span, "expected a belief, `not`, a guard, a relation or an internal action"),
     }
 }
 
 /// `()` for `true`, else a `Vec` of steps.
-fn body(steps: &[Step<Span>], arrow: Span, scope: &mut Scope) -> TokenStream {
+fn body(steps: &[Step<Span>], at: Span, scope: &mut Scope) -> TokenStream {
     let steps: Vec<TokenStream> = steps
         .iter()
         .filter(|s| !matches!(s, Step::Expr(e) if e.is_true()))
@@ -246,40 +193,131 @@ fn body(steps: &[Step<Span>], arrow: Span, scope: &mut Scope) -> TokenStream {
         })
         .collect();
     if steps.is_empty() {
-        return quote_spanned!(arrow=> ());
+        return quote_spanned!(at=> ());
     }
-    quote_spanned!(arrow=> ::std::vec![#(#steps),*])
+    quote_spanned!(at=> ::std::vec![#(#steps),*])
 }
 
 /// One body step, and where it is.
 fn step(step: &Step<Span>, scope: &mut Scope) -> (TokenStream, Span) {
     let (prefix, atom) = match step {
         Step::Prefixed(prefix, _, atom) => (*prefix, atom),
-        Step::Expr(e) if relation_method(e).is_some() => return (relation(e, scope), e.span),
-        Step::Expr(e @ Expr { kind: ExprKind::Internal { .. }, .. }) => {
-            return (unsupported(e.span, "internal actions are"), e.span);
+        Step::Expr(e) => return (unprefixed(e, scope), e.span),
+        Step::If { branches, otherwise, span } => {
+            return (if_step(branches, otherwise.as_deref(), *span, scope), *span);
         }
-        Step::Expr(e) if is_functor(e) => return call(e, scope),
-        Step::Expr(e) => {
-            let what = "expected a body step (`!g`, `?b`, `+b`, `-b`, an action or a relation)";
-            return (error(e.span, what), e.span);
+        Step::While(block, span) => {
+            let (condition, body) = block_parts(block, *span, scope);
+            return (quote_spanned!(*span=> ::profeta_sdk::repeat_while(#condition, #body)), *span);
         }
-        Step::If { span, .. } | Step::While(_, span) | Step::For(_, span) => {
-            return (unsupported(*span, "`if`, `while` and `for` are"), *span);
+        Step::For(block, span) => {
+            let (condition, body) = block_parts(block, *span, scope);
+            return (quote_spanned!(*span=> ::profeta_sdk::for_each(#condition, #body)), *span);
         }
     };
     let (f, span) = call(atom, scope);
     let built = match prefix {
         Prefix::Achieve => quote_spanned!(span=> !#f),
+        Prefix::AchieveNew => quote_spanned!(span=> !!#f),
         Prefix::Test => quote_spanned!(span=> ::profeta_sdk::test(#f)),
         // `+b` must name a belief: an action there is a type error at the name.
         Prefix::Add => quote_spanned!(span=> ::profeta_sdk::plan::added(#f)),
+        Prefix::AddLast => quote_spanned!(span=> ::profeta_sdk::add_last(#f)),
         Prefix::Del => quote_spanned!(span=> -#f),
-        Prefix::AchieveNew | Prefix::AddLast | Prefix::Replace => {
-            unsupported(span, "`!!g`, `+>b` and `-+b` are")
-        }
+        Prefix::Replace => quote_spanned!(span=> ::profeta_sdk::replace(#f)),
     };
     (built, span)
+}
+
+/// A step without a prefix: an action, an internal action or a relation.
+fn unprefixed(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
+    match &e.kind {
+        _ if relation_method(e).is_some() => relation(e, scope),
+        ExprKind::Internal { name, args } => internal(name, args, e.span, scope),
+        _ if is_formula(e) => call(e, scope).0,
+        _ => error(
+            e.span,
+            "expected a body step (`!g`, `!!g`, `?b`, `+b`, `-b`, `-+b`, an action, an internal \
+             action `.name(..)`, a relation, `if`, `while` or `for`)",
+        ),
+    }
+}
+
+/// `when(c, body).elif(c, body).otherwise(body)`.
+fn if_step(
+    branches: &[Block<Span>],
+    otherwise: Option<&[Step<Span>]>,
+    span: Span,
+    scope: &mut Scope,
+) -> TokenStream {
+    let mut built = quote_spanned!(span=> ::profeta_sdk::when);
+    for (i, branch) in branches.iter().enumerate() {
+        let (condition, body) = block_parts(branch, span, scope);
+        let args = quote!((#condition, #body));
+        built = if i == 0 { quote!(#built #args) } else { quote!(#built.elif #args) };
+    }
+    if let Some(steps) = otherwise {
+        let body = body(steps, span, scope);
+        built = quote!(#built.otherwise(#body));
+    }
+    built
+}
+
+/// A block's condition and body.
+fn block_parts(block: &Block<Span>, span: Span, scope: &mut Scope) -> (TokenStream, TokenStream) {
+    let condition = condition_context(&block.condition, scope);
+    (condition, body(&block.body, span, scope))
+}
+
+/// Internal actions whose number of arguments varies: their `ia` function takes a list.
+const VARIADIC: &[&str] = &["print", "println", "concat", "wait", "drop_intention", "time"];
+
+/// The arguments of each internal action that are formulas (a belief pattern or a goal), by
+/// position: declared names there are checked.
+const FORMULAS: &[(&str, usize)] = &[
+    ("findall", 1),
+    ("count", 0),
+    ("intend", 0),
+    ("desire", 0),
+    ("drop_intention", 0),
+    ("succeed_goal", 0),
+    ("fail_goal", 0),
+    ("abolish", 0),
+];
+
+/// `.name(args)` as `profeta_sdk::ia::name(args)`.
+fn internal(name: &str, args: &[Expr<Span>], span: Span, scope: &mut Scope) -> TokenStream {
+    let args: Vec<TokenStream> = args
+        .iter()
+        .enumerate()
+        .map(|(i, a)| match FORMULAS.contains(&(name, i)) {
+            true => formula(a, scope),
+            false => term(a, scope),
+        })
+        .collect();
+    let function = Ident::new(name, span);
+    if VARIADIC.contains(&name) {
+        let args = args.iter().map(|a| quote!(::profeta_sdk::IntoExpr::into_expr(#a)));
+        return quote_spanned!(span=> ::profeta_sdk::ia::#function(::std::vec![#(#args),*]));
+    }
+    quote_spanned!(span=> ::profeta_sdk::ia::#function(#(#args),*))
+}
+
+/// A formula given as data (a query or goal argument): declared names are calls, `&`, `|`
+/// and `not` compounds of formulas, anything else a term.
+fn formula(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
+    match &e.kind {
+        _ if is_formula(e) => call(e, scope).0,
+        ExprKind::Binary { op: op @ ("&" | "|"), lhs, rhs, .. } => {
+            let (lhs, rhs) = (formula(lhs, scope), formula(rhs, scope));
+            quote_spanned!(e.span=> ::profeta_sdk::compound(#op, (#lhs, #rhs)))
+        }
+        ExprKind::Unary { op: "not", arg } => {
+            let arg = formula(arg, scope);
+            quote_spanned!(e.span=> ::profeta_sdk::compound("not", #arg))
+        }
+        _ => term(e, scope),
+    }
 }
 
 /// The `Relate` method for a relational expression, if `e` is one.
@@ -293,6 +331,7 @@ fn relation_method(e: &Expr<Span>) -> Option<&'static str> {
         "==" => "equals",
         "\\==" => "differs",
         "=" => "unify",
+        "=.." => "univ",
         _ => return None,
     })
 }
@@ -305,26 +344,44 @@ fn relation(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
     quote_spanned!(*op_span=> ::profeta_sdk::Relate::#method(#lhs, #rhs))
 }
 
-/// Whether `e` is `name` or `name(args)` that a declared function can stand for.
-fn is_functor(e: &Expr<Span>) -> bool {
-    matches!(&e.kind, ExprKind::Atom(_) | ExprKind::Compound { .. })
+/// Whether `e` is `name`, `name(args)`, `~name(..)` or one of these annotated: what a
+/// declared function can stand for.
+fn is_formula(e: &Expr<Span>) -> bool {
+    match &e.kind {
+        ExprKind::Atom(_) | ExprKind::Compound { .. } => true,
+        ExprKind::Annotated { term, .. } => is_formula(term),
+        _ => false,
+    }
 }
 
-/// A call of the declared function `name(args)`, with the user's name and parentheses.
+/// A call of the declared function `name(args)`, with the user's name and parentheses;
+/// strong negation and annotations wrap it.
 fn call(e: &Expr<Span>, scope: &mut Scope) -> (TokenStream, Span) {
     let (name, args, parens) = match &e.kind {
         ExprKind::Atom(name) => (name, &[][..], e.span),
         ExprKind::Compound { functor, args, parens } => (functor, &args[..], *parens),
-        ExprKind::Annotated { .. } => return (unsupported(e.span, "annotations are"), e.span),
+        ExprKind::Annotated { term, annots } if is_formula(term) => {
+            let (atom, span) = call(term, scope);
+            let annots = exprs(annots, scope);
+            return (quote_spanned!(span=> ::profeta_sdk::Atom::annotated(#atom, #annots)), span);
+        }
         _ => return (error(e.span, "expected a name (a lower-case identifier)"), e.span),
     };
+    let (negated, name) = match name.strip_prefix(STRONG_NEGATION) {
+        Some(name) => (true, name),
+        None => (false, name.as_str()),
+    };
     let Some(ident) = ident(name, e.span) else {
-        return (unsupported(e.span, "strong negation (`~b`) is"), e.span);
+        return (error(e.span, "expected a name (a lower-case identifier)"), e.span);
     };
     let args: Vec<TokenStream> = args.iter().map(|a| term(a, scope)).collect();
     let mut args = Group::new(Delimiter::Parenthesis, quote!(#(#args),*));
     args.set_span(parens);
-    (quote!(#ident #args), e.span)
+    let built = match negated {
+        true => quote_spanned!(e.span=> ::profeta_sdk::strong_not(#ident #args)),
+        false => quote!(#ident #args),
+    };
+    (built, e.span)
 }
 
 /// `name` as a Rust identifier at `span` (raw for keywords), if it can be one.
@@ -338,14 +395,16 @@ fn ident(name: &str, span: Span) -> Option<Ident> {
     })
 }
 
-/// The arithmetic operators the builder has, as `std::ops` traits and methods.
-fn arith(op: &str) -> Option<(&'static str, &'static str)> {
+/// The arithmetic operators, as the trait and method the builder has for each.
+fn arith(op: &str) -> Option<(TokenStream, &'static str)> {
     Some(match op {
-        "+" => ("Add", "add"),
-        "-" => ("Sub", "sub"),
-        "*" => ("Mul", "mul"),
-        "/" => ("Div", "div"),
-        "mod" => ("Rem", "rem"),
+        "+" => (quote!(::std::ops::Add), "add"),
+        "-" => (quote!(::std::ops::Sub), "sub"),
+        "*" => (quote!(::std::ops::Mul), "mul"),
+        "/" => (quote!(::std::ops::Div), "div"),
+        "mod" => (quote!(::std::ops::Rem), "rem"),
+        "div" => (quote!(::profeta_sdk::Arith), "int_div"),
+        "**" => (quote!(::profeta_sdk::Arith), "pow"),
         _ => return None,
     })
 }
@@ -355,38 +414,74 @@ fn term(e: &Expr<Span>, scope: &mut Scope) -> TokenStream {
     let span = e.span;
     match &e.kind {
         ExprKind::Var(name) => scope.var(name, span),
-        ExprKind::Anon => scope.anon(span),
-        ExprKind::Atom(name) => quote_spanned!(span=> ::profeta_sdk::atom(#name)),
+        ExprKind::Anon => scope.var("_", span),
+        ExprKind::Atom(name) | ExprKind::Quoted(name) => {
+            quote_spanned!(span=> ::profeta_sdk::atom(#name))
+        }
         ExprKind::Int(i) => number(Literal::i64_suffixed(*i), span),
         ExprKind::Float(x) => number(Literal::f64_suffixed(*x), span),
         ExprKind::Str(s) => {
             let s = syn::LitStr::new(s, span);
             quote!(#s)
         }
-        ExprKind::Compound { functor, args, .. } => {
-            let args: Vec<TokenStream> = args.iter().map(|a| expr(a, scope)).collect();
-            quote_spanned! {span=>
-                ::profeta_sdk::Expr::Compound(::std::string::String::from(#functor), ::std::vec![#(#args),*])
-            }
-        }
+        ExprKind::Compound { functor, args, .. } => data(functor, args, span, scope),
+        ExprKind::Internal { name, args } => data(&format!(".{name}"), args, span, scope),
         ExprKind::List { items, tail: None } => {
-            let items: Vec<TokenStream> = items.iter().map(|i| expr(i, scope)).collect();
-            quote_spanned!(span=> ::profeta_sdk::list::<::profeta_sdk::Expr>(::std::vec![#(#items),*]))
+            let items = exprs(items, scope);
+            quote_spanned!(span=> ::profeta_sdk::list::<::profeta_sdk::Expr>(#items))
         }
-        ExprKind::List { .. } => unsupported(span, "list tails (`[H|T]`) are"),
-        ExprKind::Unary { op: "-", arg } => match &arg.kind {
-            ExprKind::Int(i) => number(Literal::i64_suffixed(-i), span),
-            ExprKind::Float(x) => number(Literal::f64_suffixed(-x), span),
-            _ => error(arg.span, "unary `-` applies to numbers only; write `0 - X`"),
+        ExprKind::List { items, tail: Some(tail) } => {
+            let (items, tail) = (exprs(items, scope), term(tail, scope));
+            quote_spanned!(span=> ::profeta_sdk::cons(#items, #tail))
+        }
+        ExprKind::Annotated { term: t, annots } => {
+            let (t, annots) = (expr(t, scope), exprs(annots, scope));
+            quote_spanned!(span=> ::profeta_sdk::Expr::annotated(#t, #annots))
+        }
+        ExprKind::Unary { op, arg } => unary(op, arg, span, scope),
+        ExprKind::Binary { op, op_span, lhs, rhs } => match arith(op) {
+            Some((op_trait, method)) => {
+                let method = Ident::new(method, *op_span);
+                let (lhs, rhs) = (expr(lhs, scope), term(rhs, scope));
+                quote_spanned!(*op_span=> #op_trait::#method(#lhs, #rhs))
+            }
+            None => data(op, [&**lhs, &**rhs], span, scope),
         },
-        ExprKind::Binary { op, op_span, lhs, rhs } if arith(op).is_some() => {
-            let (op_trait, method) = arith(op).expect("checked");
-            let (op_trait, method) = (Ident::new(op_trait, *op_span), Ident::new(method, *op_span));
-            let (lhs, rhs) = (expr(lhs, scope), term(rhs, scope));
-            quote_spanned!(*op_span=> ::std::ops::#op_trait::#method(#lhs, #rhs))
+        ExprKind::Trigger { op, kind, atom } => {
+            let (trigger, span) = trigger(*op, *kind, atom, scope);
+            quote_spanned!(span=> ::profeta_sdk::event(#trigger))
         }
-        _ => unsupported(span, "this term is"),
     }
+}
+
+/// `-X` and `not X` as terms; a negative number is a number.
+fn unary(op: &str, arg: &Expr<Span>, span: Span, scope: &mut Scope) -> TokenStream {
+    match (op, &arg.kind) {
+        ("-", ExprKind::Int(i)) => number(Literal::i64_suffixed(-i), span),
+        ("-", ExprKind::Float(x)) => number(Literal::f64_suffixed(-x), span),
+        ("-", _) => {
+            let arg = expr(arg, scope);
+            quote_spanned!(span=> ::std::ops::Neg::neg(#arg))
+        }
+        _ => data(op, [arg], span, scope),
+    }
+}
+
+/// `functor(args)` as a data term (not a declared name).
+fn data<'e>(
+    functor: &str,
+    args: impl IntoIterator<Item = &'e Expr<Span>>,
+    span: Span,
+    scope: &mut Scope,
+) -> TokenStream {
+    let args: Vec<TokenStream> = args.into_iter().map(|a| expr(a, scope)).collect();
+    quote_spanned!(span=> ::profeta_sdk::compound(#functor, ::std::vec![#(#args),*]))
+}
+
+/// Terms as a `Vec<Expr>`.
+fn exprs(es: &[Expr<Span>], scope: &mut Scope) -> TokenStream {
+    let es: Vec<TokenStream> = es.iter().map(|e| expr(e, scope)).collect();
+    quote!(::std::vec![#(#es),*])
 }
 
 /// A term converted to an `Expr`.

@@ -28,6 +28,7 @@ pub use flat_body::{
 /// The prefix of a strongly negated functor: `~b(X)` is the compound `~b` with argument `X`,
 /// so `b` and `~b` are different beliefs with different triggers (`+~b`), as in Jason.
 pub const STRONG_NEGATION: char = '~';
+pub use lower::var_names;
 pub use parse::{ParseError, Parsed, Pos, parse_agent, parse_term};
 pub use validate::{Place, ValidationError};
 

@@ -37,20 +37,25 @@ impl<S: Copy> Scope<S> {
         Term::Var(index as u32)
     }
 
-    /// The variable names: each `_` is named `_N` after its index, avoiding written names.
+    /// The variable names (see [`var_names`]).
     pub(crate) fn names(self) -> Vec<String> {
-        let written: Vec<&str> = self.vars.iter().flatten().map(String::as_str).collect();
-        let fresh = |i: usize| {
-            let mut name = format!("_{i}");
-            while written.contains(&name.as_str()) {
-                name.insert(0, '_');
-            }
-            name
-        };
-        let names =
-            self.vars.iter().enumerate().map(|(i, v)| v.clone().unwrap_or_else(|| fresh(i)));
-        names.collect()
+        var_names(&self.vars)
     }
+}
+
+/// The names of a clause's variables, given in order of first appearance with `None` for
+/// each `_`: each `_` is named `_N` after its index, avoiding the written names. The builder
+/// names its anonymous variables the same way, so every front end gives the same program.
+pub fn var_names(vars: &[Option<String>]) -> Vec<String> {
+    let written: Vec<&str> = vars.iter().flatten().map(String::as_str).collect();
+    let fresh = |i: usize| {
+        let mut name = format!("_{i}");
+        while written.contains(&name.as_str()) {
+            name.insert(0, '_');
+        }
+        name
+    };
+    vars.iter().enumerate().map(|(i, v)| v.clone().unwrap_or_else(|| fresh(i))).collect()
 }
 
 /// Lowers a whole program.

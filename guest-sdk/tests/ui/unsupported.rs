@@ -4,10 +4,12 @@ profeta_sdk::declare! {
     action wait;
 }
 
+// What `agentspeak!` refuses now that it expands the whole language: internal actions outside
+// the engine's library, a wrong number of arguments to one, and an action as a condition.
 fn main() {
     let _ = profeta_sdk::agentspeak! {
-        near(X) :- at(X).
-        +!go <- .print("going"); !!go; if (at(home)) { wait }.
-        +!go : at(home) | at(work) <- -+at(home).
+        +!go <- .send(bob, tell, at(home)); !!go.
+        +!go : .member(X) <- wait.
+        +!go : at(X) & .print(X) <- -+at(home).
     };
 }
