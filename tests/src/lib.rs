@@ -37,6 +37,7 @@ const GUESTS: &[&str] = &[
     "hostile-spin",
     "hostile-wrong-version",
     "idle",
+    "jason-dsl",
     "probe-clock",
     "probe-crash",
     "probe-rust-drive",
