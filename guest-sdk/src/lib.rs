@@ -1,4 +1,5 @@
-//! Write profeta strategies: AgentSpeak(L) agents in Rust, compiled to WebAssembly components.
+//! Write profeta strategies: AgentSpeak agents (Jason's language) in Rust, compiled to
+//! WebAssembly components.
 //!
 //! A strategy declares its vocabulary with [`declare!`], writes plans with the operator builder
 //! (see [`plan`] for the operator table) or with the [`agentspeak!`] macro, and exports itself

@@ -15,6 +15,8 @@ profeta_sdk::declare! {
     belief ok;
     goal go;
     goal run(n);
+    goal report;
+    goal ask;
     action wait;
     action say(text);
 }
@@ -298,4 +300,24 @@ fn internal_actions_are_data_inside_terms() {
     };
     let jason = "+!go <- say(.member(X, [1])); say(X > 1).";
     agree(from_builder, from_macro, jason);
+}
+
+/// The example of `docs/dsl.md`.
+#[test]
+fn the_documented_example() {
+    let from_macro = agentspeak! {
+        ancestor(X, Y) :- parent(X, Y) | parent(X, Z) & ancestor(Z, Y).
+        @report[atomic] +!report : .findall(Y, ancestor(ann, Y), L) <-
+            for (.member(Y, L)) { .print("- ", Y) };
+            if (.length(L, N) & N > 2) { -+count(N) } else { !!ask };
+            .wait({+count(_)}, 100).
+    };
+    let jason = r#"
+        ancestor(X, Y) :- parent(X, Y) | parent(X, Z) & ancestor(Z, Y).
+        @report[atomic] +!report : .findall(Y, ancestor(ann, Y), L) <-
+            for (.member(Y, L)) { .print("- ", Y) };
+            if (.length(L, N) & N > 2) { -+count(N) } else { !!ask };
+            .wait({+count(_)}, 100).
+    "#;
+    assert_eq!(from_macro.compile().program, parse_agent(jason).unwrap());
 }

@@ -1,8 +1,11 @@
-//! The `agentspeak!` macro: AgentSpeak(L) source expanded into profeta's operator builder.
+//! The `agentspeak!` macro: AgentSpeak source (Jason's dialect) expanded into profeta's
+//! operator builder, and `include_asl!`, which reads an `.asl` file at compile time.
 //!
-//! The macro parses its input into a small AST (module `ast`) and generates ordinary builder calls
-//! on the functions the strategy declared with `profeta_sdk::declare!` (module `expand`), so the Rust
-//! type checker does the semantic checks: names, arities, and what each functor may be used as.
+//! Both read with `profeta_syntax`'s one parser. `agentspeak!` adapts Rust tokens to it
+//! (module `tokens`) and generates ordinary builder calls on the functions the strategy
+//! declared with `profeta_sdk::declare!` (module `expand`), so the Rust type checker does the
+//! semantic checks: names, arities, and what each functor may be used as. `include_asl!`
+//! (module `asl`) writes the parsed agent out as data.
 
 mod asl;
 mod expand;
@@ -10,7 +13,7 @@ mod tokens;
 
 use proc_macro::TokenStream;
 
-/// Writes a strategy in AgentSpeak(L) (the Jason dialect) and evaluates to a
+/// Writes a strategy in AgentSpeak (the Jason dialect) and evaluates to a
 /// `profeta_sdk::Strategy`.
 ///
 /// The names are the functions declared with `profeta_sdk::declare!`: the macro expands into the
@@ -48,32 +51,70 @@ use proc_macro::TokenStream;
 /// # Grammar
 ///
 /// The macro reads its input with the same parser as `include_asl!` (`profeta_syntax::parser`,
-/// fed Rust tokens with their spans), then expands the constructs the operator builder has:
+/// fed Rust tokens with their spans) and expands every clause into the builder, so the
+/// program is the one `profeta_syntax::parse_agent` reads from the same text:
 ///
 /// | clause                                   | expands to                            |
 /// |------------------------------------------|---------------------------------------|
 /// | `b(args).` (initial belief, ground)      | `.belief(b(args))`                    |
+/// | `head :- body.` (rule)                   | `.rule(head, body)`                   |
 /// | `!g(args).` (initial goal, ground)       | `.goal(g(args))`                      |
-/// | `[@label] trigger [: context] [<- body].`| `.plan(...)`, `Plan::label` if any    |
+/// | `[@label[annots]] trigger [: context] [<- body].` | `.plan(...)`, `Plan::label`, `Plan::annotated` |
 ///
-/// - **trigger**: `+!g(args)`, `-!g(args)` (failure), `+b(args)`, `-b(args)`, `+?b(args)`.
-/// - **context**: `true`, or literals joined by `&`: a belief `b(args)`, a declared guard
-///   `g(Vars)`, `not b(args)`, or a relation `E op E` with `op` one of `>`, `>=`, `<`, `<=`,
-///   `==`, `!=` (AgentSpeak's `\==`, which Rust cannot tokenize) and `=` (unification).
-/// - **body**: `true`, or steps joined by `;`: `!g(args)` (subgoal), `?b(args)` (test goal),
-///   `+b(args)` / `-b(args)` (belief update), `act(args)` (action), or a relation (`X = N + 1`).
+/// - **trigger**: `+!g`, `-!g`, `+b`, `-b`, `+?b`, `-?b`, with annotations (`+b[source(S)]`).
+/// - **context** (and rule bodies, `if`/`while`/`for` conditions): `true`, or literals joined
+///   by `&` and `|`: a belief `b(args)` (annotated, strongly negated `~b`), a declared guard
+///   `g(Vars)`, `not` a literal or a parenthesised formula, a relation (`>`, `>=`, `<`, `<=`,
+///   `==`, `!=` for AgentSpeak's `\==`, `=`, `=..`), or a query internal action
+///   (`.member(X, L)`).
+/// - **body**: `true`, or steps joined by `;`: `!g`, `!!g`, `?b`, `+b` (`+<b`), `+>b`, `-b`,
+///   `-+b`, an action `act(args)`, an internal action `.name(args)`, a relation (`X = N + 1`),
+///   `if (c) {..} elif (c) {..} else {..}`, `while (c) {..}`, `for (c) {..}`.
 /// - **terms**: variables (`X`, `_Tmp`; `_` is a fresh variable at each occurrence), atoms
-///   (`ball`, `true`), integers and floats (`-1`, `2.5`), strings (`"c0"`), lists (`[a, 1]`),
-///   compound terms (`pos(1, 2)`), and arithmetic with `+ - * / mod` and parentheses.
+///   (`ball`, `~p`), integers and floats (`-1`, `2.5`), strings (`"c0"`), lists (`[a, 1]`,
+///   `[H | T]`), compound terms (`pos(1, 2)`, annotated `p[a]`), trigger terms `{+b}`, and
+///   arithmetic with `+ - * / div mod **`, unary `-` and parentheses.
 ///
-/// A functor without arguments may drop its parentheses (`+!go`). A plan's variables are its
+/// Beliefs, goals and actions are the functions `declare!` made; internal actions are the
+/// functions of `profeta_sdk::ia`, so `.prnt(X)` or `.member(X)` is a compile error too.
+/// Compound terms inside arguments are data (`pos(1, 2)` need not be declared), except the
+/// formula arguments of `.findall`, `.count`, `.abolish`, `.intend`, `.desire`,
+/// `.drop_intention`, `.succeed_goal`, `.fail_goal` and the atom of a trigger term, which
+/// name declared beliefs or goals.
+///
+/// ```
+/// use profeta_sdk::syntax::parse_agent;
+/// profeta_sdk::declare! {
+///     belief parent(a, b);
+///     belief ancestor(a, b);
+///     belief count(n);
+///     goal start;
+/// }
+/// let jason = r#"
+///     parent(ann, bob). parent(bob, cy).
+///     ancestor(X, Y) :- parent(X, Y) | parent(X, Z) & ancestor(Z, Y).
+///     !start.
+///     @s[atomic] +!start : .findall(Y, ancestor(ann, Y), L) & .length(L, N) <-
+///         if (N > 1) { .print("descendants: ", L) } else { .print("few") };
+///         for (.member(Y, L)) { +>count(1) };
+///         !!start.
+/// "#;
+/// let strategy = profeta_sdk::agentspeak! {
+///     parent(ann, bob). parent(bob, cy).
+///     ancestor(X, Y) :- parent(X, Y) | parent(X, Z) & ancestor(Z, Y).
+///     !start.
+///     @s[atomic] +!start : .findall(Y, ancestor(ann, Y), L) & .length(L, N) <-
+///         if (N > 1) { .print("descendants: ", L) } else { .print("few") };
+///         for (.member(Y, L)) { +>count(1) };
+///         !!start.
+/// };
+/// assert_eq!(strategy.compile().program, parse_agent(jason).unwrap());
+/// ```
+///
+/// A functor without arguments may drop its parentheses (`+!go`). A clause's variables are its
 /// own. Write `X < -1` with a space: `<-` always starts the body (Rust joins `<` and `-`).
-///
-/// The rest of Jason's language parses but is a compile error here, because the builder has no
-/// operator for it: rules, annotations, strong negation, `|` and `not (..)` in contexts,
-/// internal actions (`.print`), `!!g`, `-+b`, `+>b`, `-?g` triggers, `if`/`while`/`for`, list
-/// tails `[H|T]`, `div` and `**`, trigger terms. Rust's tokenizer cannot express quoted atoms
-/// (`'Big'` is a char literal) nor `\==`. Write such programs in an `.asl` file and use
+/// What Rust's tokenizer cannot express is the one limit: quoted atoms (`'Big'` is a char
+/// literal) and `\==` (write `!=`); programs with quoted atoms go in an `.asl` file read with
 /// [`include_asl!`].
 #[proc_macro]
 pub fn agentspeak(input: TokenStream) -> TokenStream {
