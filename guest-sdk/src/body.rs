@@ -3,7 +3,7 @@
 use crate::context::{Context, IntoContext};
 use crate::ia::{Command, Query};
 use crate::plan::{Achieve, AchieveNew, Action, Atom, Deletion, TestGoal, kind};
-use crate::term::{Expr, Relation};
+use crate::term::{Expr, Relation, with_tuples};
 
 /// One body step.
 pub enum Step {
@@ -128,32 +128,13 @@ impl IntoBody for Vec<Step> {
     }
 }
 
-impl IntoBody for () {
-    fn into_body(self) -> Vec<Step> {
-        Vec::new()
-    }
-}
-
 macro_rules! body_tuples {
-    ($(($($t:ident $i:tt),+))*) => {$(
-        impl<$($t: IntoStep),+> IntoBody for ($($t,)+) {
+    ($(($($t:ident $i:tt),*))*) => {$(
+        impl<$($t: IntoStep),*> IntoBody for ($($t,)*) {
             fn into_body(self) -> Vec<Step> {
-                vec![$(self.$i.into_step()),+]
+                vec![$(self.$i.into_step()),*]
             }
         }
     )*};
 }
-body_tuples!(
-    (A 0)
-    (A 0, B 1)
-    (A 0, B 1, C 2)
-    (A 0, B 1, C 2, D 3)
-    (A 0, B 1, C 2, D 3, E 4)
-    (A 0, B 1, C 2, D 3, E 4, F 5)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10, L 11)
-);
+with_tuples!(body_tuples);

@@ -91,27 +91,39 @@ impl IntoArgs for Vec<Expr> {
     }
 }
 
+/// Calls macro `$m` with the tuple shapes the builder takes (from `()` to twelve elements),
+/// each as `(TypeParam index, ...)`.
+macro_rules! with_tuples {
+    ($m:ident) => {
+        $m!(
+            ()
+            (A 0)
+            (A 0, B 1)
+            (A 0, B 1, C 2)
+            (A 0, B 1, C 2, D 3)
+            (A 0, B 1, C 2, D 3, E 4)
+            (A 0, B 1, C 2, D 3, E 4, F 5)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10)
+            (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10, L 11)
+        );
+    };
+}
+pub(crate) use with_tuples;
+
 macro_rules! args_tuples {
     ($(($($t:ident $i:tt),*))*) => {$(
         impl<$($t: IntoExpr),*> IntoArgs for ($($t,)*) {
-            #[allow(clippy::unused_unit)]
             fn into_args(self) -> Vec<Expr> {
                 vec![$(self.$i.into_expr()),*]
             }
         }
     )*};
 }
-args_tuples!(
-    ()
-    (A 0)
-    (A 0, B 1)
-    (A 0, B 1, C 2)
-    (A 0, B 1, C 2, D 3)
-    (A 0, B 1, C 2, D 3, E 4)
-    (A 0, B 1, C 2, D 3, E 4, F 5)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6)
-    (A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7)
-);
+with_tuples!(args_tuples);
 
 impl IntoExpr for Expr {
     fn into_expr(self) -> Expr {
