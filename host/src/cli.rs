@@ -150,7 +150,8 @@ enum Command {
         #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
         limits: Vec<(String, u64)>,
     },
-    /// Print a strategy's program (initial beliefs, goals and plans) in AgentSpeak syntax.
+    /// Print a strategy's program (initial beliefs, rules, goals and plans) in AgentSpeak
+    /// syntax, as `parse_agent` and `include_asl!` read it back.
     Plans {
         /// The strategy component (.wasm).
         strategy: PathBuf,
@@ -374,8 +375,12 @@ fn check_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
     let program = guest.program();
     let mut text = format!("{}: world {}\n", guest.name(), crate::sandbox::WORLD_VERSION);
     let rust = |rust| program.actions.iter().filter(move |a| a.rust == rust).count();
+    let rules = match program.rules.len() {
+        0 => String::new(),
+        n => format!("{n} rule(s), "),
+    };
     text.push_str(&format!(
-        "{} plan(s), {} initial belief(s), {} initial goal(s), {} action(s) ({} in Rust), {} guard(s)\n",
+        "{} plan(s), {rules}{} initial belief(s), {} initial goal(s), {} action(s) ({} in Rust), {} guard(s)\n",
         program.plans.len(),
         program.beliefs.len(),
         program.goals.len(),
@@ -383,6 +388,9 @@ fn check_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
         rust(true),
         program.guards.len()
     ));
+    for rule in &program.rules {
+        text.push_str(&format!("  rule: {}\n", rule.to_source(program)));
+    }
     // Numbered as warnings and `run --trace` number them.
     for (i, plan) in program.plans.iter().enumerate() {
         text.push_str(&format!("  {i}: {}\n", plan.to_source(program)));
@@ -399,12 +407,7 @@ fn check_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
 fn plans_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
     let runtime = Runtime::new(Limits::default()).map_err(|e| e.to_string())?;
     let guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
-    let program = guest.program();
-    let mut text = String::new();
-    program.beliefs.iter().for_each(|b| text.push_str(&format!("{b}.\n")));
-    program.goals.iter().for_each(|g| text.push_str(&format!("!{g}.\n")));
-    program.plans.iter().for_each(|p| text.push_str(&format!("{}\n", p.to_source(program))));
-    write!(out, "{text}").map_err(|e| e.to_string())?;
+    write!(out, "{}", guest.program().to_source()).map_err(|e| e.to_string())?;
     Ok(OK)
 }
 

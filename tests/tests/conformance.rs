@@ -72,3 +72,20 @@ fn a_run_stops_at_the_cycle_limit() {
     assert_eq!((out.code, out.stdout.as_str()), (0, ""), "{}", out.stderr);
     assert!(out.stderr.contains("stopped at the cycle limit (1000 cycles)"), "{}", out.stderr);
 }
+
+#[test]
+fn check_and_plans_show_the_rules() {
+    let wasm = conformance_component("ancestor");
+    let check = profeta(&["check", wasm.to_str().unwrap()]);
+    assert!(check.stdout.contains("1 plan(s), 2 rule(s), 3 initial belief(s)"), "{}", check.stdout);
+    assert!(
+        check.stdout.contains("  rule: ancestor(X,Y) :- parent(X,Z) & ancestor(Z,Y).\n"),
+        "{}",
+        check.stdout
+    );
+    let plans = profeta(&["plans", wasm.to_str().unwrap()]);
+    let source =
+        std::fs::read_to_string(root().join("strategies/conformance/asl/ancestor.asl")).unwrap();
+    let printed = profeta_syntax::parse_agent(&plans.stdout).expect("plans prints AgentSpeak");
+    assert_eq!(printed, profeta_syntax::parse_agent(&source).unwrap(), "the program, back");
+}
