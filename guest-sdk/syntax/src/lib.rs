@@ -141,17 +141,22 @@ impl Term {
     pub fn as_trigger(&self) -> Option<Trigger> {
         let Term::Compound { functor, args } = self else { return None };
         let [atom] = args.as_slice() else { return None };
-        let (op, kind) = match functor.as_str() {
-            "{+}" => (TriggerOp::Add, TriggerKind::Belief),
-            "{-}" => (TriggerOp::Del, TriggerKind::Belief),
-            "{+!}" => (TriggerOp::Add, TriggerKind::Achieve),
-            "{-!}" => (TriggerOp::Del, TriggerKind::Achieve),
-            "{+?}" => (TriggerOp::Add, TriggerKind::Test),
-            "{-?}" => (TriggerOp::Del, TriggerKind::Test),
-            _ => return None,
-        };
+        let (op, kind) = trigger_functor(functor)?;
         Some(Trigger { op, kind, atom: atom.clone() })
     }
+}
+
+/// The trigger a `{+!}`-style functor (see [`Term::trigger`]) stands for.
+pub fn trigger_functor(functor: &str) -> Option<(TriggerOp, TriggerKind)> {
+    Some(match functor {
+        "{+}" => (TriggerOp::Add, TriggerKind::Belief),
+        "{-}" => (TriggerOp::Del, TriggerKind::Belief),
+        "{+!}" => (TriggerOp::Add, TriggerKind::Achieve),
+        "{-!}" => (TriggerOp::Del, TriggerKind::Achieve),
+        "{+?}" => (TriggerOp::Add, TriggerKind::Test),
+        "{-?}" => (TriggerOp::Del, TriggerKind::Test),
+        _ => return None,
+    })
 }
 
 /// Whether a triggering event adds or deletes.

@@ -130,6 +130,19 @@ fn run(agent: &syntax::Agent) -> (Vec<String>, Agent) {
     (printed, agent)
 }
 
+/// Runs `n` cycles of an agent already made; what it printed.
+fn cycles(agent: &mut Agent, n: usize) -> Vec<String> {
+    let mut world = World::default();
+    let mut printed = Vec::new();
+    for _ in 0..n {
+        agent.cycle(&mut world).expect("no fault");
+        let entries = agent.take_trace().into_iter();
+        printed
+            .extend(entries.filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }));
+    }
+    printed
+}
+
 fn prints(agent: &syntax::Agent) -> Vec<String> {
     run(agent).0
 }
@@ -364,18 +377,7 @@ fn random_is_seeded() {
     let draw = |seed| {
         let mut agent = Agent::new(&p).unwrap();
         agent.seed(seed);
-        let mut world = World::default();
-        let mut out = Vec::new();
-        for _ in 0..10 {
-            agent.cycle(&mut world).unwrap();
-            out.extend(
-                agent
-                    .take_trace()
-                    .into_iter()
-                    .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
-            );
-        }
-        out
+        cycles(&mut agent, 10)
     };
     assert_eq!(draw(1), draw(1));
     assert_ne!(draw(1), draw(2));
@@ -455,17 +457,7 @@ fn beliefs_know_their_source() {
     let mut agent = Agent::new(&program(&[], vec![start])).unwrap();
     let b2 = Term::structure(agent.knowledge.symbols.intern("b"), vec![Term::Int(2)]);
     agent.perceive(b2);
-    let mut world = World::default();
-    let mut printed = Vec::new();
-    for _ in 0..20 {
-        agent.cycle(&mut world).unwrap();
-        printed.extend(
-            agent
-                .take_trace()
-                .into_iter()
-                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
-        );
-    }
+    let printed = cycles(&mut agent, 20);
     assert_eq!(printed, ["2 from percept"]);
 }
 
@@ -532,17 +524,7 @@ fn a_trigger_can_ask_for_the_source() {
     let seen = agent.knowledge.symbols.intern("seen");
     let eye = Term::Atom(agent.knowledge.symbols.intern("eye"));
     agent.perceive(Term::structure(seen, vec![eye]));
-    let mut world = World::default();
-    let mut printed = Vec::new();
-    for _ in 0..20 {
-        agent.cycle(&mut world).unwrap();
-        printed.extend(
-            agent
-                .take_trace()
-                .into_iter()
-                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
-        );
-    }
+    let printed = cycles(&mut agent, 20);
     assert_eq!(printed, ["eye"]);
 }
 
@@ -569,17 +551,7 @@ fn selection_functions_can_be_replaced_from_rust() {
     assert_eq!(prints(&p), ["first"], "Jason's default: the first applicable plan");
     let mut agent = Agent::new(&p).unwrap();
     agent.set_selection(Box::new(Contrary));
-    let mut world = World::default();
-    let mut printed = Vec::new();
-    for _ in 0..20 {
-        agent.cycle(&mut world).unwrap();
-        printed.extend(
-            agent
-                .take_trace()
-                .into_iter()
-                .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None }),
-        );
-    }
+    let printed = cycles(&mut agent, 20);
     assert_eq!(printed, ["second"]);
 }
 

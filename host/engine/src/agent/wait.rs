@@ -1,6 +1,6 @@
 //! `.wait`: an intention that sleeps until a time, or until an event (`.wait({+b(X)}, 500)`).
 
-use profeta_syntax::{TriggerKind, TriggerOp};
+use profeta_syntax::{TriggerKind, TriggerOp, trigger_functor};
 
 use super::{Agent, Environment, Fault, Intention, State};
 use crate::term::Term;
@@ -22,14 +22,8 @@ impl Agent {
     /// `timeout` ms pass (then the `.wait` fails). False if `trigger` is not a trigger.
     pub(super) fn wait_for_event(&mut self, id: u64, trigger: &Term, timeout: Option<u64>) -> bool {
         let Term::Struct(s) = trigger else { return false };
-        let (op, kind) = match self.knowledge.symbols.name(s.functor) {
-            "{+}" => (TriggerOp::Add, TriggerKind::Belief),
-            "{-}" => (TriggerOp::Del, TriggerKind::Belief),
-            "{+!}" => (TriggerOp::Add, TriggerKind::Achieve),
-            "{-!}" => (TriggerOp::Del, TriggerKind::Achieve),
-            "{+?}" => (TriggerOp::Add, TriggerKind::Test),
-            "{-?}" => (TriggerOp::Del, TriggerKind::Test),
-            _ => return false,
+        let Some((op, kind)) = trigger_functor(self.knowledge.symbols.name(s.functor)) else {
+            return false;
         };
         let [pattern] = &s.args[..] else { return false };
         let deadline = timeout.map(|ms| self.clock.ms.saturating_add(ms));
