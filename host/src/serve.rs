@@ -223,7 +223,6 @@ impl Server {
             text.lines().for_each(|line| {
                 let _ = writeln!(out, "| {line}");
             });
-            let _ = writeln!(out, "ok match {strategy} ended");
             let _ = out.flush();
         });
     }
@@ -272,7 +271,6 @@ impl Server {
         let stop = Arc::new(AtomicBool::new(false));
         settings.stop = Some(stop.clone());
         let out = self.out.clone();
-        let ended = title.clone();
         self.spawn(title, stop, move || {
             let text = match crate::arena::play(&mut b, &mut y, &settings) {
                 Ok(outcomes) => {
@@ -284,7 +282,6 @@ impl Server {
             text.lines().for_each(|line| {
                 let _ = writeln!(out, "| {line}");
             });
-            let _ = writeln!(out, "ok match {ended} ended");
             let _ = out.flush();
         });
     }
@@ -308,9 +305,12 @@ impl Server {
         }
     }
 
+    /// The match thread is over: the server says so itself, once it no longer counts the match
+    /// as running, so a command sent after `ok match .. ended` never finds it still running.
     fn match_ended(&mut self) {
         if let Some(r) = self.running.take() {
             let _ = r.thread.join();
+            self.say(&format!("ok match {} ended", r.name));
         }
         for (name, path) in std::mem::take(&mut self.pending) {
             self.load(&name, &path, "reload");
@@ -321,6 +321,7 @@ impl Server {
         if let Some(r) = self.running.take() {
             r.stop.store(true, Ordering::Relaxed);
             let _ = r.thread.join();
+            self.say(&format!("ok match {} ended", r.name));
         }
     }
 
