@@ -34,8 +34,8 @@ enum Command {
     ///
     /// With no scenario, the agent runs until it is idle, ends the run (`.stopMAS`) or reaches
     /// the cycle limit (default 100,000,000); `.print` output goes to stdout, and warnings
-    /// (such as an intention dropped after a failure nothing handled) to stderr as
-    /// `[agent] warning: ...`. Time passes only while every intention waits (`.wait`), and
+    /// (such as Jason's `No failure event was generated for ...` when an intention is dropped
+    /// after a failure nothing handled) to stderr as `[agent] ...`. Time passes only while every intention waits (`.wait`), and
     /// `.nano_time` reads the wall clock.
     ///
     /// Exit code 0 if the run ended normally (idle, `.stopMAS` or cycle limit), 1 on a

@@ -108,7 +108,8 @@ impl Report {
         for line in &self.lines {
             match line {
                 Line::Print(p) => out.push_str(&format!("{}\n", one_line(p))),
-                Line::Warning(w) => err.push_str(&format!("[{agent}] warning: {}\n", one_line(w))),
+                // As Jason's console shows its warnings.
+                Line::Warning(w) => err.push_str(&format!("[{agent}] {}\n", one_line(w))),
                 Line::Trace(t) => err.push_str(&format!("[{agent}] {}\n", one_line(t))),
                 Line::Log(l) => {
                     err.push_str(&format!("[{agent}] [{}] {}\n", l.level, one_line(&l.message)))

@@ -1103,6 +1103,10 @@ impl Agent {
     ) -> Result<(), Fault> {
         let mut failed = pending;
         let mut reason = reason;
+        // Jason's warning names the last goal it looked at for a failure plan, and says
+        // differently why the intention could not go on.
+        let mut looked_at = failed.as_ref().map(|f| (f.kind, f.goal.clone()));
+        let mut jason = None;
         loop {
             if let Some(f) = failed.take() {
                 let sig = signature(&f.goal).expect("goals are atomic");
@@ -1133,11 +1137,20 @@ impl Agent {
                 }
             }
             let intention = self.intentions.get_mut(&id).expect("live intention");
-            let Some(frame) = intention.frames.pop() else { break };
+            let Some(frame) = intention.frames.pop() else {
+                if let Some((kind, goal)) = looked_at.take() {
+                    let annots = Term::List(self.failure_annots(&reason).into());
+                    let trigger = self.show_event(TriggerOp::Add, kind, &goal);
+                    let annots = annots.show(&self.knowledge.symbols).to_string();
+                    jason = Some(format!("No failure event was generated for {trigger}{annots}"));
+                }
+                break;
+            };
             let plan = &self.program.plans[frame.plan as usize];
             if plan.op == TriggerOp::Del && plan.kind != TriggerKind::Belief {
                 // A failure plan failed: as in Jason, nothing handles that.
                 reason = format!("{reason}, inside the failure plan `{}`", plan.source);
+                jason = Some(format!("Could not finish intention {id}"));
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
@@ -1151,13 +1164,18 @@ impl Agent {
                 };
                 let caller = intention.frames.last_mut().unwrap_or(&mut scratch);
                 let goal = export(&plan.trigger, plan.vars, &frame.links, &frame.env, caller);
+                looked_at = Some((plan.kind, instantiate(&goal, &caller.env)));
                 failed = Some(Failed { kind: plan.kind, goal, result: frame.result });
             }
         }
         self.intentions.remove(&id);
         self.runnable.retain(|i| *i != id);
         self.pending_actions.retain(|_, (i, _)| *i != id);
-        let message = format!("intention {id} dropped: {reason}");
+        let ours = format!("intention {id} dropped: {reason}");
+        let message = match jason {
+            Some(jason) => format!("{jason} ({ours})"),
+            None => ours,
+        };
         self.trace.push(Trace::Warning(message.clone()));
         self.trace.push(Trace::IntentionDropped { intention: id, reason });
         Ok(())
