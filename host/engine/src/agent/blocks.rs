@@ -193,10 +193,13 @@ impl Agent {
                 self.advance(id, env)
             }
             ("fail", _) => self.fail(id, ".fail".into(), None, env),
-            ("wait", [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 1 => {
-                let timeout = match rest {
-                    [Term::Int(ms)] if *ms >= 0 => Some(*ms as u64),
-                    [] => None,
+            ("wait", [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 2 => {
+                // `.wait({+e}, ms, Elapsed)` does not fail on the timeout: it tells how long
+                // it waited.
+                let elapsed = rest.get(1).cloned();
+                let timeout = match rest.first() {
+                    Some(Term::Int(ms)) if *ms >= 0 => Some(*ms as u64),
+                    None => None,
                     _ => {
                         return self.fail(
                             id,
@@ -206,7 +209,7 @@ impl Agent {
                         );
                     }
                 };
-                if self.wait_for_event(id, trigger, timeout) {
+                if self.wait_for_event(id, trigger, timeout, elapsed) {
                     Ok(())
                 } else {
                     self.fail(

@@ -16,7 +16,7 @@ pub const ACTING: &[(&str, &[usize])] = &[
     ("print", &[]),
     ("println", &[]),
     ("stopMAS", &[0]),
-    ("wait", &[1, 2]),
+    ("wait", &[1, 2, 3]),
     ("fail", &[0]),
     ("drop_intention", &[0, 1]),
     ("succeed_goal", &[1]),

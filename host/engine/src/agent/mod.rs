@@ -818,6 +818,7 @@ impl Agent {
             r if r.starts_with("no relevant plan") => "no_relevant",
             r if r.starts_with("no applicable plan") => "no_applicable",
             r if r.starts_with("test goal") => "test_goal_failed",
+            "timeout in .wait" => "wait_timeout",
             r if r.contains("does not hold") => "constraint_failed",
             _ => "unknown",
         };

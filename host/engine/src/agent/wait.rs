@@ -15,19 +15,32 @@ pub(super) struct Waiter {
     pattern: Term,
     /// When it gives up, in clock milliseconds.
     deadline: Option<u64>,
+    /// When it started waiting.
+    since: u64,
+    /// `.wait(E, T, Elapsed)`: what to bind to the time waited; with it, a timeout does not
+    /// fail the `.wait`.
+    elapsed: Option<Term>,
 }
 
 impl Agent {
     /// Suspends intention `id` until an event matching `trigger` (a `{+b}` term) happens, or
-    /// `timeout` ms pass (then the `.wait` fails). False if `trigger` is not a trigger.
-    pub(super) fn wait_for_event(&mut self, id: u64, trigger: &Term, timeout: Option<u64>) -> bool {
+    /// `timeout` ms pass (then the `.wait` fails, unless `elapsed` is given: it is bound to the
+    /// time waited). False if `trigger` is not a trigger.
+    pub(super) fn wait_for_event(
+        &mut self,
+        id: u64,
+        trigger: &Term,
+        timeout: Option<u64>,
+        elapsed: Option<Term>,
+    ) -> bool {
         let Term::Struct(s) = trigger else { return false };
         let Some((op, kind)) = trigger_functor(self.knowledge.symbols.name(s.functor)) else {
             return false;
         };
         let [pattern] = &s.args[..] else { return false };
         let deadline = timeout.map(|ms| self.clock.ms.saturating_add(ms));
-        self.waiters.insert(id, Waiter { op, kind, pattern: pattern.clone(), deadline });
+        let (pattern, since) = (pattern.clone(), self.clock.ms);
+        self.waiters.insert(id, Waiter { op, kind, pattern, deadline, since, elapsed });
         self.intentions.get_mut(&id).expect("live").state = State::AwaitingEvent;
         true
     }
@@ -50,8 +63,12 @@ impl Agent {
             let event = atom.map_vars(&mut |v| Term::Var(base + v));
             let mut env = frame.env.clone();
             env.resize(base as usize + atom.nodes_up_to(usize::MAX), None);
-            let pattern = self.waiters[&id].pattern.clone();
-            if unify(&pattern, &event, &mut env, &mut Vec::new()) {
+            let waiter = &self.waiters[&id];
+            let waited = Term::Int(self.clock.ms.saturating_sub(waiter.since) as i64);
+            let mut trail = Vec::new();
+            if unify(&waiter.pattern, &event, &mut env, &mut trail)
+                && waiter.elapsed.as_ref().is_none_or(|e| unify(e, &waited, &mut env, &mut trail))
+            {
                 frame.env = env;
                 frame.pc += 1;
                 intention.state = State::Runnable;
@@ -78,9 +95,21 @@ impl Agent {
             .map(|(id, _)| *id)
             .collect();
         for id in timed_out {
-            self.waiters.remove(&id);
+            let waiter = self.waiters.remove(&id).expect("listed");
             self.intentions.get_mut(&id).expect("live").state = State::Runnable;
-            self.fail(id, ".wait timed out".into(), None, env)?;
+            match waiter.elapsed {
+                // As Jason: `error(wait_timeout)`, `error_msg("timeout in .wait")`.
+                None => self.fail(id, "timeout in .wait".into(), None, env)?,
+                Some(elapsed) => {
+                    let waited = Term::Int(now.saturating_sub(waiter.since) as i64);
+                    let top = self.top_mut(id);
+                    if unify(&elapsed, &waited, &mut top.env, &mut Vec::new()) {
+                        self.advance(id, env)?;
+                    } else {
+                        self.fail(id, ".wait: the elapsed time does not unify".into(), None, env)?;
+                    }
+                }
+            }
         }
         Ok(())
     }
