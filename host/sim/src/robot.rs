@@ -117,6 +117,13 @@ pub enum FailReason {
     /// An argument was not a finite number. Such a command is rejected on its own: it does not
     /// supersede the running one.
     InvalidArgument,
+    /// The link to a real robot failed (dropped, stalled, or garbled) while the command was
+    /// under way, or was down when it was issued (`docs/link.md`). The simulator never says it.
+    LinkDown,
+    /// The robot reported a fault in the actuators running the command (`docs/link.md`).
+    ActuatorFault,
+    /// The robot's emergency stop was pressed while the command was under way.
+    EmergencyStop,
 }
 
 impl FailReason {
@@ -131,6 +138,9 @@ impl FailReason {
             FailReason::NotAtBin => "not_at_bin",
             FailReason::MatchOver => "match_over",
             FailReason::InvalidArgument => "invalid_argument",
+            FailReason::LinkDown => "link_down",
+            FailReason::ActuatorFault => "actuator_fault",
+            FailReason::EmergencyStop => "emergency_stop",
         }
     }
 }

@@ -1,0 +1,73 @@
+//! What can go wrong on a link, each with a one-line message and what the host does about it.
+
+use std::time::Duration;
+
+use profeta_sim::{CommandId, FailReason, Slot};
+
+/// A fault on the link or reported by the robot.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LinkFault {
+    /// The stream ended.
+    #[error("the link dropped: {0}")]
+    Closed(String),
+    /// No line came within the host's deadline.
+    #[error("the link stalled: no message within {0:?}")]
+    Stalled(Duration),
+    /// A line that is not a message of the protocol.
+    #[error("the robot sent a malformed line ({error}): {line}")]
+    Malformed {
+        /// The line, shortened to 200 characters.
+        line: String,
+        /// What the parser said.
+        error: String,
+    },
+    /// A completion for a command that is not under way (never issued, or already ended).
+    #[error("the robot completed command {0}, which is not under way")]
+    UnknownCompletion(CommandId),
+    /// The robot speaks another version of the protocol.
+    #[error("the robot speaks link protocol version {theirs}, this host speaks version {ours}")]
+    Version {
+        /// The host's version.
+        ours: u32,
+        /// The robot's.
+        theirs: u32,
+    },
+    /// A line other than `hello` came first.
+    #[error("the robot did not start with hello: {0}")]
+    NoHello(String),
+    /// Writing to the stream failed.
+    #[error("the link failed on write: {0}")]
+    Write(String),
+    /// The robot reported an actuator fault.
+    #[error("the robot reports an actuator fault in its {slot:?} slot: {message}")]
+    Actuator {
+        /// The actuators that failed.
+        slot: Slot,
+        /// The robot's words.
+        message: String,
+    },
+    /// The emergency stop was pressed.
+    #[error("the robot's emergency stop was pressed")]
+    EmergencyStop,
+}
+
+impl LinkFault {
+    /// The reason the commands it fails end with.
+    pub fn reason(&self) -> FailReason {
+        match self {
+            LinkFault::Actuator { .. } => FailReason::ActuatorFault,
+            LinkFault::EmergencyStop => FailReason::EmergencyStop,
+            _ => FailReason::LinkDown,
+        }
+    }
+
+    /// Whether the connection is dropped (and reopened at the next poll): the stream is gone
+    /// or can no longer be trusted to be in step. After an unknown completion, an actuator
+    /// fault or an emergency stop the link itself works, so it stays up.
+    pub fn drops_connection(&self) -> bool {
+        !matches!(
+            self,
+            LinkFault::UnknownCompletion(_) | LinkFault::Actuator { .. } | LinkFault::EmergencyStop
+        )
+    }
+}
