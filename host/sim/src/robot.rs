@@ -1,5 +1,5 @@
 //! The robot interface: one trait, [`Robot`], that the simulated table implements
-//! ([`SimRobot`](crate::SimRobot)) and a link to a real robot can implement later.
+//! ([`SimRobot`](crate::SimRobot)) and the robot link (`profeta-link`) implements too.
 //!
 //! # Contract
 //!

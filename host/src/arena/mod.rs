@@ -21,6 +21,7 @@
 
 pub mod actuators;
 pub mod frame;
+pub mod linked;
 pub mod perception;
 pub mod record;
 
@@ -31,7 +32,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use profeta_engine::{Agent, Fault, Quotas};
 use profeta_replay::{MindEvent, Replay, ReplayWriter};
 use profeta_sim::{
-    CommandId, FieldConfig, MATCH_STEPS, Robot, Scores, SensorNoise, Table, TableOptions, Team,
+    CommandId, FieldConfig, MATCH_STEPS, Robot, RobotReport, Scores, SensorNoise, Table,
+    TableOptions, Team,
 };
 
 use crate::sandbox::Guest;
@@ -176,7 +178,15 @@ pub fn play(
             break;
         }
         for side in &mut sides {
-            think(side, &mut table, settings.cycles_per_step);
+            let team = side.frame.team();
+            let moment = Moment {
+                time_ms: table.time_ms(),
+                score: table.score(team),
+                signals: perception::ON_THE_TABLE,
+            };
+            let mut robot = table.robot(team);
+            let report = robot.poll();
+            think(side, &mut robot, &report, moment, settings.cycles_per_step);
         }
         let report = table.step();
         let snapshot = table.snapshot();
@@ -189,12 +199,26 @@ pub fn play(
     Ok(Outcomes { scores: table.scores(), faults: [b.fault, y.fault], replay: writer.finish() })
 }
 
-/// One side's turn in a step: completions, perception, reasoning.
-fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
-    let time_ms = table.time_ms();
-    let score = table.score(side.frame.team());
-    let mut robot = table.robot(side.frame.team());
-    let report = robot.poll();
+/// What a side knows of the match at its turn, beside its robot's report.
+#[derive(Clone, Copy)]
+struct Moment {
+    /// Match time.
+    time_ms: u32,
+    /// Our bin's score, in grams.
+    score: u32,
+    /// The pull-cord and the emergency stop.
+    signals: profeta_link::Signals,
+}
+
+/// One side's turn in a step, after its robot's `report`: completions, perception, reasoning.
+fn think(
+    side: &mut Side<'_>,
+    robot: &mut dyn Robot,
+    report: &RobotReport,
+    moment: Moment,
+    cycles: u32,
+) {
+    let Moment { time_ms, score, signals } = moment;
     if side.fault.is_some() {
         return;
     }
@@ -202,7 +226,7 @@ fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
     let mut log = Vec::new();
     let mut body = Body {
         guest,
-        robot: &mut robot,
+        robot: &mut *robot,
         frame: side.frame,
         pending: &mut side.pending,
         log: &mut log,
@@ -214,7 +238,7 @@ fn think(side: &mut Side<'_>, table: &mut Table, cycles: u32) {
             let Some((ticket, result)) = actuators::complete(body.pending, done) else { continue };
             agent.finish_action(ticket, result, &mut body)?;
         }
-        let reading = perception::Reading { sensors: &report.sensors, score };
+        let reading = perception::Reading { sensors: &report.sensors, score, signals };
         let now = perception::beliefs(&reading, side.frame, &mut agent.knowledge.symbols);
         perception::update(agent, &now);
         // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.

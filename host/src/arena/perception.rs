@@ -6,12 +6,13 @@
 //! are rounded to whole millimetres, degrees and seconds, so a robot at rest stays quiet.
 
 use profeta_engine::{Agent, Sym, Symbols, Term};
+use profeta_link::Signals;
 use profeta_sim::Sensors;
 
 use super::frame::OwnFrame;
 
 /// The perception functors and their arities, in the order beliefs are updated.
-pub const PERCEPTS: [(&str, usize); 9] = [
+pub const PERCEPTS: [(&str, usize); 11] = [
     ("team", 1),
     ("pose", 3),
     ("seen", 4),
@@ -21,7 +22,12 @@ pub const PERCEPTS: [(&str, usize); 9] = [
     ("tank", 1),
     ("score", 1),
     ("time_left", 1),
+    ("started", 0),
+    ("emergency_stop", 0),
 ];
+
+/// The match signals on the simulated table: the match starts at once, no emergency stop.
+pub const ON_THE_TABLE: Signals = Signals { started: true, emergency_stop: false };
 
 /// What one robot perceives at one instant.
 pub struct Reading<'a> {
@@ -29,6 +35,8 @@ pub struct Reading<'a> {
     pub sensors: &'a Sensors,
     /// Our score, in grams.
     pub score: u32,
+    /// The pull-cord and the emergency stop.
+    pub signals: Signals,
 }
 
 /// The perception beliefs for `reading`, seen in `frame`, in [`PERCEPTS`] order.
@@ -64,6 +72,12 @@ pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) ->
     put("tank", vec![Term::Int(s.tank.len() as i64)], symbols);
     put("score", vec![Term::Int(i64::from(reading.score))], symbols);
     put("time_left", vec![Term::Int(i64::from(s.time_left_ms.div_ceil(1000)))], symbols);
+    if reading.signals.started {
+        put("started", vec![], symbols);
+    }
+    if reading.signals.emergency_stop {
+        put("emergency_stop", vec![], symbols);
+    }
     out
 }
 
@@ -138,9 +152,11 @@ mod tests {
     fn blue_perceives_the_field_as_it_is() {
         let mut agent = empty_agent();
         let s = sensors(250.4, -std::f64::consts::FRAC_PI_2);
-        let now = beliefs(&Reading { sensors: &s, score: 150 }, OwnFrame::of(Team::Blue), {
-            &mut agent.knowledge.symbols
-        });
+        let now = beliefs(
+            &Reading { sensors: &s, score: 150, signals: Signals::default() },
+            OwnFrame::of(Team::Blue),
+            &mut agent.knowledge.symbols,
+        );
         update(&mut agent, &now);
         let mut got = shown(&agent);
         got.sort();
@@ -164,7 +180,11 @@ mod tests {
         let mut agent = empty_agent();
         let s = sensors(2750.0, std::f64::consts::PI);
         let frame = OwnFrame::of(Team::Yellow);
-        let now = beliefs(&Reading { sensors: &s, score: 0 }, frame, &mut agent.knowledge.symbols);
+        let now = beliefs(
+            &Reading { sensors: &s, score: 0, signals: Signals::default() },
+            frame,
+            &mut agent.knowledge.symbols,
+        );
         update(&mut agent, &now);
         let got = shown(&agent);
         assert!(got.contains(&"pose(250,1850,0)".to_string()), "{got:?}");
@@ -178,16 +198,18 @@ mod tests {
         let mut agent = empty_agent();
         let frame = OwnFrame::of(Team::Blue);
         let first = sensors(250.0, 0.0);
-        let now = beliefs(&Reading { sensors: &first, score: 0 }, frame, {
-            &mut agent.knowledge.symbols
-        });
+        let now =
+            beliefs(&Reading { sensors: &first, score: 0, signals: Signals::default() }, frame, {
+                &mut agent.knowledge.symbols
+            });
         update(&mut agent, &now);
         agent.take_trace();
         let mut moved = sensors(250.3, 0.0); // rounds to the same millimetre
         moved.blocked = false;
-        let now = beliefs(&Reading { sensors: &moved, score: 0 }, frame, {
-            &mut agent.knowledge.symbols
-        });
+        let now =
+            beliefs(&Reading { sensors: &moved, score: 0, signals: Signals::default() }, frame, {
+                &mut agent.knowledge.symbols
+            });
         update(&mut agent, &now);
         let trace: Vec<String> = agent.take_trace().iter().map(|t| format!("{t:?}")).collect();
         assert_eq!(trace, [r#"BeliefRemoved("blocked")"#]);

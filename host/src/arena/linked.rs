@@ -1,0 +1,64 @@
+//! One strategy driving a robot over a link ([`profeta_link::LinkRobot`]): the host's half of
+//! a match on a real robot, or on the emulator.
+//!
+//! Each step is one poll: the robot's answer (its completions, signals and reading) goes
+//! through the same turn as on the simulated table ([`super::think`]): completions end
+//! durative actions, perception updates beliefs, then a fixed number of reasoning cycles. The
+//! robot sets the pace: it answers a poll at its next control tick, and the emulator at its
+//! next simulated step, so a strategy on the emulator thinks exactly as in a direct match.
+
+use std::collections::BTreeMap;
+
+use profeta_link::LinkRobot;
+use profeta_replay::MindEvent;
+use profeta_sim::{MATCH_STEPS, Robot, Team};
+
+use super::frame::OwnFrame;
+use super::{Contender, Moment, Side, strategy_seed};
+
+/// What a strategy did on a link.
+#[derive(Debug)]
+pub struct Drive {
+    /// The mind's events, one list per step.
+    pub minds: Vec<Vec<MindEvent>>,
+    /// The fault that stopped the strategy, with its match time.
+    pub fault: Option<(u32, String)>,
+    /// The link's log: every fault it met and every reconnection, in order.
+    pub log: Vec<String>,
+}
+
+/// Drives `robot` with `contender`, playing for `team`, for `steps` polls (at most a match),
+/// `cycles` reasoning cycles each; the strategy draws its randomness from `seed`. Ends early
+/// when the robot says no match time is left.
+pub fn drive(
+    contender: &mut Contender,
+    robot: &mut LinkRobot,
+    team: Team,
+    (steps, cycles, seed): (u32, u32, u64),
+) -> Drive {
+    contender.agent.seed(strategy_seed(seed, team));
+    let mut side = Side {
+        contender,
+        frame: OwnFrame::of(team),
+        pending: BTreeMap::new(),
+        fault: None,
+        mind: Vec::new(),
+    };
+    let (mut minds, mut log) = (Vec::new(), Vec::new());
+    for _ in 0..steps.min(MATCH_STEPS) {
+        let report = robot.poll();
+        log.extend(robot.take_log());
+        let moment = Moment {
+            time_ms: report.sensors.time_ms,
+            score: robot.score(),
+            signals: robot.signals(),
+        };
+        super::think(&mut side, robot, &report, moment, cycles);
+        log.extend(robot.take_log());
+        minds.push(std::mem::take(&mut side.mind));
+        if report.sensors.time_left_ms == 0 {
+            break;
+        }
+    }
+    Drive { minds, fault: side.fault, log }
+}

@@ -1,0 +1,82 @@
+//! A strategy driven through the robot link, against the emulator over local TCP, issues the
+//! same actions, step for step, as in a direct match on the simulated table.
+
+use std::net::TcpListener;
+use std::thread;
+use std::time::Duration;
+
+use profeta_host::arena::{self, Contender, Settings, linked};
+use profeta_host::sandbox::{Limits, Runtime};
+use profeta_link::{Emulator, LinkOptions, LinkRobot, Transport};
+use profeta_replay::MindEvent;
+use profeta_sim::{Table, Team};
+use profeta_tests::component;
+
+const STEPS: u32 = 600;
+
+fn enter(runtime: &Runtime, package: &str, team: Team) -> Contender {
+    let (name, compiled) = runtime.compile_file(&component(package)).unwrap();
+    let guest =
+        runtime.instantiate_seeded(&name, &compiled, arena::strategy_seed(0, team)).unwrap();
+    Contender::new(guest, Limits::default().quotas).unwrap()
+}
+
+/// Blue's mind events, step by step, in a direct match of `blue` against idle.
+fn direct(runtime: &Runtime, blue: &str, config: &str) -> Vec<Vec<MindEvent>> {
+    let mut settings = Settings::new(config.parse().unwrap());
+    settings.steps = STEPS;
+    let (mut b, mut y) = (enter(runtime, blue, Team::Blue), enter(runtime, "idle", Team::Yellow));
+    let outcomes = arena::play(&mut b, &mut y, &settings).unwrap();
+    let mut minds = vec![Vec::new(); STEPS as usize];
+    for step in outcomes.replay.steps {
+        for robot in step.robots.into_iter().filter(|r| r.team == "blue") {
+            minds[step.step as usize] = robot.mind;
+        }
+    }
+    minds
+}
+
+/// Blue's mind events, step by step, driving the emulator through the link.
+fn through_the_link(runtime: &Runtime, blue: &str, config: &str) -> linked::Drive {
+    let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = listener.local_addr().unwrap();
+    let table = Table::new(config.parse().unwrap());
+    let robot = thread::spawn(move || {
+        let mut transport = Transport::from_tcp(listener.accept().unwrap().0).unwrap();
+        Emulator::new(table, Team::Blue).serve(&mut transport)
+    });
+    let options = LinkOptions { timeout: Duration::from_secs(5) };
+    let mut link = LinkRobot::connect(Box::new(move || Transport::tcp(addr)), options).unwrap();
+    let mut contender = enter(runtime, blue, Team::Blue);
+    let drive = linked::drive(&mut contender, &mut link, Team::Blue, (STEPS, 4, 0));
+    drop(link);
+    robot.join().unwrap().unwrap();
+    drive
+}
+
+fn actions(minds: &[Vec<MindEvent>]) -> Vec<(usize, &MindEvent)> {
+    let acted = |e: &&MindEvent| {
+        matches!(
+            e,
+            MindEvent::ActionIssued { .. }
+                | MindEvent::ActionDone { .. }
+                | MindEvent::ActionFailed { .. }
+        )
+    };
+    (minds.iter().enumerate())
+        .flat_map(|(n, events)| events.iter().filter(acted).map(move |e| (n, e)))
+        .collect()
+}
+
+#[test]
+fn corn2010_acts_the_same_through_the_link_as_on_the_table() {
+    let runtime = Runtime::new(Limits::default()).unwrap();
+    let table = direct(&runtime, "corn2010", "4:2");
+    let link = through_the_link(&runtime, "corn2010", "4:2");
+    assert_eq!(link.fault, None);
+    assert!(link.log.is_empty(), "{:?}", link.log);
+    let issued = actions(&table);
+    assert!(issued.len() > 4, "corn2010 acts in {STEPS} steps: {issued:?}");
+    assert_eq!(actions(&link.minds), issued);
+    assert_eq!(link.minds, table, "the whole mind, step for step");
+}
