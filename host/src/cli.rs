@@ -150,6 +150,42 @@ enum Command {
         #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
         limits: Vec<(String, u64)>,
     },
+    /// Serve the simulated table behind the robot link protocol (docs/link.md), one robot, one
+    /// connection after another, a fresh match each, in lockstep with the host (one 10 ms step
+    /// per poll). Runs until interrupted.
+    Emulate {
+        /// Where to listen, HOST:PORT.
+        #[arg(long, value_name = "ADDR")]
+        listen: String,
+        /// The field configuration SIDE:CENTRE.
+        #[arg(long, default_value = "1:1", value_parser = parse_config)]
+        config: profeta_sim::FieldConfig,
+        /// The robot to emulate: blue or yellow.
+        #[arg(long, default_value = "blue", value_parser = parse_team)]
+        team: profeta_sim::Team,
+    },
+    /// Drive a robot over the link (docs/link.md) with one strategy, and print the actions it
+    /// issues and how they end, one line each. Link faults are logged on stderr; the strategy
+    /// goes on. Exit code 0, 1 if the strategy faulted, 2 on bad input or no robot.
+    Drive {
+        /// The strategy component (.wasm).
+        strategy: PathBuf,
+        /// The robot: tcp:HOST:PORT, or serial:DEVICE (set the line up with stty first).
+        #[arg(long, value_name = "LINK")]
+        link: String,
+        /// The side the robot plays: blue or yellow.
+        #[arg(long, default_value = "blue", value_parser = parse_team)]
+        team: profeta_sim::Team,
+        /// Polls (10 ms steps) to drive, at most the 9000 of a match.
+        #[arg(long, default_value_t = 9000)]
+        steps: u32,
+        /// Reasoning cycles per poll.
+        #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1000))]
+        cycles_per_step: u32,
+        /// How long to wait for the robot's answer before calling the link stalled.
+        #[arg(long, default_value_t = 500, value_name = "MS")]
+        timeout_ms: u64,
+    },
     /// Print a strategy's program (initial beliefs, rules, goals and plans) in AgentSpeak
     /// syntax, as `parse_agent` and `include_asl!` read it back.
     Plans {
@@ -268,6 +304,17 @@ pub fn main(
             crate::matches::match_command(&files, &settings, &limits_with(&limits), out)
         }
         Command::Tournament(args) => tournament_command(args, out),
+        Command::Emulate { listen, config, team } => {
+            let table = || profeta_sim::Table::new(config);
+            profeta_link::emulator::listen(&listen, table, team)
+                .map(|()| OK)
+                .map_err(|e| format!("emulate: {e}"))
+        }
+        Command::Drive { strategy, link, team, steps, cycles_per_step, timeout_ms } => {
+            let timeout = std::time::Duration::from_millis(timeout_ms);
+            let how = crate::drive::How { team, steps, cycles: cycles_per_step, timeout };
+            crate::drive::drive_command(&strategy, &link, how, out, err)
+        }
         Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),
         Command::Plans { strategy } => plans_command(&strategy, out),
         Command::Check { strategy } => check_command(&strategy, out),
@@ -447,6 +494,14 @@ fn parse_limit(text: &str) -> Result<(String, u64), String> {
     }
     let value = value.parse().map_err(|_| format!("`{value}` is not a whole number"))?;
     Ok((name.to_string(), value))
+}
+
+fn parse_team(text: &str) -> Result<profeta_sim::Team, String> {
+    match text {
+        "blue" => Ok(profeta_sim::Team::Blue),
+        "yellow" => Ok(profeta_sim::Team::Yellow),
+        _ => Err(format!("`{text}` is not a team (blue or yellow)")),
+    }
 }
 
 fn parse_config(text: &str) -> Result<profeta_sim::FieldConfig, String> {

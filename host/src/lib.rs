@@ -14,6 +14,7 @@
 pub mod arena;
 pub mod check;
 pub mod cli;
+pub mod drive;
 pub mod matches;
 pub mod run;
 pub mod sandbox;

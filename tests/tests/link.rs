@@ -10,7 +10,7 @@ use profeta_host::sandbox::{Limits, Runtime};
 use profeta_link::{Emulator, LinkOptions, LinkRobot, Transport};
 use profeta_replay::MindEvent;
 use profeta_sim::{Table, Team};
-use profeta_tests::component;
+use profeta_tests::{component, profeta};
 
 const STEPS: u32 = 600;
 
@@ -79,4 +79,48 @@ fn corn2010_acts_the_same_through_the_link_as_on_the_table() {
     assert!(issued.len() > 4, "corn2010 acts in {STEPS} steps: {issued:?}");
     assert_eq!(actions(&link.minds), issued);
     assert_eq!(link.minds, table, "the whole mind, step for step");
+}
+
+#[test]
+fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
+    use profeta_link::protocol::{FromRobot, line};
+    use std::io::{BufRead, BufReader, Write};
+    let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = listener.local_addr().unwrap();
+    // A robot that shakes hands, answers 100 polls from the emulator, then hangs up; it is
+    // gone for good, so every reconnection fails.
+    let robot = thread::spawn(move || {
+        let (stream, _) = listener.accept().unwrap();
+        let mut lines = BufReader::new(stream.try_clone().unwrap()).lines();
+        let mut writer = stream;
+        let mut emulator = Emulator::new(Table::new("4:2".parse().unwrap()), Team::Blue);
+        let mut polls = 0;
+        while polls < 100 {
+            let message = serde_json::from_str(&lines.next().unwrap().unwrap()).unwrap();
+            polls += u32::from(matches!(message, profeta_link::protocol::ToRobot::Poll));
+            for answer in emulator.answer(message) {
+                writer.write_all(line::<FromRobot>(&answer).as_bytes()).unwrap();
+            }
+        }
+    });
+    let corn = component("corn2010");
+    let link = format!("tcp:{addr}");
+    let args =
+        ["drive", corn.to_str().unwrap(), "--link", &link, "--steps", "120", "--timeout-ms", "200"];
+    let out = profeta(&args);
+    robot.join().unwrap();
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let issued = "    20 ms  issued #2 go_to(375,1450)";
+    assert!(out.stdout.contains(issued), "{}", out.stdout);
+    // The robot hangs up after its 100th answer: the go_to under way fails at the next poll.
+    let failed = "  1000 ms  failed #2 go_to(375,1450): link_down";
+    assert!(out.stdout.contains(failed), "{}", out.stdout);
+    let first = out.stderr.lines().next().unwrap();
+    assert!(
+        first.starts_with("link: the link dropped: ")
+            && first.ends_with("; safe stop, 1 pending commands fail"),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stderr.contains("link: reconnection failed: "), "{}", out.stderr);
 }

@@ -10,6 +10,9 @@ pub enum LinkFault {
     /// The stream ended.
     #[error("the link dropped: {0}")]
     Closed(String),
+    /// A command was issued while the link is down (it fails at once).
+    #[error("a command was issued while the link is down")]
+    Down,
     /// No line came within the host's deadline.
     #[error("the link stalled: no message within {0:?}")]
     Stalled(Duration),

@@ -185,7 +185,7 @@ impl Robot for LinkRobot {
         let id = CommandId(self.issued);
         self.pending.insert(id, command);
         let Some(transport) = &mut self.transport else {
-            self.fault(LinkFault::Closed("the link is down".into()));
+            self.fault(LinkFault::Down);
             return id;
         };
         if let Err(e) = transport.send(&line(&ToRobot::Command { id, command })) {

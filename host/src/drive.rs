@@ -1,0 +1,88 @@
+//! `profeta drive`: one strategy driving a robot over the link (`docs/link.md`).
+
+use std::io::Write;
+use std::path::Path;
+use std::time::Duration;
+
+use profeta_link::{Connector, LinkOptions, LinkRobot, Transport};
+use profeta_replay::MindEvent;
+use profeta_sim::Team;
+
+use crate::arena::{Contender, linked};
+use crate::cli::{FAULT, OK};
+use crate::sandbox::{Limits, Runtime};
+
+/// How to drive.
+#[derive(Clone, Copy, Debug)]
+pub struct How {
+    /// The side the robot plays.
+    pub team: Team,
+    /// Polls to drive.
+    pub steps: u32,
+    /// Reasoning cycles per poll.
+    pub cycles: u32,
+    /// The host's deadline for the robot's answers.
+    pub timeout: Duration,
+}
+
+/// The connector for `link`: `tcp:HOST:PORT` or `serial:DEVICE`.
+pub fn connector(link: &str) -> Result<Connector, String> {
+    if let Some(addr) = link.strip_prefix("tcp:") {
+        let addr = addr.to_string();
+        return Ok(Box::new(move || Transport::tcp(addr.as_str())));
+    }
+    if let Some(path) = link.strip_prefix("serial:") {
+        let path = std::path::PathBuf::from(path);
+        return Ok(Box::new(move || Transport::serial(&path)));
+    }
+    Err(format!("`{link}` is not a link: tcp:HOST:PORT or serial:DEVICE"))
+}
+
+/// Loads `strategy`, drives the robot at `link`, prints each action's issue and end to `out`
+/// and the link's log to `err`.
+pub fn drive_command(
+    strategy: &Path,
+    link: &str,
+    how: How,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> Result<u8, String> {
+    let connect = connector(link)?;
+    let limits = Limits::default();
+    let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
+    let (name, component) = runtime.compile_file(strategy).map_err(|e| e.to_string())?;
+    let seed = crate::arena::strategy_seed(0, how.team);
+    let guest = runtime.instantiate_seeded(&name, &component, seed).map_err(|e| e.to_string())?;
+    let mut contender = Contender::new(guest, limits.quotas)?;
+    let options = LinkOptions { timeout: how.timeout };
+    let mut robot = LinkRobot::connect(connect, options)?;
+    let drive = linked::drive(&mut contender, &mut robot, how.team, (how.steps, how.cycles, 0));
+    let io = |e: std::io::Error| e.to_string();
+    for line in &drive.log {
+        writeln!(err, "{line}").map_err(io)?;
+    }
+    for (step, events) in drive.minds.iter().enumerate() {
+        for event in events {
+            if let Some(text) = action_line(event) {
+                writeln!(out, "{:>6} ms  {text}", step * 10).map_err(io)?;
+            }
+        }
+    }
+    if let Some((time_ms, fault)) = &drive.fault {
+        writeln!(err, "strategy `{name}` faulted at {time_ms} ms: {fault}").map_err(io)?;
+        return Ok(FAULT);
+    }
+    Ok(OK)
+}
+
+/// An action event as one line, or `None` for the mind's other events.
+fn action_line(event: &MindEvent) -> Option<String> {
+    match event {
+        MindEvent::ActionIssued { id, action, .. } => Some(format!("issued #{id} {action}")),
+        MindEvent::ActionDone { id, action } => Some(format!("done   #{id} {action}")),
+        MindEvent::ActionFailed { id, action, reason } => {
+            Some(format!("failed #{id} {action}: {reason}"))
+        }
+        _ => None,
+    }
+}
