@@ -112,9 +112,10 @@ fn a_dropped_link_stops_fails_the_pending_command_and_reconnects() {
     drop(script);
     assert_eq!(failed_reasons(&mut link), [(1, Outcome::Failed(FailReason::LinkDown))]);
     let log = link.take_log();
-    let dropped =
-        "link: the link dropped: the connection was closed; safe stop, 1 pending commands fail";
-    assert_eq!(log, [dropped]);
+    // Closed, or reset if the poll reached the robot's side after it hung up.
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert!(log[0].starts_with("link: the link dropped: "), "{log:?}");
+    assert!(log[0].ends_with("; safe stop, 1 pending commands fail"), "{log:?}");
     assert!(!link.is_up());
     // The next poll reconnects, shakes hands and asks for a reading.
     let mut again = thread::scope(|s| {
