@@ -81,30 +81,34 @@ fn corn2010_acts_the_same_through_the_link_as_on_the_table() {
     assert_eq!(link.minds, table, "the whole mind, step for step");
 }
 
-#[test]
-fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
-    use profeta_link::protocol::{FromRobot, line};
+/// A robot that shakes hands, answers `polls` polls from the emulator, then hangs up; it is
+/// gone for good, so every reconnection fails. Its address.
+fn robot_that_hangs_up(polls: u32) -> (String, thread::JoinHandle<()>) {
+    use profeta_link::protocol::{FromRobot, ToRobot, line};
     use std::io::{BufRead, BufReader, Write};
     let listener = TcpListener::bind("127.0.0.1:0").unwrap();
     let addr = listener.local_addr().unwrap();
-    // A robot that shakes hands, answers 100 polls from the emulator, then hangs up; it is
-    // gone for good, so every reconnection fails.
     let robot = thread::spawn(move || {
         let (stream, _) = listener.accept().unwrap();
         let mut lines = BufReader::new(stream.try_clone().unwrap()).lines();
         let mut writer = stream;
         let mut emulator = Emulator::new(Table::new("4:2".parse().unwrap()), Team::Blue);
-        let mut polls = 0;
-        while polls < 100 {
+        let mut answered = 0;
+        while answered < polls {
             let message = serde_json::from_str(&lines.next().unwrap().unwrap()).unwrap();
-            polls += u32::from(matches!(message, profeta_link::protocol::ToRobot::Poll));
+            answered += u32::from(matches!(message, ToRobot::Poll));
             for answer in emulator.answer(message) {
                 writer.write_all(line::<FromRobot>(&answer).as_bytes()).unwrap();
             }
         }
     });
+    (format!("tcp:{addr}"), robot)
+}
+
+#[test]
+fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
+    let (link, robot) = robot_that_hangs_up(100);
     let corn = component("corn2010");
-    let link = format!("tcp:{addr}");
     let args =
         ["drive", corn.to_str().unwrap(), "--link", &link, "--steps", "120", "--timeout-ms", "200"];
     let out = profeta(&args);
@@ -123,4 +127,20 @@ fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
         out.stderr
     );
     assert!(out.stderr.contains("link: reconnection failed: "), "{}", out.stderr);
+}
+
+#[test]
+fn a_dropped_link_fails_the_action_and_the_strategys_failure_plan_runs() {
+    // probe-wall drives at the back wall; its -!explore plan backs off to (250, 1700).
+    let (link, robot) = robot_that_hangs_up(30);
+    let wall = component("probe-wall");
+    let args =
+        ["drive", wall.to_str().unwrap(), "--link", &link, "--steps", "60", "--timeout-ms", "200"];
+    let out = profeta(&args);
+    robot.join().unwrap();
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    let failed = lines.iter().position(|l| l.contains("go_to(250,2400): link_down"));
+    let recovery = lines.iter().position(|l| l.contains("issued") && l.contains("go_to(250,1700)"));
+    assert!(failed.is_some() && recovery > failed, "{}", out.stdout);
 }
