@@ -83,19 +83,10 @@ pub const FIRST_BATCH: [&str; 6] = ["c2", "c5", "c1", "c4", "c0", "c3"];
 pub const SECOND_BATCH: [&str; 10] =
     ["c12", "c15", "c13", "c16", "c14", "c17", "c11", "c9", "c10", "c8"];
 
-/// Where the robot unloads: the bottom of the rightmost corridor, above the bin (its edge is
-/// 30 mm from the front edge; `unload` allows 60).
-pub const BIN: (i32, i32) = (2625, 180);
-
-/// The lane across the top of the grid: the robot's centre at this y clears the highest ears
-/// (1153 mm) and the raised zone's wall (1578 mm) by 50 and 78 mm.
-pub const LANE_Y: i32 = 1350;
-
-/// Below this y the robot is in front of the lane; above it, it is still in its start area.
-pub const BEHIND_LANE_Y: i32 = 1500;
-
-/// Where the robot leaves the start area: the top of the start corridor.
-pub const START_EXIT: (i32, i32) = (375, 1450);
+pub use table_routes::{
+    BEHIND_LANE_Y, BIN, LANE_Y, NEAR_MM, PICK_MS, SAME_CORRIDOR_MM, START_EXIT, UNLOAD_MS,
+    behind_from, close_to, route_ms, waypoints,
+};
 
 /// The corridors' x, left to right.
 pub const CORRIDORS: [i32; 6] = [375, 825, 1275, 1725, 2175, 2625];
@@ -108,71 +99,14 @@ pub const LAY_BY_Y: i32 = 1000;
 /// start corridor leads to the opponent's bin, where the opponent is likely going.
 pub const START_LAY_BY: (i32, i32) = (250, 1750);
 
-/// The opponent's centre closer than this to ours (mm) is what blocked us, or still in the way.
-pub const NEAR_MM: f64 = 500.0;
-
-/// Two x closer than this are in the same corridor (corridors are 450 mm apart).
-pub const SAME_CORRIDOR_MM: i32 = 150;
-
-/// How long a leg of a route takes beyond driving: turning to face it, speeding up and
-/// braking, in ms (measured on the simulator: a 90° turn and a 250 mm leg take 1.7 s).
-pub const LEG_MS: f64 = 1000.0;
-/// The speed the robot averages along a leg, in mm/s (its top speed is 500).
-pub const SPEED_MM_S: f64 = 450.0;
-/// Turning to face an ear and picking it, in ms.
-pub const PICK_MS: f64 = 1300.0;
-/// Unloading, in ms.
-pub const UNLOAD_MS: f64 = 1000.0;
 /// What the estimate keeps in hand, in ms: the reasoning between actions, and `time_left`
 /// being rounded up to whole seconds.
 pub const MARGIN_MS: f64 = 2500.0;
 
-/// The waypoints the route plans drive through from `from` to `to`, in order: straight along
-/// a corridor, else up to the lane, across and down; from the start area, first out of it.
-pub fn waypoints(from: (f64, f64), to: (f64, f64)) -> Vec<(f64, f64)> {
-    let lane = f64::from(LANE_Y);
-    if from.1 >= f64::from(BEHIND_LANE_Y) {
-        let exit = (f64::from(START_EXIT.0), f64::from(START_EXIT.1));
-        let mut legs = vec![exit];
-        legs.extend(waypoints(exit, to));
-        return legs;
-    }
-    if (from.0 - to.0).abs() < f64::from(SAME_CORRIDOR_MM) {
-        return vec![to];
-    }
-    vec![(from.0, lane), (to.0, lane), to]
-}
-
-/// How long driving the route from `from` to `to` takes, in ms.
-pub fn route_ms(from: (f64, f64), to: (f64, f64)) -> f64 {
-    let mut at = from;
-    let mut total = 0.0;
-    for next in waypoints(from, to) {
-        total += LEG_MS + (next.0 - at.0).hypot(next.1 - at.1) / SPEED_MM_S * 1000.0;
-        at = next;
-    }
-    total
-}
-
 /// Whether, standing at (`px`, `py`) with `seconds` left, the robot can still pick the ear
 /// picked from (`x`, `y`) and bring it to the bin before the end.
 pub fn worth_the_trip(px: f64, py: f64, x: f64, y: f64, seconds: f64) -> bool {
-    let bin = (f64::from(BIN.0), f64::from(BIN.1));
-    let need = route_ms((px, py), (x, y)) + PICK_MS + route_ms((x, y), bin) + UNLOAD_MS;
-    need + MARGIN_MS <= seconds * 1000.0
-}
-
-/// Whether the opponent at (`ox`, `oy`) is within [`NEAR_MM`] of (`px`, `py`).
-pub fn close_to(px: f64, py: f64, ox: f64, oy: f64) -> bool {
-    (ox - px).hypot(oy - py) < NEAR_MM
-}
-
-/// Whether corridor `lx` is the nearest one to `px` on the side away from the opponent's `ox`
-/// (or under the robot): where to give way.
-pub fn behind_from(px: f64, ox: f64, lx: f64) -> bool {
-    let d = lx - px;
-    let spacing = 450.0;
-    if ox > px { d <= 0.0 && d > -spacing } else { d >= 0.0 && d < spacing }
+    table_routes::trip_fits((px, py), (x, y), seconds, MARGIN_MS)
 }
 
 profeta_sdk::declare! {
@@ -412,19 +346,6 @@ mod tests {
         assert_eq!(named.len(), 16);
         let missing: Vec<&str> = EARS.iter().map(|e| e.id).filter(|c| !named.contains(c)).collect();
         assert_eq!(missing, ["c6", "c7"], "left to the sweep");
-    }
-
-    #[test]
-    fn routes_go_along_a_corridor_or_over_the_lane() {
-        assert_eq!(waypoints((365.0, 1378.0), (385.0, 170.0)), [(385.0, 170.0)]);
-        assert_eq!(
-            waypoints((385.0, 170.0), (2625.0, 180.0)),
-            [(385.0, 1350.0), (2625.0, 1350.0), (2625.0, 180.0)]
-        );
-        // Out of the start area first.
-        assert_eq!(waypoints((250.0, 1850.0), (365.0, 1378.0)), [(375.0, 1450.0), (365.0, 1378.0)]);
-        let ms = route_ms((385.0, 170.0), (2625.0, 180.0));
-        assert!((10_000.0..14_000.0).contains(&ms), "{ms}");
     }
 
     #[test]

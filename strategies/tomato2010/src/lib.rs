@@ -87,16 +87,10 @@ pub const ITEMS: [Item; 20] = [
     tomato("t8", (1950, 128), (2165, 170), -169),
 ];
 
-/// Where the robot unloads: the bottom of the rightmost corridor, above the bin.
-pub const BIN: (i32, i32) = (2625, 180);
-/// The lane across the top of the grid.
-pub const LANE_Y: i32 = 1350;
-/// Below this y the robot is in front of the lane; above it, in its start area.
-pub const BEHIND_LANE_Y: i32 = 1500;
-/// Where the robot leaves the start area.
-pub const START_EXIT: (i32, i32) = (375, 1450);
-/// Two x closer than this are in the same corridor.
-pub const SAME_CORRIDOR_MM: i32 = 150;
+pub use table_routes::{
+    BEHIND_LANE_Y, BIN, LANE_Y, NEAR_MM, SAME_CORRIDOR_MM, START_EXIT, behind_from, close_to,
+    route_ms, waypoints,
+};
 
 /// How far ahead, centre to centre, the opponent makes the robot give way, in mm: two robot
 /// radii and 300 mm to brake from full speed.
@@ -104,50 +98,14 @@ pub const AHEAD_MM: f64 = 600.0;
 /// How far off the way to the target the opponent still counts as ahead, in degrees.
 pub const AHEAD_HALF_ANGLE: f64 = 50.0;
 
-/// Time model of a route (as in `corn2010`): per leg, turning and speeding up, in ms...
-pub const LEG_MS: f64 = 1000.0;
-/// ...plus driving at this average speed, in mm/s.
-pub const SPEED_MM_S: f64 = 450.0;
-/// Turning to face an element and picking it, in ms.
-pub const PICK_MS: f64 = 1300.0;
-/// Unloading, in ms.
-pub const UNLOAD_MS: f64 = 1000.0;
 /// Time kept in hand, in ms: reasoning between actions, a little giving way, and `time_left`
 /// rounded up to whole seconds.
 pub const MARGIN_MS: f64 = 3000.0;
 
-/// The waypoints the route plans drive through from `from` to `to`.
-pub fn waypoints(from: (f64, f64), to: (f64, f64)) -> Vec<(f64, f64)> {
-    if from.1 >= f64::from(BEHIND_LANE_Y) {
-        let exit = (f64::from(START_EXIT.0), f64::from(START_EXIT.1));
-        let mut legs = vec![exit];
-        legs.extend(waypoints(exit, to));
-        return legs;
-    }
-    if (from.0 - to.0).abs() < f64::from(SAME_CORRIDOR_MM) {
-        return vec![to];
-    }
-    let lane = f64::from(LANE_Y);
-    vec![(from.0, lane), (to.0, lane), to]
-}
-
-/// How long driving from `from` to `to` takes, in ms.
-pub fn drive_ms(from: (f64, f64), to: (f64, f64)) -> f64 {
-    let mut at = from;
-    let mut total = 0.0;
-    for next in waypoints(from, to) {
-        total += LEG_MS + (next.0 - at.0).hypot(next.1 - at.1) / SPEED_MM_S * 1000.0;
-        at = next;
-    }
-    total
-}
-
 /// Whether, at (`px`, `py`) with `seconds` left, the robot can still pick from (`x`, `y`) and
 /// bring it to the bin before the end.
 pub fn worth_the_trip(px: f64, py: f64, x: f64, y: f64, seconds: f64) -> bool {
-    let bin = (f64::from(BIN.0), f64::from(BIN.1));
-    let need = drive_ms((px, py), (x, y)) + PICK_MS + drive_ms((x, y), bin) + UNLOAD_MS;
-    need + MARGIN_MS <= seconds * 1000.0
+    table_routes::trip_fits((px, py), (x, y), seconds, MARGIN_MS)
 }
 
 /// Whether the opponent at (`ox`, `oy`) stands in the way of the robot at (`px`, `py`) driving
@@ -161,23 +119,6 @@ pub fn opponent_ahead(px: f64, py: f64, x: f64, y: f64, ox: f64, oy: f64) -> boo
     }
     let cos = (tx * dx + ty * dy) / (to_target * to_opponent.max(1.0));
     cos >= AHEAD_HALF_ANGLE.to_radians().cos()
-}
-
-/// The opponent's centre closer than this to a corridor's end (mm) keeps a robot that gave
-/// way waiting.
-pub const NEAR_MM: f64 = 500.0;
-
-/// Whether the opponent at (`ox`, `oy`) is within [`NEAR_MM`] of (`px`, `py`).
-pub fn close_to(px: f64, py: f64, ox: f64, oy: f64) -> bool {
-    (ox - px).hypot(oy - py) < NEAR_MM
-}
-
-/// Whether corridor `lx` is the nearest one to `px` on the side away from the opponent's `ox`
-/// (or under the robot): where to give way.
-pub fn behind_from(px: f64, ox: f64, lx: f64) -> bool {
-    let d = lx - px;
-    let spacing = 450.0;
-    if ox > px { d <= 0.0 && d > -spacing } else { d >= 0.0 && d < spacing }
 }
 
 profeta_sdk::declare! {
