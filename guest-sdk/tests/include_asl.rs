@@ -14,8 +14,8 @@ fn the_compiled_program_is_the_parsed_file() {
     let compiled = include_asl!("syntax/tests/asl/constructs.asl").compile();
     let parsed = parse_agent(include_str!("../syntax/tests/asl/constructs.asl")).unwrap();
     assert_eq!(compiled.program, parsed);
-    let bench = include_asl!("syntax/tests/asl/bench/concurrent.asl").compile();
-    let parsed = parse_agent(include_str!("../syntax/tests/asl/bench/concurrent.asl")).unwrap();
+    let bench = include_asl!("../bench/programs/concurrent.asl").compile();
+    let parsed = parse_agent(include_str!("../../bench/programs/concurrent.asl")).unwrap();
     assert_eq!(bench.program, parsed);
 }
 

@@ -41,7 +41,8 @@ enum Command {
     /// Exit code 0 if the run ended normally (idle, `.stopMAS` or cycle limit), 1 on a
     /// strategy fault, 2 on bad input.
     Run {
-        /// The strategy component (.wasm, built for wasm32-wasip2).
+        /// The strategy component (.wasm, built for wasm32-wasip2), or an AgentSpeak program
+        /// (.asl: plans only, parsed and run by the host's engine, nothing to sandbox).
         strategy: PathBuf,
         /// The scripted world: JSON with initial perceptions, timed perceptions and action
         /// effects (format in docs/scenarios.md).
@@ -340,13 +341,34 @@ fn run_command(
     let scenario_file = ScenarioFile::read(scenario_path).map_err(|e| e.to_string())?;
     let limits = limits_with(changes);
     let quotas = limits.quotas.clone();
+    let shown = scenario_path.display().to_string();
+    let world = (&scenario_file, shown.as_str());
+    if is_source(strategy) {
+        let mut program = read_source_program(strategy)?;
+        return run_scripted(&mut program, world, options, quotas, out);
+    }
     let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
     let mut guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
-    let shown = scenario_path.display().to_string();
-    let (mut agent, scenario) = run::prepare(&guest, &scenario_file, &shown, quotas)?;
-    let report = run::run(&mut agent, &mut guest, &scenario, options);
+    run_scripted(&mut guest, world, options, quotas, out)
+}
+
+/// Runs `guest` against a scenario (`world`: the file and how to name it) and prints the report.
+fn run_scripted(
+    guest: &mut impl run::Mind,
+    (file, shown): (&ScenarioFile, &str),
+    options: &Options,
+    quotas: profeta_engine::Quotas,
+    out: &mut dyn Write,
+) -> Result<u8, String> {
+    let (mut agent, scenario) = run::prepare(guest, file, shown, quotas)?;
+    let report = run::run(&mut agent, guest, &scenario, options);
     write!(out, "{}", report.render(guest.name(), &scenario)).map_err(|e| e.to_string())?;
     Ok(if matches!(report.end, End::Fault(_)) { FAULT } else { OK })
+}
+
+/// Whether `path` names an AgentSpeak source file rather than a component.
+fn is_source(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e == "asl")
 }
 
 fn tournament_command(args: TournamentArgs, out: &mut dyn Write) -> Result<u8, String> {
@@ -383,8 +405,31 @@ fn run_program_command(
 ) -> Result<u8, String> {
     let limits = limits_with(changes);
     let quotas = limits.quotas.clone();
+    if is_source(strategy) {
+        let mut program = read_source_program(strategy)?;
+        return run_alone(&mut program, options, quotas, out, err);
+    }
     let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
     let mut guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
+    run_alone(&mut guest, options, quotas, out, err)
+}
+
+/// An AgentSpeak source file, parsed.
+fn read_source_program(path: &Path) -> Result<run::SourceProgram, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let name: String = path.file_stem().map_or("agent".into(), |s| s.to_string_lossy().into());
+    run::SourceProgram::parse(&name, &path.display().to_string(), &text)
+}
+
+/// Runs `guest`'s program with no world and prints it as Jason would.
+fn run_alone(
+    guest: &mut impl run::Mind,
+    options: &Options,
+    quotas: profeta_engine::Quotas,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> Result<u8, String> {
     // No world: no perceptions, actions succeed with no effect, time passes only in `.wait`.
     let alone = ScenarioFile {
         name: "no scenario".into(),
@@ -392,8 +437,8 @@ fn run_program_command(
         ms_per_cycle: Some(0),
         ..ScenarioFile::default()
     };
-    let (mut agent, scenario) = run::prepare(&guest, &alone, "no scenario", quotas)?;
-    let report = run::run(&mut agent, &mut guest, &scenario, options);
+    let (mut agent, scenario) = run::prepare(guest, &alone, "no scenario", quotas)?;
+    let report = run::run(&mut agent, guest, &scenario, options);
     let (printed, warnings) = report.render_program(guest.name());
     write!(out, "{printed}").map_err(|e| e.to_string())?;
     let _ = write!(err, "{warnings}");

@@ -6,6 +6,8 @@ use profeta_engine::{
     ActionRequest, Agent, Clock, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
 };
 
+use profeta_syntax as syntax;
+
 use crate::sandbox::{Guest, LogLine};
 use crate::scenario::{Scenario, ScenarioFile};
 
@@ -145,21 +147,107 @@ pub fn one_line(text: &str) -> String {
         .collect()
 }
 
-/// The environment of a scripted run: Rust actions and guards go to the guest, every action
-/// then to the scenario.
-struct ScriptedWorld<'a> {
-    guest: &'a mut Guest,
-    scenario: &'a Scenario,
-    lines: Vec<Line>,
+/// The strategy side of a run: its plan library, and where its Rust actions and guards go.
+/// A wasm component ([`Guest`]) or an AgentSpeak source file, which has no Rust side
+/// ([`SourceProgram`]).
+pub trait Mind {
+    /// The strategy's name.
+    fn name(&self) -> &str;
+    /// Its plan library.
+    fn program(&self) -> &syntax::Agent;
+    /// Runs Rust action `id`: `Ok(Err(reason))` if it failed.
+    fn act(
+        &mut self,
+        kb: &mut Knowledge,
+        id: u32,
+        args: &[Term],
+    ) -> Result<Result<(), String>, Fault>;
+    /// Evaluates Rust guard `id`.
+    fn guard(&mut self, kb: &mut Knowledge, id: u32, args: &[Term]) -> Result<bool, Fault>;
+    /// The lines logged since the last call.
+    fn take_log(&mut self) -> Vec<LogLine>;
+    /// A new reasoning cycle starts at match time `now_ms`.
+    fn start_cycle(&mut self, now_ms: u64, cycle: u64);
 }
 
-impl ScriptedWorld<'_> {
+impl Mind for Guest {
+    fn name(&self) -> &str {
+        Guest::name(self)
+    }
+    fn program(&self) -> &syntax::Agent {
+        Guest::program(self)
+    }
+    fn act(
+        &mut self,
+        kb: &mut Knowledge,
+        id: u32,
+        args: &[Term],
+    ) -> Result<Result<(), String>, Fault> {
+        Guest::act(self, kb, id, args)
+    }
+    fn guard(&mut self, kb: &mut Knowledge, id: u32, args: &[Term]) -> Result<bool, Fault> {
+        Guest::guard(self, kb, id, args)
+    }
+    fn take_log(&mut self) -> Vec<LogLine> {
+        Guest::take_log(self)
+    }
+    fn start_cycle(&mut self, now_ms: u64, cycle: u64) {
+        Guest::start_cycle(self, now_ms, cycle)
+    }
+}
+
+/// A program read from AgentSpeak source (`profeta run agent.asl`): plans only, run by the
+/// host's engine with nothing sandboxed, since there is no Rust code to call.
+pub struct SourceProgram {
+    name: String,
+    program: syntax::Agent,
+}
+
+impl SourceProgram {
+    /// Parses `text` (from a file shown as `path` in errors) as the agent `name`.
+    pub fn parse(name: &str, path: &str, text: &str) -> Result<SourceProgram, String> {
+        let program = syntax::parse_agent(text)
+            .map_err(|e| format!("{path}:{}:{}: {}", e.line, e.column, e.message))?;
+        Ok(SourceProgram { name: name.to_string(), program })
+    }
+}
+
+impl Mind for SourceProgram {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn program(&self) -> &syntax::Agent {
+        &self.program
+    }
+    fn act(&mut self, _: &mut Knowledge, id: u32, _: &[Term]) -> Result<Result<(), String>, Fault> {
+        Err(Fault(format!("an AgentSpeak source program has no Rust action #{id}")))
+    }
+    fn guard(&mut self, _: &mut Knowledge, id: u32, _: &[Term]) -> Result<bool, Fault> {
+        Err(Fault(format!("an AgentSpeak source program has no Rust guard #{id}")))
+    }
+    fn take_log(&mut self) -> Vec<LogLine> {
+        Vec::new()
+    }
+    fn start_cycle(&mut self, _: u64, _: u64) {}
+}
+
+/// The environment of a scripted run: Rust actions and guards go to the strategy, every
+/// action then to the scenario.
+struct ScriptedWorld<'a, M: Mind> {
+    guest: &'a mut M,
+    scenario: &'a Scenario,
+    lines: Vec<Line>,
+    /// `.nano_time` reads the wall clock in a run (the benchmarks time themselves with it).
+    started: Instant,
+}
+
+impl<M: Mind> ScriptedWorld<'_, M> {
     fn drain_log(&mut self) {
         self.lines.extend(self.guest.take_log().into_iter().map(Line::Log));
     }
 }
 
-impl Environment for ScriptedWorld<'_> {
+impl<M: Mind> Environment for ScriptedWorld<'_, M> {
     fn act(&mut self, kb: &mut Knowledge, request: ActionRequest<'_>) -> Result<Outcome, Fault> {
         let functor = kb.symbols.intern(&request.decl.name);
         let call = Term::structure(functor, request.args.to_vec());
@@ -179,12 +267,16 @@ impl Environment for ScriptedWorld<'_> {
         self.drain_log();
         result
     }
+
+    fn nano_time(&mut self) -> Option<i64> {
+        Some(self.started.elapsed().as_nanos().min(i64::MAX as u128) as i64)
+    }
 }
 
 /// An agent for `guest`'s program within `quotas`, and `file` compiled for it (`path` names
 /// the scenario in messages, and in the summary when it has no name).
 pub fn prepare(
-    guest: &Guest,
+    guest: &impl Mind,
     file: &ScenarioFile,
     path: &str,
     quotas: Quotas,
@@ -200,19 +292,24 @@ pub fn prepare(
 
 /// Runs `agent` (whose program came from `guest`) against `scenario` until it is idle, the
 /// cycle limit is reached, or something faults.
-pub fn run(agent: &mut Agent, guest: &mut Guest, scenario: &Scenario, options: &Options) -> Report {
+pub fn run(
+    agent: &mut Agent,
+    guest: &mut impl Mind,
+    scenario: &Scenario,
+    options: &Options,
+) -> Report {
     for belief in &scenario.beliefs {
         agent.perceive(belief.clone());
     }
     for goal in &scenario.goals {
         agent.post_goal(goal.clone());
     }
-    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new() };
+    // Only `--trace` shows how the agent reasons: without it, nothing formats a step.
+    agent.set_detailed_trace(options.trace);
+    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started: Instant::now() };
     let mut lines = Vec::new();
     let last_perception = scenario.perceptions.iter().map(|p| p.cycle).max();
     let mut end = End::CycleLimit;
-    // `.nano_time` reads the wall clock in a run (the benchmarks time themselves with it).
-    let started = Instant::now();
     // Time waited for with `.wait` when nothing else could happen (see `skip_idle_time`).
     let mut skipped = 0;
     for cycle in 0..options.max_cycles.unwrap_or(scenario.max_cycles) {
@@ -222,8 +319,7 @@ pub fn run(agent: &mut Agent, guest: &mut Guest, scenario: &Scenario, options: &
         }
         perceive(agent, scenario, cycle);
         let ms = cycle.saturating_mul(scenario.ms_per_cycle).saturating_add(skipped);
-        let nanos = started.elapsed().as_nanos().min(i64::MAX as u128) as i64;
-        agent.set_clock(Clock { ms, nanos });
+        agent.set_clock(Clock { ms, nanos: 0 });
         world.guest.start_cycle(ms, cycle);
         let result = agent.cycle(&mut world);
         let happened = std::mem::take(&mut world.lines);

@@ -12,6 +12,7 @@ const GUESTS: &[&str] = &[
     "arms",
     "asl-hello",
     "bench-guards",
+    "bench-reflex",
     "corn2010",
     "figure6",
     "hostile-action-loop",

@@ -1,5 +1,5 @@
 //! Whole programs through the parser: the benchmark programs of `../shared/bench` (copied in
-//! `tests/asl/bench`) and programs covering every construct, each read back from its printed
+//! the workspace's `bench/programs`) and programs covering every construct, each read back from its printed
 //! form into the same agent.
 
 use std::path::Path;
@@ -19,8 +19,9 @@ fn round_trip(agent: &Agent, what: &str) {
     assert_eq!(&again, agent, "{what} printed as:\n{source}");
 }
 
+/// The `.asl` files in `dir` (relative to this crate), sorted.
 fn asl_files(dir: &str) -> Vec<std::path::PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/asl").join(dir);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
     let mut files: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.retain(|p| p.extension().is_some_and(|e| e == "asl"));
     files.sort();
@@ -29,7 +30,8 @@ fn asl_files(dir: &str) -> Vec<std::path::PathBuf> {
 
 #[test]
 fn every_program_reads_back_from_its_printed_form() {
-    let files: Vec<_> = asl_files("bench").into_iter().chain(asl_files("")).collect();
+    let files: Vec<_> =
+        asl_files("../../bench/programs").into_iter().chain(asl_files("tests/asl")).collect();
     assert!(files.len() >= 7, "{files:?}");
     for path in files {
         round_trip(&read(&path), &path.display().to_string());
@@ -37,7 +39,7 @@ fn every_program_reads_back_from_its_printed_form() {
 }
 
 fn bench(name: &str) -> Agent {
-    read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/asl/bench").join(name))
+    read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench/programs").join(name))
 }
 
 #[test]

@@ -1,14 +1,22 @@
 //! The belief base: ground atomic formulas, indexed by functor and arity, each with its
 //! annotations (`source(self)`, `source(percept)`, ...) kept beside it.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::{BTreeMap, BTreeSet};
+use std::hash::{Hash, Hasher};
+use std::ops::Bound;
+use std::sync::Arc;
+
+use rustc_hash::{FxHashMap as HashMap, FxHasher};
 
 use crate::symbol::{Sym, Symbols};
-use crate::term::Term;
-use crate::unify::{Bindings, undo, unify, unify_annots};
+use crate::term::{ArgKey, Term};
+use crate::unify::{Bindings, deref, undo, unify, unify_annots};
 
 /// Functor and arity: the index key of beliefs and plans.
 pub type Signature = (Sym, u32);
+
+/// Annotations, shared: most beliefs carry the same `[source(self)]` or `[source(percept)]`.
+pub type Annots = Arc<[Term]>;
 
 /// One belief: its formula and its annotations.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,7 +24,7 @@ pub struct Belief {
     /// The ground formula, without annotations.
     pub term: Term,
     /// Its annotations, in the order they came.
-    pub annots: Vec<Term>,
+    pub annots: Annots,
 }
 
 impl Belief {
@@ -34,52 +42,215 @@ impl Belief {
 
 /// Beliefs grouped by signature. Within a group the newest belief comes first, as in Jason
 /// (`+b` adds at the beginning); groups keep the order in which their signature first appeared.
+///
+/// Each group is indexed twice: by exact formula (adding and removing do not scan), and by
+/// first argument when it is a constant, so that a query with a bound first argument
+/// (`fact(42, V)`) looks only at the beliefs that could match.
 #[derive(Default, Debug, Clone)]
 pub struct BeliefBase {
     // Looked up only; iteration goes through `groups`, whose order is insertion order.
     index: HashMap<Signature, usize>,
-    groups: Vec<(Signature, VecDeque<Belief>)>,
+    groups: Vec<Group>,
     len: usize,
+}
+
+/// Where a belief sits in its group: smaller comes first.
+pub type Place = i64;
+
+/// The beliefs of one signature.
+#[derive(Debug, Clone)]
+struct Group {
+    /// By place: iteration order is belief-base order.
+    beliefs: BTreeMap<Place, Arc<Belief>>,
+    /// Formula hash to the places of the beliefs with that hash.
+    places: HashMap<u64, Places>,
+    /// First-argument key to the places of the beliefs whose first argument has that key.
+    by_first: HashMap<ArgKey, Places>,
+    /// How many beliefs have a first argument that is not a constant (a structure, a list):
+    /// while there are any, a query cannot trust `by_first` alone.
+    unkeyed: usize,
+    /// The next place at the front (`+b`) and at the back (`+>b`).
+    front: Place,
+    back: Place,
+}
+
+/// A hash of a ground formula, consistent with `==` on terms.
+fn term_hash(term: &Term) -> u64 {
+    fn feed(t: &Term, h: &mut FxHasher) {
+        std::mem::discriminant(t).hash(h);
+        match t {
+            Term::Atom(a) => a.hash(h),
+            Term::Int(i) => i.hash(h),
+            Term::Float(f) => f.to_bits().hash(h),
+            Term::Str(s) => s.hash(h),
+            Term::Var(v) => v.hash(h),
+            Term::Struct(s) => s.functor.hash(h),
+            _ => {}
+        }
+        t.children().for_each(|c| feed(c, h));
+    }
+    let mut h = FxHasher::default();
+    feed(term, &mut h);
+    h.finish()
+}
+
+/// The places under one index key: almost always a single one, kept without allocating.
+#[derive(Debug, Clone)]
+enum Places {
+    One(Place),
+    Many(BTreeSet<Place>),
+}
+
+impl Places {
+    fn add(this: Option<&mut Places>, place: Place) -> Option<Places> {
+        match this {
+            None => return Some(Places::One(place)),
+            Some(Places::Many(set)) => {
+                set.insert(place);
+            }
+            Some(one @ Places::One(_)) => {
+                let Places::One(held) = *one else { unreachable!() };
+                *one = Places::Many(BTreeSet::from([held, place]));
+            }
+        }
+        None
+    }
+
+    /// Removes `place`; true if none is left.
+    fn remove(&mut self, place: Place) -> bool {
+        match self {
+            Places::One(held) => *held == place,
+            Places::Many(set) => {
+                set.remove(&place);
+                if let (1, Some(&only)) = (set.len(), set.first()) {
+                    *self = Places::One(only);
+                }
+                false
+            }
+        }
+    }
+
+    /// The first place after `from`.
+    fn first_after(&self, from: Bound<Place>) -> Option<Place> {
+        match self {
+            Places::One(held) => match from {
+                Bound::Excluded(after) if *held <= after => None,
+                _ => Some(*held),
+            },
+            Places::Many(set) => set.range((from, Bound::Unbounded)).next().copied(),
+        }
+    }
+
+    fn contains(&self, mut wanted: impl FnMut(Place) -> bool) -> Option<Place> {
+        match self {
+            Places::One(held) => Some(*held).filter(|p| wanted(*p)),
+            Places::Many(set) => set.iter().copied().find(|p| wanted(*p)),
+        }
+    }
+}
+
+/// Adds `place` under `key` in `index`.
+fn index_place<K: Hash + Eq>(index: &mut HashMap<K, Places>, key: K, place: Place) {
+    let held = index.get_mut(&key);
+    if let Some(new) = Places::add(held, place) {
+        index.insert(key, new);
+    }
+}
+
+/// Removes `place` from under `key` in `index`.
+fn unindex_place<K: Hash + Eq>(index: &mut HashMap<K, Places>, key: K, place: Place) {
+    let held = index.get_mut(&key).expect("indexed");
+    if held.remove(place) {
+        index.remove(&key);
+    }
+}
+
+impl Group {
+    fn new() -> Group {
+        let (beliefs, places, by_first) = Default::default();
+        Group { beliefs, places, by_first, unkeyed: 0, front: -1, back: 0 }
+    }
+
+    fn place_of(&self, term: &Term) -> Option<Place> {
+        let places = self.places.get(&term_hash(term))?;
+        places.contains(|p| self.beliefs[&p].term == *term)
+    }
+
+    fn insert(&mut self, belief: Belief, last: bool) {
+        let place = if last { self.back } else { self.front };
+        if last {
+            self.back += 1
+        } else {
+            self.front -= 1
+        }
+        index_place(&mut self.places, term_hash(&belief.term), place);
+        match belief.term.args().first().map(ArgKey::of) {
+            Some(Some(key)) => index_place(&mut self.by_first, key, place),
+            Some(None) => self.unkeyed += 1,
+            None => {}
+        }
+        self.beliefs.insert(place, Arc::new(belief));
+    }
+
+    fn remove(&mut self, place: Place) -> Belief {
+        let belief = self.beliefs.remove(&place).expect("a held place");
+        unindex_place(&mut self.places, term_hash(&belief.term), place);
+        match belief.term.args().first().map(ArgKey::of) {
+            Some(Some(key)) => unindex_place(&mut self.by_first, key, place),
+            Some(None) => self.unkeyed -= 1,
+            None => {}
+        }
+        Arc::unwrap_or_clone(belief)
+    }
+
+    /// The first belief after `after` (from the start if `None`) that could match a pattern
+    /// whose first argument is `first`.
+    fn next(&self, first: Option<ArgKey>, after: Option<Place>) -> Option<(Place, &Arc<Belief>)> {
+        let from = after.map_or(Bound::Unbounded, Bound::Excluded);
+        match first {
+            Some(key) if self.unkeyed == 0 => {
+                let place = self.by_first.get(&key)?.first_after(from)?;
+                Some((place, &self.beliefs[&place]))
+            }
+            _ => self.beliefs.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b)),
+        }
+    }
 }
 
 impl BeliefBase {
     /// Adds a ground belief; false (and no change) if it is already held.
     pub fn add(&mut self, belief: Term) -> bool {
-        self.add_annotated(belief, Vec::new(), false)
+        self.add_annotated(belief, Annots::from([]), false)
     }
 
     /// Adds a ground belief after the others of its signature (`+>b`); false (and no change)
     /// if it is already held.
     pub fn add_last(&mut self, belief: Term) -> bool {
-        self.add_annotated(belief, Vec::new(), true)
+        self.add_annotated(belief, Annots::from([]), true)
     }
 
     /// Adds a ground belief with annotations, first of its signature (or `last`). If the
     /// formula is held already, the new annotations join its own and this returns false.
-    pub fn add_annotated(&mut self, belief: Term, annots: Vec<Term>, last: bool) -> bool {
+    pub fn add_annotated(&mut self, belief: Term, annots: Annots, last: bool) -> bool {
         let Some(sig) = signature(&belief) else {
             return false;
         };
         let next = self.groups.len();
         let group = *self.index.entry(sig).or_insert(next);
         if group == next {
-            self.groups.push((sig, VecDeque::new()));
+            self.groups.push(Group::new());
         }
-        let beliefs = &mut self.groups[group].1;
-        if let Some(held) = beliefs.iter_mut().find(|b| b.term == belief) {
-            for annot in annots {
-                if !held.annots.contains(&annot) {
-                    held.annots.push(annot);
-                }
+        let group = &mut self.groups[group];
+        if let Some(place) = group.place_of(&belief) {
+            let held = &group.beliefs[&place];
+            let new: Vec<&Term> = annots.iter().filter(|a| !held.annots.contains(a)).collect();
+            if !new.is_empty() {
+                let joined = held.annots.iter().chain(new).cloned().collect();
+                Arc::make_mut(group.beliefs.get_mut(&place).expect("held")).annots = joined;
             }
             return false;
         }
-        let belief = Belief { term: belief, annots };
-        if last {
-            beliefs.push_back(belief);
-        } else {
-            beliefs.push_front(belief);
-        }
+        group.insert(Belief { term: belief, annots }, last);
         self.len += 1;
         true
     }
@@ -91,21 +262,19 @@ impl BeliefBase {
 
     /// Removes the belief with this formula, returning it with its annotations.
     pub fn take(&mut self, belief: &Term) -> Option<Belief> {
-        let sig = signature(belief)?;
-        let group = *self.index.get(&sig)?;
-        let beliefs = &mut self.groups[group].1;
-        let i = beliefs.iter().position(|b| b.term == *belief)?;
+        let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
+        let place = group.place_of(belief)?;
         self.len -= 1;
-        beliefs.remove(i)
+        Some(group.remove(place))
     }
 
     /// Removes `annots` from the belief with this formula; when none is left, the belief goes
     /// too (then it is returned).
     pub fn remove_annots(&mut self, belief: &Term, annots: &[Term]) -> Option<Belief> {
-        let sig = signature(belief)?;
-        let group = *self.index.get(&sig)?;
-        let held = self.groups[group].1.iter_mut().find(|b| b.term == *belief)?;
-        held.annots.retain(|a| !annots.contains(a));
+        let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
+        let place = group.place_of(belief)?;
+        let held = Arc::make_mut(group.beliefs.get_mut(&place).expect("held"));
+        held.annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
         if held.annots.is_empty() { self.take(belief) } else { None }
     }
 
@@ -116,27 +285,42 @@ impl BeliefBase {
 
     /// The beliefs of signature `sig` with their annotations, newest first.
     pub fn beliefs(&self, sig: Signature) -> impl ExactSizeIterator<Item = &Belief> {
-        let group = self.index.get(&sig).map(|&g| &self.groups[g].1);
-        static EMPTY: VecDeque<Belief> = VecDeque::new();
-        group.unwrap_or(&EMPTY).iter()
+        let group = self.index.get(&sig).map(|&g| &self.groups[g].beliefs);
+        static EMPTY: BTreeMap<Place, Arc<Belief>> = BTreeMap::new();
+        group.unwrap_or(&EMPTY).values().map(|b| &**b)
     }
 
-    /// The `i`-th candidate for `sig` (for iteration that must not hold a borrow).
-    pub fn candidate(&self, sig: Signature, i: usize) -> Option<&Belief> {
-        self.index.get(&sig).and_then(|&g| self.groups[g].1.get(i))
+    /// The next belief after place `after` (from the first if `None`) that could match
+    /// `pattern` (instantiated by `env`): the beliefs of its signature, only those with the
+    /// same first argument when that is a constant. For a search that must not hold a borrow
+    /// of the belief base while it goes on; the belief is shared, not copied.
+    pub fn next_candidate(
+        &self,
+        pattern: &Term,
+        env: &Bindings,
+        after: Option<Place>,
+    ) -> Option<(Place, Arc<Belief>)> {
+        let group = &self.groups[*self.index.get(&signature(pattern)?)?];
+        let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
+        group.next(first, after).map(|(place, belief)| (place, belief.clone()))
     }
 
     /// The first belief matching `pattern` (annotations in the pattern must be among the
     /// belief's), binding its variables in `env`.
     pub fn query(&self, pattern: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> Option<Term> {
-        let sig = signature(pattern)?;
-        let found = self.beliefs(sig).find(|b| b.matches(pattern, env, trail));
-        found.map(|b| b.term.clone())
+        let mut after = None;
+        while let Some((place, belief)) = self.next_candidate(pattern, env, after) {
+            if belief.matches(pattern, env, trail) {
+                return Some(belief.term.clone());
+            }
+            after = Some(place);
+        }
+        None
     }
 
     /// Every belief's formula, group by group.
     pub fn iter(&self) -> impl Iterator<Item = &Term> {
-        self.groups.iter().flat_map(|(_, beliefs)| beliefs.iter().map(|b| &b.term))
+        self.groups.iter().flat_map(|g| g.beliefs.values().map(|b| &b.term))
     }
 
     /// How many beliefs are held.

@@ -3,7 +3,7 @@
 
 use profeta_syntax::TriggerOp;
 
-use crate::belief_base::BeliefBase;
+use crate::belief_base::{Annots, BeliefBase};
 use crate::symbol::{Symbols, op};
 use crate::term::Term;
 use crate::unify::{Bindings, instantiate, undo};
@@ -24,7 +24,7 @@ pub(crate) struct Change {
     /// The belief's formula.
     pub belief: Term,
     /// Its annotations (the added ones, or all of them when it goes).
-    pub annots: Vec<Term>,
+    pub annots: Annots,
 }
 
 /// The belief base, the symbol table, and the changes not yet turned into events.
@@ -38,6 +38,10 @@ pub struct Knowledge {
     /// The agent's names.
     pub symbols: Symbols,
     changes: Vec<Change>,
+    /// `[source(self)]`, `[source(percept)]` and `[]`, made once and shared.
+    self_annots: Annots,
+    percept_annots: Annots,
+    no_annots: Annots,
     /// Beliefs added since the engine last reset the count (once per cycle).
     pub(crate) added: usize,
     /// The agent's quota on `added`; see [`Knowledge::may_add`].
@@ -50,6 +54,9 @@ impl Default for Knowledge {
             beliefs: BeliefBase::default(),
             symbols: Symbols::default(),
             changes: Vec::new(),
+            self_annots: Annots::from([source_annot(op::SELF)]),
+            percept_annots: Annots::from([source_annot(op::PERCEPT)]),
+            no_annots: Annots::from([]),
             added: 0,
             added_limit: usize::MAX,
         }
@@ -66,28 +73,41 @@ impl Knowledge {
     /// Adds a ground belief from `source` (annotated `source(self)` or `source(percept)`),
     /// recording a `+b` event; false if already held.
     pub fn add_from(&mut self, belief: Term, source: Source) -> bool {
+        let (belief, annots) = self.sourced(&belief, source);
+        self.add_with(belief, annots, false)
+    }
+
+    /// A belief's or goal's formula and its annotations, `source(..)` added unless it names
+    /// a source already (`+b[source(other)]`). Shared, not copied, when it has no others.
+    pub(crate) fn sourced(&self, term: &Term, source: Source) -> (Term, Annots) {
         let from = match source {
-            Source::Agent => op::SELF,
-            Source::Percept => op::PERCEPT,
+            Source::Agent => &self.self_annots,
+            Source::Percept => &self.percept_annots,
         };
-        let annot = Term::structure(op::SOURCE, vec![Term::Atom(from)]);
-        self.add_with(belief, vec![annot], false)
+        let (formula, annots) = term.split_annots();
+        if annots.is_empty() {
+            return (formula.clone(), from.clone());
+        }
+        let named = annots.iter().any(|a| matches!(a, Term::Struct(s) if s.functor == op::SOURCE));
+        let own = annots.iter().cloned();
+        let all = if named { own.collect() } else { own.chain(from.iter().cloned()).collect() };
+        (formula.clone(), all)
     }
 
     /// Adds a ground belief with no annotations, recording a `+b` event; false if already held.
     pub fn add(&mut self, belief: Term) -> bool {
-        self.add_with(belief, Vec::new(), false)
+        self.add_with(belief, self.no_annots.clone(), false)
     }
 
     /// Adds a ground belief after the others of its kind (`+>b`), recording a `+b` event;
     /// false if already held.
     pub fn add_last(&mut self, belief: Term) -> bool {
-        self.add_with(belief, Vec::new(), true)
+        self.add_with(belief, self.no_annots.clone(), true)
     }
 
     /// Adds a ground belief with annotations (first, or `last`), recording a `+b` event if
     /// the formula is new; if it is held, the annotations join its own.
-    pub fn add_with(&mut self, belief: Term, annots: Vec<Term>, last: bool) -> bool {
+    pub fn add_with(&mut self, belief: Term, annots: Annots, last: bool) -> bool {
         let added = self.beliefs.add_annotated(belief.clone(), annots.clone(), last);
         if added {
             self.added += 1;
@@ -141,4 +161,18 @@ impl Knowledge {
     pub(crate) fn take_changes(&mut self) -> Vec<Change> {
         std::mem::take(&mut self.changes)
     }
+
+    /// Gives back the (emptied) buffer [`Knowledge::take_changes`] returned, so that recording
+    /// the next changes allocates nothing.
+    pub(crate) fn return_changes(&mut self, mut buffer: Vec<Change>) {
+        if self.changes.is_empty() {
+            buffer.clear();
+            self.changes = buffer;
+        }
+    }
+}
+
+/// `source(of)`.
+pub(crate) fn source_annot(of: crate::Sym) -> Term {
+    Term::structure(op::SOURCE, vec![Term::Atom(of)])
 }

@@ -4,14 +4,14 @@
 //! instructions: `if`, `while` and `for` blocks become jumps, so an intention's place in its
 //! plan is one number.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Signature, signature};
 use crate::symbol::Symbols;
-use crate::term::Term;
+use crate::term::{ArgKey, Term};
 
 /// The index key of a triggering event.
 pub type TriggerKey = (TriggerOp, TriggerKind, Signature);
@@ -128,8 +128,8 @@ pub struct Plan {
     pub trigger_annots: Box<[Term]>,
     /// The context, a conjunction.
     pub context: Conjunction,
-    /// The body, compiled.
-    pub body: Box<[Step]>,
+    /// The body, compiled (shared: an intention holds on to it while it runs a step).
+    pub body: Arc<[Step]>,
     /// How many variable slots the plan uses.
     pub vars: u32,
     /// Whether the plan is `@label[atomic]`: its intention runs alone until the plan ends.
@@ -149,12 +149,67 @@ pub struct Rule {
     pub vars: u32,
 }
 
+/// The plans relevant to one triggering event, in source order: all of them, and the same
+/// split by the trigger's first argument, so that selection for `+!h(42)` tries only the
+/// plans for `+!h(42)` and those whose first argument is open (`+!h(X)`), not every `+!h`.
+#[derive(Debug, Clone, Default)]
+struct Relevant {
+    all: Arc<[u32]>,
+    by_first: HashMap<ArgKey, Arc<[u32]>>,
+    open: Arc<[u32]>,
+}
+
+impl Relevant {
+    fn new(plans: &[Plan], ids: &[u32]) -> Relevant {
+        let mut by_first: HashMap<ArgKey, Vec<u32>> = HashMap::default();
+        let mut open = Vec::new();
+        for &id in ids {
+            match plans[id as usize].trigger.args().first().and_then(ArgKey::of) {
+                Some(key) => by_first.entry(key).or_default().push(id),
+                None => open.push(id),
+            }
+        }
+        let by_first = by_first.into_iter().map(|(k, v)| (k, v.into())).collect();
+        Relevant { all: ids.into(), by_first, open: open.into() }
+    }
+}
+
+/// The plans to try for an event, in source order: two sorted lists merged.
+#[derive(Debug, Clone)]
+pub struct Candidates {
+    keyed: Arc<[u32]>,
+    open: Arc<[u32]>,
+    next: (usize, usize),
+}
+
+impl Iterator for Candidates {
+    type Item = u32;
+
+    fn next(&mut self) -> Option<u32> {
+        let (i, j) = self.next;
+        let (a, b) = (self.keyed.get(i), self.open.get(j));
+        let take_keyed = match (a, b) {
+            (Some(a), Some(b)) => a < b,
+            (Some(_), None) => true,
+            (None, Some(_)) => false,
+            (None, None) => return None,
+        };
+        if take_keyed {
+            self.next.0 += 1;
+            a.copied()
+        } else {
+            self.next.1 += 1;
+            b.copied()
+        }
+    }
+}
+
 /// A compiled agent program.
 #[derive(Debug, Clone, Default)]
 pub struct Program {
     /// Plans in source order.
     pub plans: Vec<Plan>,
-    index: HashMap<TriggerKey, Vec<u32>>,
+    index: HashMap<TriggerKey, Relevant>,
     /// Rules by head signature, each list in source order.
     rules: HashMap<Signature, Vec<Rule>>,
     /// The action table.
@@ -165,6 +220,10 @@ pub struct Program {
     pub beliefs: Vec<Term>,
     /// Initial goals.
     pub goals: Vec<Term>,
+    /// Whether any plan is atomic (when none is, no cycle looks for one running).
+    pub has_atomic: bool,
+    /// An empty list of plans, shared so that looking up candidates allocates nothing.
+    no_plans: Arc<[u32]>,
 }
 
 impl Program {
@@ -185,19 +244,40 @@ impl Program {
             let vars = rule.var_names.len() as u32;
             program.rules.entry(sig).or_default().push(Rule { head, body, vars });
         }
+        let mut by_key: HashMap<TriggerKey, Vec<u32>> = HashMap::default();
         for plan in &agent.plans {
             let compiled = compiler.plan(plan, agent);
             let key =
                 (compiled.op, compiled.kind, signature(&compiled.trigger).expect("validated"));
-            program.index.entry(key).or_default().push(program.plans.len() as u32);
+            by_key.entry(key).or_default().push(program.plans.len() as u32);
+            program.has_atomic |= compiled.atomic;
             program.plans.push(compiled);
         }
+        program.index =
+            by_key.into_iter().map(|(k, ids)| (k, Relevant::new(&program.plans, &ids))).collect();
         program
     }
 
     /// The plans relevant to an event, in source order.
     pub fn relevant(&self, key: &TriggerKey) -> &[u32] {
-        self.index.get(key).map_or(&[], Vec::as_slice)
+        self.index.get(key).map_or(&[], |r| &r.all)
+    }
+
+    /// The relevant plans that could unify with an event whose atom has `first` as its first
+    /// argument (in source order): all of them unless it is a constant.
+    pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {
+        let none = &self.no_plans;
+        let Some(relevant) = self.index.get(key) else {
+            return Candidates { keyed: none.clone(), open: none.clone(), next: (0, 0) };
+        };
+        let (keyed, open) = match first.and_then(ArgKey::of) {
+            Some(arg) => match relevant.by_first.get(&arg) {
+                Some(keyed) => (keyed.clone(), relevant.open.clone()),
+                None => (none.clone(), relevant.open.clone()),
+            },
+            None => (relevant.all.clone(), none.clone()),
+        };
+        Candidates { keyed, open, next: (0, 0) }
     }
 
     /// The rules whose head has signature `sig`, in source order.

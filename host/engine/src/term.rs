@@ -2,11 +2,45 @@
 //! slots.
 
 use std::fmt;
+use std::hash::{Hash, Hasher};
 use std::sync::Arc;
 
 use profeta_syntax as syntax;
 
 use crate::symbol::{Sym, Symbols};
+
+/// A constant first argument, as the index sees it. Numbers are keyed by value (`1` and
+/// `1.0` unify); keys may collide, candidates are unified anyway.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum ArgKey {
+    Atom(Sym),
+    Number(u64),
+    Str(u64),
+}
+
+impl ArgKey {
+    /// The key of `term`, if it is a constant.
+    pub(crate) fn of(term: &Term) -> Option<ArgKey> {
+        Some(match term {
+            Term::Atom(a) => ArgKey::Atom(*a),
+            Term::Int(i) => ArgKey::Number(number_bits(*i as f64)),
+            Term::Float(f) => ArgKey::Number(number_bits(*f)),
+            Term::Str(s) => ArgKey::Str(hash_str(s)),
+            _ => return None,
+        })
+    }
+}
+
+fn number_bits(x: f64) -> u64 {
+    // -0.0 and 0.0 are equal numbers.
+    if x == 0.0 { 0 } else { x.to_bits() }
+}
+
+fn hash_str(s: &str) -> u64 {
+    let mut h = rustc_hash::FxHasher::default();
+    s.hash(&mut h);
+    h.finish()
+}
 
 /// A term inside the engine.
 #[derive(Clone, Debug, PartialEq)]

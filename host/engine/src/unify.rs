@@ -151,12 +151,20 @@ fn number(t: &Term) -> Option<f64> {
 /// `term` with every bound variable replaced by its value and every arithmetic expression over
 /// numbers evaluated (`N + 1` with `N = 2` gives `3`). Unbound variables stay.
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
+    // Parts with nothing to substitute are shared, not copied: most of a ground term is.
     match deref(term, env) {
         Term::Struct(s) => {
-            let args: Vec<Term> = s.args.iter().map(|a| instantiate(a, env)).collect();
-            arithmetic(s.functor, &args).unwrap_or_else(|| Term::structure(s.functor, args))
+            let args = instantiate_all(&s.args, env);
+            let shown = args.as_deref().unwrap_or(&s.args);
+            arithmetic(s.functor, shown).unwrap_or_else(|| match args {
+                Some(args) => Term::structure(s.functor, args),
+                None => Term::Struct(s.clone()),
+            })
         }
-        Term::List(items) => Term::List(items.iter().map(|a| instantiate(a, env)).collect()),
+        Term::List(items) => match instantiate_all(items, env) {
+            Some(items) => Term::List(items.into()),
+            None => Term::List(items.clone()),
+        },
         Term::Cons(c) => {
             let items = c.items.iter().map(|a| instantiate(a, env)).collect();
             Term::cons(items, instantiate(&c.tail, env))
@@ -166,6 +174,37 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
             Term::annotated(instantiate(&a.term, env), annots)
         }
         other => other.clone(),
+    }
+}
+
+/// `items` instantiated, or `None` when every one of them stays as it is.
+fn instantiate_all(items: &[Term], env: &Bindings) -> Option<Vec<Term>> {
+    for (i, item) in items.iter().enumerate() {
+        let new = instantiate(item, env);
+        if !same(&new, item) {
+            let mut out = Vec::with_capacity(items.len());
+            out.extend(items[..i].iter().cloned());
+            out.push(new);
+            out.extend(items[i + 1..].iter().map(|t| instantiate(t, env)));
+            return Some(out);
+        }
+    }
+    None
+}
+
+/// Whether `a` is `b` itself (the same shared node, or the same scalar).
+fn same(a: &Term, b: &Term) -> bool {
+    match (a, b) {
+        (Term::Atom(x), Term::Atom(y)) => x == y,
+        (Term::Int(x), Term::Int(y)) => x == y,
+        (Term::Float(x), Term::Float(y)) => x.to_bits() == y.to_bits(),
+        (Term::Var(x), Term::Var(y)) => x == y,
+        (Term::Str(x), Term::Str(y)) => Arc::ptr_eq(x, y),
+        (Term::Struct(x), Term::Struct(y)) => Arc::ptr_eq(x, y),
+        (Term::List(x), Term::List(y)) => Arc::ptr_eq(x, y),
+        (Term::Cons(x), Term::Cons(y)) => Arc::ptr_eq(x, y),
+        (Term::Annotated(x), Term::Annotated(y)) => Arc::ptr_eq(x, y),
+        _ => false,
     }
 }
 

@@ -17,12 +17,12 @@ impl Agent {
     pub(super) fn execute_extended(
         &mut self,
         id: u64,
-        step: Step,
+        step: &Step,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         match step {
             Step::AchieveNew(goal) => {
-                let goal = instantiate(&goal, &self.top(id).env);
+                let goal = instantiate(goal, &self.top(id).env);
                 self.check_size(&goal, id)?;
                 if goal.signature().is_none() {
                     return self.fail(
@@ -35,16 +35,16 @@ impl Agent {
                 self.post_goal(goal);
                 self.advance(id, env)
             }
-            Step::ReplaceBelief(belief) => self.replace_belief(id, &belief, env),
-            Step::Internal { name, args } => self.internal_step(id, &name, &args, env),
+            Step::ReplaceBelief(belief) => self.replace_belief(id, belief, env),
+            Step::Internal { name, args } => self.internal_step(id, name, args, env),
             Step::Branch { condition, otherwise } => {
                 let mut bindings = std::mem::take(&mut self.top_mut(id).env);
                 let place = self.place(id, "an `if` condition");
-                let holds = self.solve_first(&condition, &mut bindings, env, place);
+                let holds = self.solve_first(condition, &mut bindings, env, place);
                 self.top_mut(id).env = bindings;
-                if holds? { self.advance(id, env) } else { self.jump(id, otherwise, env) }
+                if holds? { self.advance(id, env) } else { self.jump(id, *otherwise, env) }
             }
-            Step::Jump(to) => self.jump(id, to, env),
+            Step::Jump(to) => self.jump(id, *to, env),
             Step::LoopEnter => {
                 let top = self.top_mut(id);
                 let start = top.env.clone();
@@ -54,14 +54,14 @@ impl Agent {
             Step::WhileTest { condition, exit } => {
                 let mut bindings = self.loop_start(id);
                 let place = self.place(id, "a `while` condition");
-                let holds = self.solve_first(&condition, &mut bindings, env, place)?;
+                let holds = self.solve_first(condition, &mut bindings, env, place)?;
                 self.top_mut(id).env = bindings;
-                if holds { self.advance(id, env) } else { self.jump(id, exit, env) }
+                if holds { self.advance(id, env) } else { self.jump(id, *exit, env) }
             }
             Step::ForSolve(condition) => {
                 let mut bindings = self.loop_start(id);
                 let place = self.place(id, "a `for` condition");
-                let solutions = self.solve_all(&condition, &mut bindings, env, place)?;
+                let solutions = self.solve_all(condition, &mut bindings, env, place)?;
                 let top = self.top_mut(id);
                 top.loops.last_mut().expect("entered").solutions = solutions.into();
                 self.advance(id, env)
@@ -73,7 +73,7 @@ impl Agent {
                         top.env = solution;
                         self.advance(id, env)
                     }
-                    None => self.jump(id, exit, env),
+                    None => self.jump(id, *exit, env),
                 }
             }
             Step::LoopExit => {
@@ -129,7 +129,7 @@ impl Agent {
         }
         let any = Term::structure(functor, (0..arity as u32).map(Term::Var).collect());
         self.knowledge.remove_matching(&any, &mut vec![None; arity]);
-        let (belief, annots) = super::with_source(&belief, crate::symbol::op::SELF);
+        let (belief, annots) = self.knowledge.sourced(&belief, crate::Source::Agent);
         self.knowledge.add_with(belief, annots, false);
         if !self.raise_belief_events_in(Some(id)) {
             self.advance(id, env)?;
@@ -223,6 +223,7 @@ impl Agent {
             ("wait", [Term::Int(ms)]) if *ms >= 0 => {
                 let until = self.clock.ms.saturating_add(*ms as u64);
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingTime(until);
+                self.sleepers.insert((until, id));
                 Ok(())
             }
             ("abolish", [pattern]) => {

@@ -16,13 +16,13 @@ pub(crate) use internal::known as internal_known;
 pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
+use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
 use crate::belief_base::signature;
-use crate::knowledge::Knowledge;
+use crate::knowledge::{Knowledge, Source};
 use crate::program::{Plan, Program, Step, TriggerKey};
-use crate::symbol::op;
 use crate::term::Term;
 use crate::unify::{Bindings, instantiate, relation, unify, unify_annots};
 
@@ -39,13 +39,13 @@ struct Event {
     /// For a tail call: what flows back to the caller when the goal is achieved.
     result: Option<Term>,
     /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
-    /// trigger may ask for.
-    annots: Vec<Term>,
+    /// trigger may ask for. Shared: most goals carry just `[source(self)]`.
+    annots: Arc<[Term]>,
 }
 
 /// `source(S)`.
 pub(crate) fn source(of: crate::Sym) -> Term {
-    Term::structure(op::SOURCE, vec![Term::Atom(of)])
+    crate::knowledge::source_annot(of)
 }
 
 /// A goal that failed: what to look for a failure plan for.
@@ -94,6 +94,31 @@ struct Loop {
     solutions: VecDeque<Bindings>,
 }
 
+/// Buffers kept for the next plan instance, so that a reasoning step in the common case
+/// allocates no bindings and no trail.
+#[derive(Debug, Default)]
+struct Spare {
+    envs: Vec<Bindings>,
+    trail: Vec<u32>,
+}
+
+impl Spare {
+    /// Bindings with `slots` unbound slots.
+    fn bindings(&mut self, slots: usize) -> Bindings {
+        let mut env = self.envs.pop().unwrap_or_default();
+        env.resize(slots, None);
+        env
+    }
+
+    /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
+    fn keep(&mut self, mut env: Bindings) {
+        if self.envs.len() < 16 {
+            env.clear();
+            self.envs.push(env);
+        }
+    }
+}
+
 /// What the engine knows of time: set by the host before each cycle.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Clock {
@@ -135,8 +160,15 @@ pub struct Agent {
     random: u64,
     /// Intentions waiting for an event, by id.
     waiters: BTreeMap<u64, wait::Waiter>,
+    /// Intentions asleep in `.wait(ms)`, by wake-up time; an entry whose intention has
+    /// moved on since is stale and skipped.
+    sleepers: std::collections::BTreeSet<(u64, u64)>,
     /// Replaced selection functions; `None` is Jason's, without the cost of asking.
     selection: Option<Box<dyn Selection>>,
+    /// Whether the trace says how the agent reasons (events, plans selected, intentions,
+    /// belief changes), not only what it does; see [`Agent::set_detailed_trace`].
+    detailed: bool,
+    spare: Spare,
 }
 
 impl Agent {
@@ -183,12 +215,15 @@ impl Agent {
             clock: Clock::default(),
             random: 0,
             waiters: BTreeMap::new(),
+            sleepers: Default::default(),
             selection: None,
+            detailed: true,
+            spare: Spare::default(),
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
         for belief in me.program.beliefs.clone().into_iter().rev() {
-            let (belief, annots) = with_source(&belief, op::SELF);
+            let (belief, annots) = me.knowledge.sourced(&belief, Source::Agent);
             me.knowledge.add_with(belief, annots, false);
         }
         me.knowledge
@@ -206,6 +241,22 @@ impl Agent {
     /// Sets what the clock reads from now on (`.wait`, `.time`, `.nano_time`).
     pub fn set_clock(&mut self, clock: Clock) {
         self.clock = clock;
+    }
+
+    /// Whether the trace records how the agent reasons ([`Trace::Event`], `BeliefAdded`,
+    /// `BeliefRemoved`, `PlanSelected`, `IntentionStarted`, `Suspended`, `Resumed`, `Ended`),
+    /// as replays need; on by default. Off, it records only what the agent does (actions,
+    /// prints, warnings, failures, `.stopMAS`), and no reasoning step formats a term.
+    pub fn set_detailed_trace(&mut self, detailed: bool) {
+        self.detailed = detailed;
+    }
+
+    /// Records the trace entry `entry` builds, if the trace is detailed.
+    fn detail(&mut self, entry: impl FnOnce(&Agent) -> Trace) {
+        if self.detailed {
+            let entry = entry(self);
+            self.trace.push(entry);
+        }
     }
 
     /// Seeds `.random`: the same seed, the same numbers.
@@ -290,16 +341,16 @@ impl Agent {
     pub fn post_goal(&mut self, goal: Term) {
         let (atom, links) = compact(&goal);
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
-        self.trace.push(Trace::Event(self.show_event(op, kind, &atom)));
+        self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        let (atom, annots) = with_source(&atom, op::SELF);
+        let (atom, annots) = self.goal_annots(&atom);
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
 
     /// A perception: adds a belief (raising `+b` if it is new), annotated `source(percept)`.
     pub fn perceive(&mut self, belief: Term) {
-        let (belief, annots) = with_source(&belief, op::PERCEPT);
+        let (belief, annots) = self.knowledge.sourced(&belief, Source::Percept);
         self.knowledge.add_with(belief, annots, false);
         self.raise_belief_events();
     }
@@ -323,12 +374,12 @@ impl Agent {
         match result {
             Ok(()) => {
                 self.trace.push(Trace::ActionDone { ticket, action });
-                self.trace.push(Trace::IntentionResumed(id));
+                self.detail(|_| Trace::IntentionResumed(id));
                 self.advance(id, env)
             }
             Err(reason) => {
                 self.trace.push(Trace::ActionFailed { ticket, action, reason: reason.clone() });
-                self.trace.push(Trace::IntentionResumed(id));
+                self.detail(|_| Trace::IntentionResumed(id));
                 self.fail(id, reason, None, env)
             }
         }
@@ -402,7 +453,7 @@ impl Agent {
 
     /// The intention running an atomic plan, if any (the oldest, should there be several).
     fn atomic_intention(&self) -> Option<u64> {
-        if !self.program.plans.iter().any(|p| p.atomic) {
+        if !self.program.has_atomic {
             return None;
         }
         let atomic =
@@ -455,24 +506,25 @@ impl Agent {
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
         let mut waits = false;
-        for crate::knowledge::Change { op, belief, annots } in self.knowledge.take_changes() {
-            let shown = belief.show(&self.knowledge.symbols).to_string();
+        let mut changes = self.knowledge.take_changes();
+        for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {
             // As in Jason, an event no plan could handle is not queued at all.
             let relevant = signature(&belief).is_some_and(|sig| {
                 !self.program.relevant(&(op, TriggerKind::Belief, sig)).is_empty()
             });
-            let event = relevant.then(|| match op {
-                TriggerOp::Add => format!("+{shown}"),
-                TriggerOp::Del => format!("-{shown}"),
-            });
-            self.trace.push(match op {
-                TriggerOp::Add => Trace::BeliefAdded(shown),
-                TriggerOp::Del => Trace::BeliefRemoved(shown),
+            self.detail(|me| {
+                let shown = belief.show(&me.knowledge.symbols).to_string();
+                match op {
+                    TriggerOp::Add => Trace::BeliefAdded(shown),
+                    TriggerOp::Del => Trace::BeliefRemoved(shown),
+                }
             });
             // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
             self.notify_waiters(op, TriggerKind::Belief, &belief);
-            let Some(event) = event else { continue };
-            self.trace.push(Trace::Event(event));
+            if !relevant {
+                continue;
+            }
+            self.detail(|me| Trace::Event(me.show_event(op, TriggerKind::Belief, &belief)));
             let intention = if waits { None } else { focus };
             if let Some(id) = intention {
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingPlan;
@@ -490,7 +542,13 @@ impl Agent {
             };
             self.events.push_back(event);
         }
+        self.knowledge.return_changes(changes);
         waits
+    }
+
+    /// A goal's formula and its annotations, `source(self)` added unless it names a source.
+    fn goal_annots(&self, goal: &Term) -> (Term, Arc<[Term]>) {
+        self.knowledge.sourced(goal, Source::Agent)
     }
 
     fn show_event(&self, op: TriggerOp, kind: TriggerKind, atom: &Term) -> String {
@@ -510,17 +568,25 @@ impl Agent {
     ) -> Result<Option<Frame>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
         let mut options = Vec::new();
-        for i in 0..self.program.relevant(&key).len() {
-            let id = self.program.relevant(&key)[i];
+        // The first argument, as far as the event binds it.
+        let first = atom.args().first().filter(|a| !matches!(a, Term::Var(_)));
+        for id in self.program.candidates(&key, first) {
             let plan = &self.program.plans[id as usize];
             let base = plan.vars;
             // The event's own variables (a caller's unbound ones) live above the plan's.
-            let event = atom.map_vars(&mut |v| Term::Var(base + v));
-            let mut bindings: Bindings = vec![None; base as usize + links.len()];
-            let mut trail = Vec::new();
-            if !unify(&plan.trigger, &event, &mut bindings, &mut trail)
-                || !unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail)
-            {
+            let event = if links.is_empty() {
+                atom.clone()
+            } else {
+                atom.map_vars(&mut |v| Term::Var(base + v))
+            };
+            let mut bindings = self.spare.bindings(base as usize + links.len());
+            let mut trail = std::mem::take(&mut self.spare.trail);
+            trail.clear();
+            let relevant = unify(&plan.trigger, &event, &mut bindings, &mut trail)
+                && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
+            self.spare.trail = trail;
+            if !relevant {
+                self.spare.keep(bindings);
                 continue;
             }
             let context = plan.context.clone();
@@ -539,7 +605,9 @@ impl Agent {
                     return Ok(Some(frame));
                 }
                 options.push(frame);
+                continue;
             }
+            self.spare.keep(bindings);
         }
         let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
             return Ok(options.pop());
@@ -566,8 +634,10 @@ impl Agent {
                     self.start_intention()
                 }
             };
-            let shown = self.show_event(event.op, event.kind, &event.atom);
-            self.trace.push(Trace::PlanSelected { event: shown, plan, intention: id });
+            self.detail(|me| {
+                let event = me.show_event(event.op, event.kind, &event.atom);
+                Trace::PlanSelected { event, plan, intention: id }
+            });
             self.push_frame(id, frame);
             return Ok(());
         }
@@ -596,7 +666,7 @@ impl Agent {
         let id = self.next_id;
         self.next_id += 1;
         self.intentions.insert(id, Intention { frames: Vec::new(), state: State::Runnable });
-        self.trace.push(Trace::IntentionStarted(id));
+        self.detail(|_| Trace::IntentionStarted(id));
         id
     }
 
@@ -626,29 +696,30 @@ impl Agent {
         };
         let frame = intention.frames.last().expect("a runnable intention has a plan");
         let plan: &Plan = &self.program.plans[frame.plan as usize];
-        let Some(step) = plan.body.get(frame.pc).cloned() else {
+        let body = plan.body.clone();
+        let Some(step) = body.get(frame.pc) else {
             return self.advance_finished(id, env);
         };
         match step {
-            Step::Act { id: action, args } => self.act(id, action, &args, env)?,
-            Step::Achieve(goal) => self.post_subgoal(id, TriggerKind::Achieve, &goal, env)?,
-            Step::Test(pattern) => self.test(id, &pattern, env)?,
+            Step::Act { id: action, args } => self.act(id, *action, args, env)?,
+            Step::Achieve(goal) => self.post_subgoal(id, TriggerKind::Achieve, goal, env)?,
+            Step::Test(pattern) => self.test(id, pattern, env)?,
             Step::AddBelief { belief, last } => {
-                let belief = instantiate(&belief, &self.top(id).env);
+                let belief = instantiate(belief, &self.top(id).env);
                 self.check_size(&belief, id)?;
                 if !belief.is_ground() {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
-                let (belief, annots) = with_source(&belief, op::SELF);
-                self.knowledge.add_with(belief, annots, last);
+                let (belief, annots) = self.knowledge.sourced(&belief, Source::Agent);
+                self.knowledge.add_with(belief, annots, *last);
                 if !self.raise_belief_events_in(Some(id)) {
                     self.advance(id, env)?;
                 }
             }
             Step::DelBelief(pattern) => {
                 let mut frame_env = std::mem::take(&mut self.top_mut(id).env);
-                let pattern = instantiate(&pattern, &frame_env);
+                let pattern = instantiate(pattern, &frame_env);
                 self.knowledge.remove_matching(&pattern, &mut frame_env);
                 self.top_mut(id).env = frame_env;
                 if !self.raise_belief_events_in(Some(id)) {
@@ -659,10 +730,10 @@ impl Agent {
                 let intention = self.intentions.get_mut(&id).expect("live intention");
                 let frame = intention.frames.last_mut().expect("intention has a frame");
                 let symbols = &self.knowledge.symbols;
-                if relation(&expr, &mut frame.env, &mut Vec::new(), symbols) == Some(true) {
+                if relation(expr, &mut frame.env, &mut Vec::new(), symbols) == Some(true) {
                     self.advance(id, env)?;
                 } else {
-                    let shown = instantiate(&expr, &self.top(id).env);
+                    let shown = instantiate(expr, &self.top(id).env);
                     let reason = format!("{} does not hold", shown.show(&self.knowledge.symbols));
                     self.fail(id, reason, None, env)?;
                 }
@@ -714,7 +785,8 @@ impl Agent {
                 self.fail(id, why, None, env)?;
             }
             Outcome::Pending => {
-                self.trace.push(Trace::IntentionSuspended { intention: id, reason: shown.clone() });
+                let reason = shown.clone();
+                self.detail(|_| Trace::IntentionSuspended { intention: id, reason });
                 self.pending_actions.insert(ticket, (id, shown));
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingAction(ticket);
             }
@@ -746,8 +818,8 @@ impl Agent {
         let plan = &self.program.plans[top.plan as usize];
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = compact(&atom);
+        let (atom, annots) = self.goal_annots(&atom);
         let intention = self.intentions.get_mut(&id).expect("live");
-        let (atom, annots) = with_source(&atom, op::SELF);
         let mut event = Event {
             op: TriggerOp::Add,
             kind,
@@ -760,9 +832,8 @@ impl Agent {
         let frames = &mut intention.frames;
         let bottom = frames.len() == 1;
         let top = frames.last().expect("a posting intention has a plan");
-        let goal_vars = &event.links;
-        let trigger = instantiate(&plan.trigger, &top.env);
-        if tail && (bottom || top.result.is_some() || disjoint(goal_vars, &trigger)) {
+        let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
+        if tail && (bottom || top.result.is_some() || !shared()) {
             let done = frames.pop().expect("checked");
             event.result = match (done.result, frames.last_mut()) {
                 (Some(result), _) => Some(result),
@@ -771,10 +842,10 @@ impl Agent {
                 }
                 (None, None) => None,
             };
+            self.spare.keep(done.env);
         }
         intention.state = State::AwaitingPlan;
-        let shown = self.show_event(event.op, event.kind, &event.atom);
-        self.trace.push(Trace::Event(shown));
+        self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom)));
         self.notify_waiters(event.op, event.kind, &event.atom.clone());
         self.events.push_back(event);
         Ok(())
@@ -823,13 +894,14 @@ impl Agent {
             let done = intention.frames.pop().expect("checked");
             let Some(caller) = intention.frames.last_mut() else {
                 self.intentions.remove(&id);
-                self.trace.push(Trace::IntentionEnded(id));
+                self.detail(|_| Trace::IntentionEnded(id));
                 return Ok(());
             };
             let result = match done.result {
                 Some(result) => result,
                 None => export(&plan.trigger, plan.vars, &done.links, &done.env, caller),
             };
+            self.spare.keep(done.env);
             let posted = match &self.program.plans[caller.plan as usize].body[caller.pc] {
                 Step::Achieve(t) | Step::Test(t) => instantiate(t, &caller.env),
                 // A `+b` / `-b` plan run in the intention that changed the belief: nothing
@@ -871,19 +943,23 @@ fn export(trigger: &Term, base: u32, links: &[u32], env: &Bindings, caller: &mut
     })
 }
 
-/// Whether `term` uses none of the slots in `vars`.
-fn disjoint(vars: &[u32], term: &Term) -> bool {
-    let mut shared = false;
-    term.map_vars(&mut |v| {
-        shared |= vars.contains(&v);
-        Term::Var(v)
-    });
-    !shared
+/// Whether `term`, with `env`'s bindings, still has an unbound variable among `vars`.
+fn shares_unbound(vars: &[u32], term: &Term, env: &Bindings) -> bool {
+    if vars.is_empty() {
+        return false;
+    }
+    match crate::unify::deref(term, env) {
+        Term::Var(v) => vars.contains(v),
+        other => other.children().any(|child| shares_unbound(vars, child, env)),
+    }
 }
 
 /// `term` with its variables renumbered `0..n` in order of appearance, and for each new number
 /// the old one: events carry only the variables they use, whatever the poster's size.
 fn compact(term: &Term) -> (Term, Vec<u32>) {
+    if term.is_ground() {
+        return (term.clone(), Vec::new());
+    }
     let mut links: Vec<u32> = Vec::new();
     let atom = term.map_vars(&mut |v| {
         let i = links.iter().position(|l| *l == v).unwrap_or_else(|| {
@@ -893,16 +969,4 @@ fn compact(term: &Term) -> (Term, Vec<u32>) {
         Term::Var(i as u32)
     });
     (atom, links)
-}
-
-/// A belief or goal's formula and its annotations, with `source(from)` added unless it names
-/// a source already (`+b[source(other)]`).
-pub(crate) fn with_source(term: &Term, from: crate::Sym) -> (Term, Vec<Term>) {
-    let (term, annots) = term.split_annots();
-    let mut annots = annots.to_vec();
-    let named = annots.iter().any(|a| matches!(a, Term::Struct(s) if s.functor == op::SOURCE));
-    if !named {
-        annots.push(source(from));
-    }
-    (term.clone(), annots)
 }

@@ -66,9 +66,16 @@ impl Agent {
         world: &mut dyn Environment,
         at: Where<'_>,
     ) -> Result<bool, Fault> {
-        let mut trail = Vec::new();
+        // The bindings stay; the record of them is only needed while searching.
+        let mut trail = std::mem::take(&mut self.spare.trail);
+        trail.clear();
         let mut search = Search::new(at);
-        self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| Ok(true))
+        let found =
+            self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| {
+                Ok(true)
+            });
+        self.spare.trail = trail;
+        found
     }
 
     /// Every solution of `literals` in `env`, each as the frame's bindings; `env` is left as
@@ -176,18 +183,21 @@ impl Agent {
         }
     }
 
-    /// Whether `literals` have a solution, binding nothing.
+    /// Whether `literals` have a solution, binding nothing: whatever the search binds (and
+    /// any slots rules add) is undone before this returns.
     pub(super) fn holds(
         &mut self,
         literals: &[Literal],
-        env: &Bindings,
+        env: &mut Bindings,
         world: &mut dyn Environment,
         search: &mut Search<'_>,
     ) -> Result<bool, Fault> {
-        let mut scratch = env.clone();
-        let mut trail = Vec::new();
+        let (size, mut trail) = (env.len(), Vec::new());
         let goals = Goals::of(literals);
-        self.solve(goals, &mut scratch, &mut trail, world, search, &mut |_, _| Ok(true))
+        let found = self.solve(goals, env, &mut trail, world, search, &mut |_, _| Ok(true));
+        undo(env, &mut trail, 0);
+        env.truncate(size);
+        found
     }
 
     /// A belief literal: the beliefs first (newest first), then the rules, in source order.
@@ -219,9 +229,11 @@ impl Agent {
         }
         let Some(sig) = signature(&pattern) else { return Ok(false) };
         let mark = trail.len();
-        let mut k = 0;
-        while let Some(belief) = self.knowledge.beliefs.candidate(sig, k).cloned() {
-            k += 1;
+        let mut after = None;
+        while let Some((place, belief)) =
+            self.knowledge.beliefs.next_candidate(&pattern, env, after)
+        {
+            after = Some(place);
             self.count_match(search.at)?;
             if belief.matches(&pattern, env, trail)
                 && self.solve(next, env, trail, world, search, found)?

@@ -83,10 +83,17 @@ impl Agent {
     pub(super) fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
         let now = self.clock.ms;
         self.waiters.retain(|id, _| self.intentions.contains_key(id));
-        let due: Vec<u64> = (self.intentions.iter())
-            .filter(|(_, i)| matches!(i.state, State::AwaitingTime(t) if t <= now))
-            .map(|(id, _)| *id)
-            .collect();
+        let mut due = Vec::new();
+        while let Some(&(until, id)) = self.sleepers.first().filter(|(until, _)| *until <= now) {
+            self.sleepers.pop_first();
+            // An intention dropped or failed meanwhile is no longer asleep.
+            let asleep = |i: &Intention| i.state == State::AwaitingTime(until);
+            if self.intentions.get(&id).is_some_and(asleep) {
+                due.push(id);
+            }
+        }
+        // In id order, as they were before sleepers were kept apart.
+        due.sort_unstable();
         for id in due {
             self.advance(id, env)?;
         }
@@ -117,11 +124,10 @@ impl Agent {
     /// When the first intention waiting for time (`.wait`) wakes up or gives up, in clock
     /// milliseconds.
     pub fn next_wake(&self) -> Option<u64> {
-        let wake = |i: &Intention| match i.state {
-            State::AwaitingTime(t) => Some(t),
-            _ => None,
+        let asleep = |(until, id): &&(u64, u64)| {
+            self.intentions.get(id).is_some_and(|i| i.state == State::AwaitingTime(*until))
         };
-        let sleepers = self.intentions.values().filter_map(wake);
+        let sleepers = self.sleepers.iter().filter(asleep).map(|(until, _)| *until);
         sleepers.chain(self.waiters.values().filter_map(|w| w.deadline)).min()
     }
 }

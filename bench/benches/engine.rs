@@ -1,0 +1,69 @@
+//! The engine alone on the six reference programs: operations per second at the programs'
+//! own sizes, each program timed by its own `.nano_time` as in `../shared/bench`. The
+//! baseline, measured in the same run, is the same program at a tenth of the size: the ratio
+//! shows how flat the cost per operation stays as a run grows.
+//!
+//! `cargo bench -p profeta-bench --bench engine [-- NAME... ] [--size N]`
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use profeta_bench::{ALL, Bench, run_engine};
+
+/// Counts allocations, to show how many a unit of work costs.
+struct Counting;
+
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+// SAFETY: forwards to the system allocator; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract is the system allocator's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: as above.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn main() {
+    let (names, size) = profeta_bench::bench_args();
+    let chosen: Vec<Bench> = ALL
+        .iter()
+        .copied()
+        .filter(|b| names.is_empty() || names.contains(&b.name.to_string()))
+        .collect();
+    println!(
+        "{:<11} {:>11} {:>16} {:>14} {:>16} {:>7} {:>10}",
+        "program", "work", "unit", "ops/s", "ops/s at 1/10", "ratio", "allocs/op"
+    );
+    for bench in chosen {
+        let size = size.unwrap_or(bench.default_size);
+        let small = (size / 10).max(1);
+        let (base, _) = measure(&bench, small);
+        let (rate, allocs) = measure(&bench, size);
+        let work = bench.work(size);
+        println!(
+            "{:<11} {work:>11} {:>16} {rate:>14.0} {base:>16.0} {:>6.2}x {allocs:>10.1}",
+            bench.name,
+            bench.unit,
+            rate / base
+        );
+    }
+}
+
+/// Runs `bench` at `size` and returns its operations per second and allocations per
+/// operation (the whole run's, setup included), after checking its answer.
+fn measure(bench: &Bench, size: u64) -> (f64, f64) {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let run = run_engine(&bench.source(size), u64::MAX).expect("the program runs");
+    let allocs = (ALLOCATIONS.load(Ordering::Relaxed) - before) as f64 / bench.work(size) as f64;
+    assert_eq!(run.done(), Some(bench.expected_done(size).as_str()), "{} at {size}", bench.name);
+    let ns = run.elapsed_ns.expect("the program prints elapsed_ns") as f64;
+    (bench.work(size) as f64 / (ns / 1e9), allocs)
+}

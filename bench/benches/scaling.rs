@@ -1,0 +1,127 @@
+//! How the engine's costs grow: time per event as the plan library grows (distinct triggers,
+//! and one functor), time per lookup with a bound first argument as the belief base grows,
+//! and memory on a long tail-recursive goal. Each series is printed as a table whose ratio
+//! column compares a row with the series' first row, measured in the same run.
+//!
+//! `cargo bench -p profeta-bench --bench scaling`
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use profeta_bench::run_engine;
+
+/// Counts the bytes the engine holds, and the most it held.
+struct Counting;
+
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
+        PEAK.fetch_max(live, Ordering::Relaxed);
+        // SAFETY: the caller's contract is the system allocator's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
+        // SAFETY: as above.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// Events (or lookups) each measured loop runs.
+const LOOPS: u64 = 200_000;
+
+fn main() {
+    plan_library("distinct triggers", distinct_triggers);
+    plan_library("one functor", one_functor);
+    belief_base();
+    tail_recursion();
+}
+
+/// Time per event with `n` plans in the library.
+fn plan_library(what: &str, program: fn(u64) -> String) {
+    println!("\nPlan library, {what}: time per event");
+    println!("{:>8} {:>12} {:>10}", "plans", "ns/event", "vs 10");
+    let mut first = None;
+    for n in [10, 100, 1_000, 10_000] {
+        let ns = per_loop(&program(n), LOOPS);
+        let base = *first.get_or_insert(ns);
+        println!("{n:>8} {ns:>12.1} {:>9.2}x", ns / base);
+    }
+}
+
+/// The loop's own plans.
+const LOOP_PLANS: u64 = 3;
+
+/// `n` plans in all: the loop's and plans `+!g_i`, the loop posting `!g_0` (one of them).
+fn distinct_triggers(n: u64) -> String {
+    let plans: String = (0..n - LOOP_PLANS).map(|i| format!("+!g_{i} <- true.\n")).collect();
+    looping("!g_0", &plans)
+}
+
+/// `n` plans in all: the loop's and plans `+!h(i)`, the loop posting the last of them, the
+/// worst case for a scan.
+fn one_functor(n: u64) -> String {
+    let plans: String = (0..n - LOOP_PLANS).map(|i| format!("+!h({i}) <- true.\n")).collect();
+    looping(&format!("!h({})", n - LOOP_PLANS - 1), &plans)
+}
+
+/// A program that runs `step` LOOPS times and prints `elapsed_ns` for the loop.
+fn looping(step: &str, rest: &str) -> String {
+    format!(
+        "!start.\n+!start <- .nano_time(T0); +t0(T0); !loop(0).\n\
+         +!loop(I) : I < {LOOPS} <- {step}; !loop(I+1).\n\
+         +!loop(I) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1-T0)); .print(done(I)); .stopMAS.\n\
+         {rest}"
+    )
+}
+
+/// Time per lookup `fact(K, V)` with K bound, as the belief base holds 10 to 100,000 facts.
+fn belief_base() {
+    println!("\nBelief base, lookup with a bound first argument: time per loop iteration");
+    println!("{:>8} {:>12} {:>10}", "facts", "ns/lookup", "vs 10");
+    let mut first = None;
+    for n in [10, 100, 1_000, 10_000, 100_000] {
+        let program = format!(
+            "!start.\n+!start <- !mk(0); .nano_time(T0); +t0(T0); !q(0).\n\
+             +!mk(K) : K < {n} <- +fact(K, K*3); !mk(K+1).\n+!mk(K).\n\
+             +!q(C) : C < {LOOPS} & fact(C mod {n}, V) <- !q(C+1).\n\
+             +!q(C) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1-T0)); .print(done(C)); .stopMAS.\n"
+        );
+        let ns = per_loop(&program, LOOPS);
+        let base = *first.get_or_insert(ns);
+        println!("{n:>8} {ns:>12.1} {:>9.2}x", ns / base);
+    }
+}
+
+/// Bytes held at the peak of a tail-recursive goal run for 100,000 to 10,000,000 steps.
+fn tail_recursion() {
+    println!("\nTail-recursive goal: memory");
+    println!("{:>11} {:>14} {:>10}", "steps", "peak bytes", "vs 100k");
+    let mut first = None;
+    for n in [100_000u64, 1_000_000, 10_000_000] {
+        let program = format!(
+            "!count(0).\n+!count(I) : I < {n} <- !count(I+1).\n+!count(I) <- .print(done(I)).\n"
+        );
+        let before = LIVE.load(Ordering::Relaxed);
+        PEAK.store(before, Ordering::Relaxed);
+        let run = run_engine(&program, u64::MAX).expect("runs");
+        assert_eq!(run.done(), Some(format!("done({n})").as_str()));
+        let peak = PEAK.load(Ordering::Relaxed) - before;
+        let base = *first.get_or_insert(peak);
+        println!("{n:>11} {peak:>14} {:>9.2}x", peak as f64 / base as f64);
+    }
+}
+
+/// Nanoseconds per iteration of `program`'s measured loop of `loops` iterations.
+fn per_loop(program: &str, loops: u64) -> f64 {
+    let run = run_engine(program, u64::MAX).expect("the program runs");
+    assert_eq!(run.done(), Some(format!("done({loops})").as_str()), "{program}");
+    run.elapsed_ns.expect("prints elapsed_ns") as f64 / loops as f64
+}
