@@ -9,7 +9,7 @@ use profeta_sim::{Command, CommandId, Completion, MATCH_MS, Outcome, Robot, Robo
 
 use crate::fault::LinkFault;
 use crate::protocol::{FromRobot, ToRobot, VERSION, line};
-use crate::transport::{Transport, Wait};
+use crate::transport::{self, Transport, Wait};
 
 /// Opens a new connection to the robot (TCP connect, open the serial device).
 pub type Connector = Box<dyn FnMut() -> io::Result<Transport> + Send>;
@@ -189,7 +189,7 @@ impl Robot for LinkRobot {
             return id;
         };
         if let Err(e) = transport.send(&line(&ToRobot::Command { id, command })) {
-            self.fault(LinkFault::Write(e.to_string()));
+            self.fault(write_fault(e));
         }
         id
     }
@@ -200,7 +200,7 @@ impl Robot for LinkRobot {
         }
         if let Some(transport) = &mut self.transport {
             let asked = transport.send(&line(&ToRobot::Poll));
-            let answered = asked.map_err(|e| LinkFault::Write(e.to_string()));
+            let answered = asked.map_err(write_fault);
             if let Err(fault) = answered.and_then(|()| self.read_answer()) {
                 self.fault(fault);
             }
@@ -213,7 +213,7 @@ impl Robot for LinkRobot {
 /// Sends `hello` and waits for the robot's.
 fn handshake(mut transport: Transport, timeout: Duration) -> Result<Transport, LinkFault> {
     let hello = line(&ToRobot::Hello { version: VERSION });
-    transport.send(&hello).map_err(|e| LinkFault::Write(e.to_string()))?;
+    transport.send(&hello).map_err(write_fault)?;
     let answer = transport.recv(Instant::now() + timeout).map_err(|w| match w {
         Wait::Stalled => LinkFault::Stalled(timeout),
         Wait::Closed(why) => LinkFault::Closed(why),
@@ -223,6 +223,15 @@ fn handshake(mut transport: Transport, timeout: Duration) -> Result<Transport, L
         FromRobot::Hello { version } => Err(LinkFault::Version { ours: VERSION, theirs: version }),
         _ => Err(LinkFault::NoHello(answer)),
     }
+}
+
+/// A failed write as a fault. A device that hung up is a dropped link, whichever of the
+/// write or the read notices first.
+fn write_fault(e: io::Error) -> LinkFault {
+    if transport::hung_up(&e) {
+        return LinkFault::Closed(transport::HUNG_UP.into());
+    }
+    LinkFault::Write(e.to_string())
 }
 
 /// One line as a message.

@@ -1,7 +1,7 @@
 //! Byte streams a link runs over: a TCP connection or a serial device, read line by line on a
 //! thread of its own so the host can wait for a line with a deadline of its own.
 
-use std::fs::OpenOptions;
+use std::fs::{File, OpenOptions};
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::{Shutdown, TcpStream, ToSocketAddrs};
 use std::path::Path;
@@ -43,9 +43,19 @@ impl Transport {
         writer: impl Write + Send + 'static,
         close: Option<Box<dyn FnOnce() + Send>>,
     ) -> Transport {
+        Transport::spawn(reader, writer, close, "the connection was closed")
+    }
+
+    /// [`Transport::new`], saying `eof` when the reader reaches the end of its stream.
+    fn spawn(
+        reader: impl Read + Send + 'static,
+        writer: impl Write + Send + 'static,
+        close: Option<Box<dyn FnOnce() + Send>>,
+        eof: &'static str,
+    ) -> Transport {
         let (tx, lines) = mpsc::channel();
         thread::spawn(move || {
-            let why = read_lines(BufReader::new(reader), &tx);
+            let why = read_lines(BufReader::new(reader), &tx, eof);
             let _ = tx.send(Incoming::Closed(why));
         });
         Transport { lines, writer: Box::new(writer), close, ended: None }
@@ -70,12 +80,37 @@ impl Transport {
     /// A serial device (`/dev/ttyUSB0`) opened for reading and writing. The line settings
     /// (speed, raw mode) are the system's: set them beforehand, e.g. with `stty`.
     pub fn serial(path: &Path) -> io::Result<Transport> {
-        let device = OpenOptions::new().read(true).write(true).open(path)?;
-        let reader = device.try_clone()?;
-        Ok(Transport::new(reader, device, None))
+        let mut options = OpenOptions::new();
+        options.read(true).write(true);
+        // Never the process's controlling terminal: its hang-up would be a SIGHUP, not a
+        // dropped link.
+        #[cfg(unix)]
+        std::os::unix::fs::OpenOptionsExt::custom_flags(&mut options, libc::O_NOCTTY);
+        Transport::from_device(options.open(path)?)
     }
 
-    /// Writes `line` (newline included) and flushes it.
+    /// A transport over an open terminal device: a serial port, or either end of a
+    /// pseudo-terminal. The end of the stream (end of file, or `EIO`, which a terminal whose
+    /// other side is gone reports) reads as `the device hung up`. Dropping the transport
+    /// closes the device, so the other side sees the hang-up too.
+    #[cfg(unix)]
+    pub fn from_device(device: File) -> io::Result<Transport> {
+        let (woken, wake) = io::pipe()?;
+        let reader = Device { device: device.try_clone()?, woken };
+        let close: Box<dyn FnOnce() + Send> = Box::new(move || drop(wake));
+        Ok(Transport::spawn(reader, device, Some(close), HUNG_UP))
+    }
+
+    /// A transport over an open device. Without `poll` the reading thread cannot be woken, so
+    /// it keeps the device open until a read returns.
+    #[cfg(not(unix))]
+    pub fn from_device(device: File) -> io::Result<Transport> {
+        let reader = device.try_clone()?;
+        Ok(Transport::spawn(reader, device, None, HUNG_UP))
+    }
+
+    /// Writes `line` (newline included) and flushes it. On a device that hung up this fails
+    /// with `EIO`.
     pub fn send(&mut self, line: &str) -> io::Result<()> {
         self.writer.write_all(line.as_bytes())?;
         self.writer.flush()
@@ -107,8 +142,8 @@ impl Drop for Transport {
     }
 }
 
-/// Forwards lines until the stream ends; returns why it ended.
-fn read_lines(reader: impl BufRead, tx: &mpsc::Sender<Incoming>) -> String {
+/// Forwards lines until the stream ends; returns why it ended (`eof` at its end).
+fn read_lines(reader: impl BufRead, tx: &mpsc::Sender<Incoming>, eof: &str) -> String {
     for line in reader.lines() {
         match line {
             Ok(line) => {
@@ -119,5 +154,62 @@ fn read_lines(reader: impl BufRead, tx: &mpsc::Sender<Incoming>) -> String {
             Err(e) => return format!("read error: {e}"),
         }
     }
-    "the connection was closed".into()
+    eof.into()
+}
+
+/// Why a device's stream ended.
+pub(crate) const HUNG_UP: &str = "the device hung up";
+
+/// Whether `e` is a terminal device saying that its other side is gone: `EIO`, which Linux
+/// gives for a pseudo-terminal whose other end closed and for a serial adapter unplugged.
+#[cfg(unix)]
+pub(crate) fn hung_up(e: &io::Error) -> bool {
+    e.raw_os_error() == Some(libc::EIO)
+}
+
+/// Whether `e` is a device hanging up: not told apart here.
+#[cfg(not(unix))]
+pub(crate) fn hung_up(_: &io::Error) -> bool {
+    false
+}
+
+/// A terminal device read only once `poll` says it is readable, so that the transport's
+/// drop (which closes `woken`'s other end) wakes a reader that would otherwise sit in a read
+/// only the other side can end, holding the device open.
+#[cfg(unix)]
+struct Device {
+    device: File,
+    woken: io::PipeReader,
+}
+
+#[cfg(unix)]
+impl Read for Device {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        use std::os::fd::AsRawFd;
+        let pollfd = |fd: &dyn AsRawFd| libc::pollfd {
+            fd: fd.as_raw_fd(),
+            events: libc::POLLIN,
+            revents: 0,
+        };
+        loop {
+            let mut fds = [pollfd(&self.device), pollfd(&self.woken)];
+            // SAFETY: `fds` is an array of two initialised `pollfd`s that outlives the call.
+            if unsafe { libc::poll(fds.as_mut_ptr(), 2, -1) } < 0 {
+                let e = io::Error::last_os_error();
+                if e.kind() == io::ErrorKind::Interrupted {
+                    continue;
+                }
+                return Err(e);
+            }
+            if fds[1].revents != 0 {
+                return Ok(0); // the transport was dropped: let go of the device
+            }
+            if fds[0].revents != 0 {
+                return match self.device.read(buf) {
+                    Err(e) if hung_up(&e) => Ok(0),
+                    read => read,
+                };
+            }
+        }
+    }
 }
