@@ -1,4 +1,8 @@
-//! The link end to end over local TCP: the emulator, the handshake, and every fault.
+//! The link end to end over local TCP: the emulator, the handshake, and every fault; and over
+//! a pseudo-terminal, the serial transport: the same run as over TCP, and a hang-up.
+
+#[cfg(target_os = "linux")]
+mod serial;
 
 use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
@@ -6,8 +10,8 @@ use std::thread;
 use std::time::Duration;
 
 use profeta_link::protocol::{FromRobot, ToRobot, line};
-use profeta_link::{Emulator, LinkOptions, LinkRobot, Transport};
-use profeta_sim::{Command, FailReason, Outcome, Robot, Table, Team};
+use profeta_link::{Emulator, LinkOptions, LinkRobot, Signals, Transport};
+use profeta_sim::{Command, CommandId, FailReason, Outcome, Robot, RobotReport, Table, Team};
 
 const OPTIONS: LinkOptions = LinkOptions { timeout: Duration::from_millis(200) };
 
@@ -76,34 +80,80 @@ fn a_version_mismatch_names_both_versions() {
     assert_eq!(err, "the robot speaks link protocol version 2, this host speaks version 1");
 }
 
-#[test]
-fn the_emulator_drives_the_table_like_the_simulation() {
+/// Blue on the table itself, stepped before every poll but the first, as the emulator does.
+struct Direct {
+    table: Table,
+    polled: bool,
+}
+
+impl Robot for Direct {
+    fn command(&mut self, command: Command) -> CommandId {
+        self.table.command(Team::Blue, command)
+    }
+
+    fn poll(&mut self) -> RobotReport {
+        if self.polled {
+            self.table.step();
+        }
+        self.polled = true;
+        self.table.poll(Team::Blue)
+    }
+}
+
+/// The table of the scripted run.
+fn table() -> Table {
+    Table::new("4:2".parse().unwrap())
+}
+
+/// The scripted run: 400 polls and a `go_to` after the second; every report.
+fn scripted_run(robot: &mut impl Robot) -> Vec<RobotReport> {
+    let mut reports = Vec::new();
+    for step in 0..400 {
+        reports.push(robot.poll());
+        if step == 1 {
+            robot.go_to(400.0, 1378.0);
+        }
+    }
+    reports
+}
+
+/// Asserts that two scripted runs read and completed the same, step for step.
+fn assert_same_run(a: &[RobotReport], b: &[RobotReport]) {
+    assert_eq!(a.len(), b.len());
+    for (step, (a, b)) in a.iter().zip(b).enumerate() {
+        assert_eq!(a, b, "step {step}");
+    }
+}
+
+/// The host's deadline in the scripted runs: long, so that a busy machine makes no stall (a
+/// hang-up missed would still show as one).
+const PATIENT: LinkOptions = LinkOptions { timeout: Duration::from_secs(2) };
+
+/// The scripted run through the link to the emulator over local TCP, and the signals seen.
+fn over_tcp() -> (Vec<RobotReport>, Signals) {
     let listener = TcpListener::bind("127.0.0.1:0").unwrap();
     let addr = listener.local_addr().unwrap();
     let server = thread::spawn(move || {
         let mut t = Transport::from_tcp(listener.accept().unwrap().0).unwrap();
-        Emulator::new(Table::new("4:2".parse().unwrap()), Team::Blue).serve(&mut t)
+        Emulator::new(table(), Team::Blue).serve(&mut t)
     });
-    let mut link = LinkRobot::connect(Box::new(move || Transport::tcp(addr)), OPTIONS).unwrap();
-    let mut table = Table::new("4:2".parse().unwrap());
-    let (mut direct, mut linked) = (Vec::new(), Vec::new());
-    for step in 0..400 {
-        let (a, b) = (table.robot(Team::Blue).poll(), link.poll());
-        assert_eq!(a.sensors, b.sensors, "step {step}");
-        direct.extend(a.completions);
-        linked.extend(b.completions);
-        if step == 1 {
-            table.robot(Team::Blue).go_to(400.0, 1378.0);
-            link.go_to(400.0, 1378.0);
-        }
-        table.step();
-    }
-    assert_eq!(direct, linked);
-    assert_eq!(linked.len(), 1, "the go_to ended");
-    assert_eq!(linked[0].outcome, Outcome::Done);
-    assert!(link.signals().started, "the pull-cord is pulled before the first reading");
+    let mut link = LinkRobot::connect(Box::new(move || Transport::tcp(addr)), PATIENT).unwrap();
+    let reports = scripted_run(&mut link);
+    assert_eq!(link.take_log(), Vec::<String>::new());
+    let signals = link.signals();
     drop(link);
     server.join().unwrap().unwrap();
+    (reports, signals)
+}
+
+#[test]
+fn the_emulator_drives_the_table_like_the_simulation() {
+    let (linked, signals) = over_tcp();
+    assert_same_run(&linked, &scripted_run(&mut Direct { table: table(), polled: false }));
+    let ended: Vec<_> = linked.iter().flat_map(|r| &r.completions).collect();
+    assert_eq!(ended.len(), 1, "the go_to ended");
+    assert_eq!(ended[0].outcome, Outcome::Done);
+    assert!(signals.started, "the pull-cord is pulled before the first reading");
 }
 
 #[test]
