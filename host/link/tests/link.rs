@@ -248,6 +248,34 @@ fn an_unknown_completion_stops_and_fails_but_keeps_the_link() {
 }
 
 #[test]
+fn a_completion_sent_twice_is_out_of_order_and_stops_the_robot() {
+    let done = "{\"type\":\"done\",\"id\":1,\"time_ms\":10}\n";
+    let (link, completed, log, _s) = answered_with(&format!("{done}{done}"));
+    assert_eq!(completed, [(1, Outcome::Done)], "the first one counts");
+    assert_eq!(
+        log,
+        [
+            "link: the robot completed command #1, which is not under way; safe stop, 0 pending commands fail"
+        ]
+    );
+    assert!(link.is_up());
+}
+
+#[test]
+fn a_hello_in_the_middle_of_a_session_is_out_of_order_and_drops_the_link() {
+    let hello = line(&FromRobot::Hello { version: profeta_link::protocol::VERSION });
+    let (link, failed, log, _s) = answered_with(&hello);
+    assert_eq!(failed, [(1, Outcome::Failed(FailReason::LinkDown))]);
+    assert_eq!(
+        log,
+        [
+            "link: the robot sent a malformed line (hello again): hello; safe stop, 1 pending commands fail"
+        ]
+    );
+    assert!(!link.is_up(), "the robot restarted its side: reconnect");
+}
+
+#[test]
 fn an_actuator_fault_stops_and_fails_with_actuator_fault() {
     let fault = line(&FromRobot::Fault {
         slot: profeta_sim::Slot::Motion,
