@@ -52,7 +52,16 @@ pub struct LinkRobot {
     score: u32,
     signals: Signals,
     log: Vec<String>,
+    /// Polls to let pass before the next reconnection attempt, and the wait after the last
+    /// failed one (doubled at each failure, up to [`MAX_BACKOFF_POLLS`]): a robot that is
+    /// gone is not knocked on, and the log not written to, a hundred times a second.
+    retry_in: u32,
+    backoff: u32,
 }
+
+/// The longest wait between two reconnection attempts, in polls (about 0.6 s at one poll per
+/// 10 ms step).
+pub const MAX_BACKOFF_POLLS: u32 = 64;
 
 impl LinkRobot {
     /// Connects through `connect` and shakes hands; `Err` is the one-line reason.
@@ -70,6 +79,8 @@ impl LinkRobot {
             score: 0,
             signals: Signals::default(),
             log: Vec::new(),
+            retry_in: 0,
+            backoff: 0,
         })
     }
 
@@ -113,15 +124,26 @@ impl LinkRobot {
         }
     }
 
-    /// Reopens the link after a drop; logs how it went.
+    /// Reopens the link after a drop, unless a failed attempt asked to wait; logs how it
+    /// went. Counted in polls, not time: the same robot behaviour gives the same attempts.
     fn reconnect(&mut self) {
+        if self.retry_in > 0 {
+            self.retry_in -= 1;
+            return;
+        }
         let opened = (self.connect)().map_err(|e| LinkFault::Closed(e.to_string()));
         match opened.and_then(|t| handshake(t, self.options.timeout)) {
             Ok(t) => {
                 self.log.push("link: reconnected to the robot".into());
                 self.transport = Some(t);
+                self.backoff = 0;
             }
-            Err(e) => self.log.push(format!("link: reconnection failed: {e}")),
+            Err(e) => {
+                self.backoff = (self.backoff * 2).clamp(1, MAX_BACKOFF_POLLS);
+                self.retry_in = self.backoff;
+                let wait = self.backoff;
+                self.log.push(format!("link: reconnection failed: {e}; next try in {wait} polls"));
+            }
         }
     }
 

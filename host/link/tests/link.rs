@@ -188,6 +188,31 @@ fn a_dropped_link_stops_fails_the_pending_command_and_reconnects() {
 }
 
 #[test]
+fn a_robot_gone_for_good_is_retried_less_and_less_often() {
+    let (mut link, script, listener) = going();
+    drop((script, listener));
+    failed_reasons(&mut link);
+    link.take_log();
+    // Attempts at polls 0, 2, 5, 10, 19, 36, 69, then every 65th: 9 in 200 polls.
+    let mut lines = Vec::new();
+    let attempts: Vec<usize> = (0..200)
+        .filter(|_| {
+            link.poll();
+            let log = link.take_log();
+            assert!(log.len() <= 1, "{log:?}");
+            lines.extend(log.clone());
+            !log.is_empty()
+        })
+        .collect();
+    assert_eq!(attempts.len(), 9, "{attempts:?}");
+    let gaps: Vec<usize> = attempts.windows(2).map(|w| w[1] - w[0] - 1).collect();
+    assert_eq!(gaps, [1, 2, 4, 8, 16, 32, 64, 64], "polls waited between two attempts");
+    assert!(lines[0].starts_with("link: reconnection failed: "), "{lines:?}");
+    assert!(lines[0].ends_with("; next try in 1 polls"), "{lines:?}");
+    assert!(lines[8].ends_with("; next try in 64 polls"), "{lines:?}");
+}
+
+#[test]
 fn a_stalled_link_times_out_sends_stop_and_fails_the_pending_command() {
     let (mut link, mut script, _l) = going();
     let report = link.poll();
