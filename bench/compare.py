@@ -321,7 +321,7 @@ class RunError(Exception):
 
 
 def tail(text, lines=12):
-    kept = [l for l in text.strip().splitlines()][-lines:]
+    kept = text.strip().splitlines()[-lines:]
     return "\n".join("    | " + l for l in kept) if kept else "    | (nothing)"
 
 
@@ -488,7 +488,7 @@ def sig3(x):
     rounded = float("%.3g" % x)
     if rounded >= 100:
         return "{:,}".format(int(round(rounded)))
-    return "%.3g" % rounded
+    return "%#.3g" % rounded  # 10.0, not 10
 
 
 def table(rows):
@@ -540,13 +540,17 @@ def header_line(args, profeta, how, python, load):
     commit = first_line_of(["git", "rev-parse", "--short", "HEAD"]) or "unknown"
     if first_line_of(["git", "status", "--porcelain", "--untracked-files=no"]):
         commit += " with uncommitted changes"
-    built = "built by this script" if how == "cargo build" else "binary %s given by PROFETA" % profeta
+    if how == "cargo build":
+        built = "profeta %s, built by this script" % commit
+    else:
+        # The script cannot tell what tree a given binary was built from.
+        built = "profeta binary %s given by PROFETA (the repository is at %s)" % (profeta, commit)
     python_version = first_line_of([str(python), "--version"]) or "Python ?"
     load = "" if load is None else " (load average %.2f at the start)" % load
     return (
-        "Measured %s on %s, %s, %d cores%s; profeta %s (%s); python-agentspeak %s on %s; "
+        "Measured %s on %s, %s, %d cores%s; %s; python-agentspeak %s on %s; "
         "median of %d run%s per engine and program%s."
-        % (date, platform.machine(), cpu, os.cpu_count() or 0, load, commit, built,
+        % (date, platform.machine(), cpu, os.cpu_count() or 0, load, built,
            installed_agentspeak(python) or "?", python_version, args.repeat,
            "" if args.repeat == 1 else "s", ", --quick sizes" if args.quick else "")
     )
@@ -565,9 +569,21 @@ def main(argv):
         say("note: the load average is %.2f on %d cores: other work will skew the figures"
             % (load, os.cpu_count() or 1))
     wanted = [p for p in PROGRAMS if not args.programs_wanted or p.name in args.programs_wanted]
+    rows, interrupted = [], False
     with tempfile.TemporaryDirectory(prefix="profeta-compare-") as workdir:
         comparison = Comparison(args, profeta, python, Path(workdir))
-        rows = [comparison.row(program) for program in wanted]
+        for program in wanted:
+            try:
+                rows.append(comparison.row(program))
+            except KeyboardInterrupt:
+                say("interrupted: the table has the programs measured so far")
+                interrupted = True
+                break
+            except Exception as error:  # a bug here must not lose the other rows
+                comparison.error("%s: %s: %s" % (program.name, type(error).__name__, error))
+                failed = Measured(0)
+                failed.error = "failed"
+                rows.append((program, failed, failed))
     text = table(rows)
     sys.stdout.write(text)
     sys.stdout.flush()
@@ -577,6 +593,8 @@ def main(argv):
     for note in comparison.notes:
         say("note: " + note)
     say("took %.0f s" % (time.monotonic() - started))
+    if interrupted:
+        return 130
     if comparison.errors:
         say("%d error%s:" % (len(comparison.errors), "" if len(comparison.errors) == 1 else "s"))
         for message in comparison.errors:
