@@ -5,6 +5,7 @@
 //! plan is one number.
 
 use rustc_hash::FxHashMap as HashMap;
+use std::ops::Range;
 use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
@@ -152,54 +153,71 @@ pub struct Rule {
 /// The plans relevant to one triggering event, in source order: all of them, and the same
 /// split by the trigger's first argument, so that selection for `+!h(42)` tries only the
 /// plans for `+!h(42)` and those whose first argument is open (`+!h(X)`), not every `+!h`.
+/// Each list is a range of [`Program`]'s `lists`.
 #[derive(Debug, Clone, Default)]
 struct Relevant {
-    all: Arc<[u32]>,
-    by_first: HashMap<ArgKey, Arc<[u32]>>,
-    open: Arc<[u32]>,
+    all: Range<usize>,
+    by_first: HashMap<ArgKey, Range<usize>>,
+    open: Range<usize>,
 }
 
 impl Relevant {
-    fn new(plans: &[Plan], ids: &[u32]) -> Relevant {
-        let mut by_first: HashMap<ArgKey, Vec<u32>> = HashMap::default();
-        let mut open = Vec::new();
-        for &id in ids {
-            match plans[id as usize].trigger.args().first().and_then(ArgKey::of) {
-                Some(key) => by_first.entry(key).or_default().push(id),
-                None => open.push(id),
+    /// The lists for `ids` (in source order), appended to `lists`.
+    fn new(plans: &[Plan], ids: &[u32], lists: &mut Vec<u32>) -> Relevant {
+        let mut append = |ids: &[u32]| {
+            let start = lists.len();
+            lists.extend_from_slice(ids);
+            start..lists.len()
+        };
+        let all = append(ids);
+        let key = |id: &u32| plans[*id as usize].trigger.args().first().and_then(ArgKey::of);
+        let open: Vec<u32> = ids.iter().copied().filter(|id| key(id).is_none()).collect();
+        let open = append(&open);
+        // Keys in the order their first plan appears, so the lists are laid out the same
+        // way every time (the maps themselves are only looked up).
+        let (mut order, mut same): (Vec<ArgKey>, HashMap<ArgKey, Vec<u32>>) = Default::default();
+        for id in ids {
+            let Some(k) = key(id) else { continue };
+            let plans = same.entry(k).or_default();
+            if plans.is_empty() {
+                order.push(k);
             }
+            plans.push(*id);
         }
-        let by_first = by_first.into_iter().map(|(k, v)| (k, v.into())).collect();
-        Relevant { all: ids.into(), by_first, open: open.into() }
+        let by_first = order.into_iter().map(|k| (k, append(&same[&k]))).collect();
+        Relevant { all, by_first, open }
     }
 }
 
-/// The plans to try for an event, in source order: two sorted lists merged.
+/// The plans to try for an event, in source order: two sorted lists (ranges of the program's
+/// `lists`) merged. Read with [`Candidates::next`], which borrows the program only for the
+/// moment, so the caller may use the agent between two plans.
 #[derive(Debug, Clone)]
 pub struct Candidates {
-    keyed: Arc<[u32]>,
-    open: Arc<[u32]>,
-    next: (usize, usize),
+    keyed: Range<usize>,
+    open: Range<usize>,
 }
 
-impl Iterator for Candidates {
-    type Item = u32;
-
-    fn next(&mut self) -> Option<u32> {
-        let (i, j) = self.next;
-        let (a, b) = (self.keyed.get(i), self.open.get(j));
-        let take_keyed = match (a, b) {
-            (Some(a), Some(b)) => a < b,
-            (Some(_), None) => true,
-            (None, Some(_)) => false,
-            (None, None) => return None,
-        };
-        if take_keyed {
-            self.next.0 += 1;
-            a.copied()
-        } else {
-            self.next.1 += 1;
-            b.copied()
+impl Candidates {
+    /// The next plan to try.
+    pub fn next(&mut self, program: &Program) -> Option<u32> {
+        let lists = &program.lists;
+        let a = self.keyed.clone().next().map(|i| lists[i]);
+        let b = self.open.clone().next().map(|i| lists[i]);
+        match (a, b) {
+            (Some(x), Some(y)) if y < x => {
+                self.open.start += 1;
+                Some(y)
+            }
+            (Some(x), _) => {
+                self.keyed.start += 1;
+                Some(x)
+            }
+            (None, Some(y)) => {
+                self.open.start += 1;
+                Some(y)
+            }
+            (None, None) => None,
         }
     }
 }
@@ -222,8 +240,8 @@ pub struct Program {
     pub goals: Vec<Term>,
     /// Whether any plan is atomic (when none is, no cycle looks for one running).
     pub has_atomic: bool,
-    /// An empty list of plans, shared so that looking up candidates allocates nothing.
-    no_plans: Arc<[u32]>,
+    /// Every list of relevant plans (see `Relevant`), one after the other.
+    lists: Vec<u32>,
 }
 
 impl Program {
@@ -253,31 +271,36 @@ impl Program {
             program.has_atomic |= compiled.atomic;
             program.plans.push(compiled);
         }
-        program.index =
-            by_key.into_iter().map(|(k, ids)| (k, Relevant::new(&program.plans, &ids))).collect();
+        // Keys in the order their first plan appears, so `lists` is laid out the same way
+        // on every run (the index itself is only looked up).
+        let mut keys: Vec<(u32, TriggerKey)> =
+            by_key.iter().map(|(key, ids)| (ids[0], *key)).collect();
+        keys.sort_unstable_by_key(|(first, _)| *first);
+        for (_, key) in keys {
+            let relevant = Relevant::new(&program.plans, &by_key[&key], &mut program.lists);
+            program.index.insert(key, relevant);
+        }
         program
     }
 
     /// The plans relevant to an event, in source order.
     pub fn relevant(&self, key: &TriggerKey) -> &[u32] {
-        self.index.get(key).map_or(&[], |r| &r.all)
+        self.index.get(key).map_or(&[], |r| &self.lists[r.all.clone()])
     }
 
     /// The relevant plans that could unify with an event whose atom has `first` as its first
     /// argument (in source order): all of them unless it is a constant.
     pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {
-        let none = &self.no_plans;
         let Some(relevant) = self.index.get(key) else {
-            return Candidates { keyed: none.clone(), open: none.clone(), next: (0, 0) };
+            return Candidates { keyed: 0..0, open: 0..0 };
         };
-        let (keyed, open) = match first.and_then(ArgKey::of) {
-            Some(arg) => match relevant.by_first.get(&arg) {
-                Some(keyed) => (keyed.clone(), relevant.open.clone()),
-                None => (none.clone(), relevant.open.clone()),
-            },
-            None => (relevant.all.clone(), none.clone()),
-        };
-        Candidates { keyed, open, next: (0, 0) }
+        match first.and_then(ArgKey::of) {
+            Some(arg) => {
+                let keyed = relevant.by_first.get(&arg).cloned().unwrap_or(0..0);
+                Candidates { keyed, open: relevant.open.clone() }
+            }
+            None => Candidates { keyed: relevant.all.clone(), open: 0..0 },
+        }
     }
 
     /// The rules whose head has signature `sig`, in source order.

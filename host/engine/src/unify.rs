@@ -23,17 +23,35 @@ pub fn deref<'a>(mut term: &'a Term, env: &'a Bindings) -> &'a Term {
 /// Unifies `a` and `b` (both in `env`'s variable space), recording every new binding in
 /// `trail` so that a caller can [`undo`] a failed attempt.
 pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    let a = deref(a, env).clone();
-    let b = deref(b, env).clone();
-    match (&a, &b) {
-        (Term::Var(x), Term::Var(y)) if x == y => true,
-        (Term::Var(x), _) => bind(*x, b, env, trail),
-        (_, Term::Var(y)) => bind(*y, a, env, trail),
-        (Term::Struct(s), Term::Struct(t)) => {
-            s.functor == t.functor
-                && s.args.len() == t.args.len()
-                && s.args.iter().zip(t.args.iter()).all(|(x, y)| unify(x, y, env, trail))
+    let (da, db) = (deref(a, env), deref(b, env));
+    // The common cases first, without copying anything but what gets bound.
+    match (da, db) {
+        (Term::Var(x), Term::Var(y)) if x == y => return true,
+        (Term::Var(x), _) => {
+            let (x, value) = (*x, db.clone());
+            return bind(x, value, env, trail);
         }
+        (_, Term::Var(y)) => {
+            let (y, value) = (*y, da.clone());
+            return bind(y, value, env, trail);
+        }
+        (Term::Int(x), Term::Int(y)) => return x == y,
+        (Term::Atom(x), Term::Atom(y)) => return x == y,
+        (Term::Struct(s), Term::Struct(t)) => {
+            if s.functor != t.functor || s.args.len() != t.args.len() {
+                return false;
+            }
+            if Arc::ptr_eq(s, t) {
+                return true;
+            }
+            // Shared handles, so the bindings can change while the arguments are walked.
+            let (s, t) = (s.clone(), t.clone());
+            return s.args.iter().zip(t.args.iter()).all(|(x, y)| unify(x, y, env, trail));
+        }
+        _ => {}
+    }
+    let (a, b) = (da.clone(), db.clone());
+    match (&a, &b) {
         (Term::List(s), Term::List(t)) => {
             s.len() == t.len() && s.iter().zip(t.iter()).all(|(x, y)| unify(x, y, env, trail))
         }
@@ -153,6 +171,17 @@ fn number(t: &Term) -> Option<f64> {
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
     // Parts with nothing to substitute are shared, not copied: most of a ground term is.
     match deref(term, env) {
+        // An expression is evaluated from its operands on the stack: `I + 1` allocates
+        // nothing when `I` is a number.
+        Term::Struct(s) if op::is_arithmetic(s.functor) && s.args.len() <= 2 => {
+            let operands: [Term; 2] = match &s.args[..] {
+                [x, y] => [instantiate(x, env), instantiate(y, env)],
+                [x] => [instantiate(x, env), Term::Var(u32::MAX)],
+                _ => unreachable!("one or two operands"),
+            };
+            let used = &operands[..s.args.len()];
+            arithmetic(s.functor, used).unwrap_or_else(|| Term::structure(s.functor, used.to_vec()))
+        }
         Term::Struct(s) => {
             let args = instantiate_all(&s.args, env);
             let shown = args.as_deref().unwrap_or(&s.args);

@@ -570,7 +570,8 @@ impl Agent {
         let mut options = Vec::new();
         // The first argument, as far as the event binds it.
         let first = atom.args().first().filter(|a| !matches!(a, Term::Var(_)));
-        for id in self.program.candidates(&key, first) {
+        let mut candidates = self.program.candidates(&key, first);
+        while let Some(id) = candidates.next(&self.program) {
             let plan = &self.program.plans[id as usize];
             let base = plan.vars;
             // The event's own variables (a caller's unbound ones) live above the plan's.
