@@ -76,6 +76,9 @@ pub fn unify_annots(
     env: &mut Bindings,
     trail: &mut Vec<u32>,
 ) -> bool {
+    if wanted.is_empty() {
+        return true;
+    }
     wanted.iter().all(|w| {
         held.iter().any(|h| {
             let mark = trail.len();

@@ -406,7 +406,11 @@ impl Agent {
             Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
             None => self.choose_event(),
         };
-        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
+        // The first is the usual choice: popped, not removed from the middle.
+        let take = |queue: &mut VecDeque<Event>, i| {
+            if i == 0 { queue.pop_front() } else { queue.remove(i) }
+        };
+        if let Some(event) = event.and_then(|i| take(&mut self.events, i)) {
             self.handle(event, env)?;
             worked = true;
         }
@@ -414,7 +418,9 @@ impl Agent {
             Some(a) => self.runnable.iter().position(|r| *r == a),
             None => self.choose_intention(),
         };
-        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
+        let take =
+            |queue: &mut VecDeque<u64>, i| if i == 0 { queue.pop_front() } else { queue.remove(i) };
+        if let Some(id) = next.and_then(|i| take(&mut self.runnable, i)) {
             self.execute(id, env)?;
             worked = true;
         }
