@@ -79,15 +79,16 @@ class Program:
 
 # Sizes: python-agentspeak does about 40,000 plan executions/s on count, 19,000 iterations/s on
 # churn, 55 on query, 97,000 plan executions/s on plans, 850 on plans_same and ~45,000 on
-# concurrent; profeta about 1,000,000/s on count, 1,800 iterations/s on query, 18 rounds/s on
-# plans_same (2026-12). Each full size aims at 2-4 s a run; raise profeta's as it gets faster.
+# concurrent; profeta about 2,000,000/s on count, 550,000 iterations/s on query and 2,000,000
+# plan executions/s on plans_same (2026-12). Each full size aims at 1-4 s a run; raise
+# profeta's as it gets faster.
 PROGRAMS = [
-    Program("count", "I < ", "plan executions", 120_000, 3_000_000, 2_000, 20_000),
-    Program("churn", "C < ", "iterations", 60_000, 1_000_000, 2_000, 20_000),
-    Program("query", "C < ", "iterations", 150, 5_000, 10, 100),
-    Program("plans", "R < ", "plan executions", 300, 3_000, 5, 20),
-    Program("plans_same", "R < ", "plan executions", 3, 50, 1, 2),
-    Program("concurrent", "K < ", "plan executions", 15_000, 300_000, 200, 2_000),
+    Program("count", "I < ", "plan executions", 120_000, 5_000_000, 2_000, 20_000),
+    Program("churn", "C < ", "iterations", 60_000, 2_000_000, 2_000, 20_000),
+    Program("query", "C < ", "iterations", 150, 1_000_000, 10, 1_000),
+    Program("plans", "R < ", "plan executions", 300, 5_000, 5, 20),
+    Program("plans_same", "R < ", "plan executions", 3, 3_000, 1, 20),
+    Program("concurrent", "K < ", "plan executions", 15_000, 500_000, 200, 2_000),
 ]
 BY_NAME = {p.name: p for p in PROGRAMS}
 

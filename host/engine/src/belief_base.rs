@@ -1,7 +1,7 @@
 //! The belief base: ground atomic formulas, indexed by functor and arity, each with its
 //! annotations (`source(self)`, `source(percept)`, ...) kept beside it.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::hash::{Hash, Hasher};
 use std::ops::Bound;
 use std::sync::Arc;
@@ -94,23 +94,26 @@ fn term_hash(term: &Term) -> u64 {
     h.finish()
 }
 
-/// The places under one index key: almost always a single one, kept without allocating.
+/// The beliefs under one index key, by place, each a handle to the group's own (so a lookup
+/// goes straight to the belief): almost always a single one, kept without allocating.
 #[derive(Debug, Clone)]
 enum Places {
-    One(Place),
-    Many(BTreeSet<Place>),
+    One(Place, Arc<Belief>),
+    Many(BTreeMap<Place, Arc<Belief>>),
 }
 
 impl Places {
-    fn add(this: Option<&mut Places>, place: Place) -> Option<Places> {
+    /// Adds `belief` at `place` to `this`; the new entry when there was none.
+    fn add(this: Option<&mut Places>, place: Place, belief: &Arc<Belief>) -> Option<Places> {
         match this {
-            None => return Some(Places::One(place)),
-            Some(Places::Many(set)) => {
-                set.insert(place);
+            None => return Some(Places::One(place, belief.clone())),
+            Some(Places::Many(map)) => {
+                map.insert(place, belief.clone());
             }
-            Some(one @ Places::One(_)) => {
-                let Places::One(held) = *one else { unreachable!() };
-                *one = Places::Many(BTreeSet::from([held, place]));
+            Some(one @ Places::One(..)) => {
+                let Places::One(held, first) = one else { unreachable!() };
+                let map = BTreeMap::from([(*held, first.clone()), (place, belief.clone())]);
+                *one = Places::Many(map);
             }
         }
         None
@@ -119,40 +122,47 @@ impl Places {
     /// Removes `place`; true if none is left.
     fn remove(&mut self, place: Place) -> bool {
         match self {
-            Places::One(held) => *held == place,
-            Places::Many(set) => {
-                set.remove(&place);
-                if let (1, Some(&only)) = (set.len(), set.first()) {
-                    *self = Places::One(only);
+            Places::One(held, _) => *held == place,
+            Places::Many(map) => {
+                map.remove(&place);
+                if map.len() == 1 {
+                    let (only, belief) = map.pop_first().expect("one left");
+                    *self = Places::One(only, belief);
                 }
                 false
             }
         }
     }
 
-    /// The first place after `from`.
-    fn first_after(&self, from: Bound<Place>) -> Option<Place> {
+    /// The first belief after `from`.
+    fn first_after(&self, from: Bound<Place>) -> Option<(Place, &Arc<Belief>)> {
         match self {
-            Places::One(held) => match from {
+            Places::One(held, belief) => match from {
                 Bound::Excluded(after) if *held <= after => None,
-                _ => Some(*held),
+                _ => Some((*held, belief)),
             },
-            Places::Many(set) => set.range((from, Bound::Unbounded)).next().copied(),
+            Places::Many(map) => map.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b)),
         }
     }
 
-    fn contains(&self, mut wanted: impl FnMut(Place) -> bool) -> Option<Place> {
+    /// The place of the first belief `wanted` accepts.
+    fn find(&self, mut wanted: impl FnMut(&Belief) -> bool) -> Option<Place> {
         match self {
-            Places::One(held) => Some(*held).filter(|p| wanted(*p)),
-            Places::Many(set) => set.iter().copied().find(|p| wanted(*p)),
+            Places::One(held, belief) => Some(*held).filter(|_| wanted(belief)),
+            Places::Many(map) => map.iter().find(|(_, b)| wanted(b)).map(|(p, _)| *p),
         }
     }
 }
 
-/// Adds `place` under `key` in `index`.
-fn index_place<K: Hash + Eq>(index: &mut HashMap<K, Places>, key: K, place: Place) {
+/// Adds `belief` at `place` under `key` in `index`.
+fn index_place<K: Hash + Eq>(
+    index: &mut HashMap<K, Places>,
+    key: K,
+    place: Place,
+    belief: &Arc<Belief>,
+) {
     let held = index.get_mut(&key);
-    if let Some(new) = Places::add(held, place) {
+    if let Some(new) = Places::add(held, place, belief) {
         index.insert(key, new);
     }
 }
@@ -172,10 +182,10 @@ impl Group {
     }
 
     fn place_of(&self, term: &Term) -> Option<Place> {
-        let places = self.places.get(&term_hash(term))?;
-        places.contains(|p| self.beliefs[&p].term == *term)
+        self.places.get(&term_hash(term))?.find(|b| b.term == *term)
     }
 
+    /// Adds a belief at the front, or at the back if `last`.
     fn insert(&mut self, belief: Belief, last: bool) {
         let place = if last { self.back } else { self.front };
         if last {
@@ -183,13 +193,18 @@ impl Group {
         } else {
             self.front -= 1
         }
-        index_place(&mut self.places, term_hash(&belief.term), place);
+        self.insert_at(place, belief);
+    }
+
+    fn insert_at(&mut self, place: Place, belief: Belief) {
+        let belief = Arc::new(belief);
+        index_place(&mut self.places, term_hash(&belief.term), place, &belief);
         match belief.term.args().first().map(ArgKey::of) {
-            Some(Some(key)) => index_place(&mut self.by_first, key, place),
+            Some(Some(key)) => index_place(&mut self.by_first, key, place, &belief),
             Some(None) => self.unkeyed += 1,
             None => {}
         }
-        self.beliefs.insert(place, Arc::new(belief));
+        self.beliefs.insert(place, belief);
     }
 
     fn remove(&mut self, place: Place) -> Belief {
@@ -203,15 +218,19 @@ impl Group {
         Arc::unwrap_or_clone(belief)
     }
 
+    /// The belief at `place` with new annotations, where it was.
+    fn reannotate(&mut self, place: Place, annots: Annots) {
+        let mut belief = self.remove(place);
+        belief.annots = annots;
+        self.insert_at(place, belief);
+    }
+
     /// The first belief after `after` (from the start if `None`) that could match a pattern
     /// whose first argument is `first`.
     fn next(&self, first: Option<ArgKey>, after: Option<Place>) -> Option<(Place, &Arc<Belief>)> {
         let from = after.map_or(Bound::Unbounded, Bound::Excluded);
         match first {
-            Some(key) if self.unkeyed == 0 => {
-                let place = self.by_first.get(&key)?.first_after(from)?;
-                Some((place, &self.beliefs[&place]))
-            }
+            Some(key) if self.unkeyed == 0 => self.by_first.get(&key)?.first_after(from),
             _ => self.beliefs.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b)),
         }
     }
@@ -246,7 +265,7 @@ impl BeliefBase {
             let new: Vec<&Term> = annots.iter().filter(|a| !held.annots.contains(a)).collect();
             if !new.is_empty() {
                 let joined = held.annots.iter().chain(new).cloned().collect();
-                Arc::make_mut(group.beliefs.get_mut(&place).expect("held")).annots = joined;
+                group.reannotate(place, joined);
             }
             return false;
         }
@@ -273,9 +292,13 @@ impl BeliefBase {
     pub fn remove_annots(&mut self, belief: &Term, annots: &[Term]) -> Option<Belief> {
         let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
         let place = group.place_of(belief)?;
-        let held = Arc::make_mut(group.beliefs.get_mut(&place).expect("held"));
-        held.annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
-        if held.annots.is_empty() { self.take(belief) } else { None }
+        let held = &group.beliefs[&place];
+        let left: Annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
+        if left.is_empty() {
+            return self.take(belief);
+        }
+        group.reannotate(place, left);
+        None
     }
 
     /// The beliefs that could unify with an atom of signature `sig`, newest first.
