@@ -48,11 +48,10 @@ fn main() {
 fn plan_library(what: &str, program: fn(u64) -> String) {
     println!("\nPlan library, {what}: time per event");
     println!("{:>8} {:>12} {:>10}", "plans", "ns/event", "vs 10");
-    let mut first = None;
-    for n in [10, 100, 1_000, 10_000] {
-        let ns = per_loop(&program(n), LOOPS);
-        let base = *first.get_or_insert(ns);
-        println!("{n:>8} {ns:>12.1} {:>9.2}x", ns / base);
+    let sizes = [10, 100, 1_000, 10_000];
+    let times = series(&sizes, program);
+    for (n, ns) in sizes.iter().zip(&times) {
+        println!("{n:>8} {ns:>12.1} {:>9.2}x", ns / times[0]);
     }
 }
 
@@ -82,22 +81,32 @@ fn looping(step: &str, rest: &str) -> String {
     )
 }
 
-/// Time per lookup `fact(K, V)` with K bound, as the belief base holds 10 to 100,000 facts.
+/// Time per lookup `fact(K, V)` with K bound, as the belief base holds 10 to 100,000 facts:
+/// the same fact every time, and a different one every time (`C mod N`, so the lookups walk
+/// the whole base and, past the caches' size, each one waits on memory).
 fn belief_base() {
     println!("\nBelief base, lookup with a bound first argument: time per loop iteration");
-    println!("{:>8} {:>12} {:>10}", "facts", "ns/lookup", "vs 10");
-    let mut first = None;
-    for n in [10, 100, 1_000, 10_000, 100_000] {
-        let program = format!(
-            "!start.\n+!start <- !mk(0); .nano_time(T0); +t0(T0); !q(0).\n\
-             +!mk(K) : K < {n} <- +fact(K, K*3); !mk(K+1).\n+!mk(K).\n\
-             +!q(C) : C < {LOOPS} & fact(C mod {n}, V) <- !q(C+1).\n\
-             +!q(C) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1-T0)); .print(done(C)); .stopMAS.\n"
-        );
-        let ns = per_loop(&program, LOOPS);
-        let base = *first.get_or_insert(ns);
-        println!("{n:>8} {ns:>12.1} {:>9.2}x", ns / base);
+    println!(
+        "{:>8} {:>14} {:>8} {:>14} {:>8}",
+        "facts", "same fact (ns)", "vs 10", "any fact (ns)", "vs 10"
+    );
+    let sizes = [10, 100, 1_000, 10_000, 100_000];
+    let same = series(&sizes, |n| lookups(n, "7"));
+    let any = series(&sizes, |n| lookups(n, &format!("C mod {n}")));
+    for (i, n) in sizes.iter().enumerate() {
+        let (s, a) = (same[i], any[i]);
+        println!("{n:>8} {s:>14.1} {:>7.2}x {a:>14.1} {:>7.2}x", s / same[0], a / any[0]);
     }
+}
+
+/// A program that makes `n` facts, then looks one up LOOPS times by first argument `key`.
+fn lookups(n: u64, key: &str) -> String {
+    format!(
+        "!start.\n+!start <- !mk(0); .nano_time(T0); +t0(T0); !q(0).\n\
+         +!mk(K) : K < {n} <- +fact(K, K*3); !mk(K+1).\n+!mk(K).\n\
+         +!q(C) : C < {LOOPS} & fact({key}, V) <- !q(C+1).\n\
+         +!q(C) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1-T0)); .print(done(C)); .stopMAS.\n"
+    )
 }
 
 /// Bytes held at the peak of a tail-recursive goal run for 100,000 to 10,000,000 steps.
@@ -119,9 +128,32 @@ fn tail_recursion() {
     }
 }
 
-/// Nanoseconds per iteration of `program`'s measured loop of `loops` iterations.
-fn per_loop(program: &str, loops: u64) -> f64 {
+/// Runs.
+const RUNS: usize = 5;
+
+/// For each size, nanoseconds per iteration of the measured loop of `program(size)`: the
+/// median of [`RUNS`] runs, the sizes taken in turn within each round so that the machine
+/// speeding up or slowing down (it is shared) weighs on every size alike.
+fn series(sizes: &[u64], program: impl Fn(u64) -> String) -> Vec<f64> {
+    let programs: Vec<String> = sizes.iter().map(|&n| program(n)).collect();
+    per_loop(&programs[0]); // warm-up
+    let mut runs = vec![Vec::new(); sizes.len()];
+    for _ in 0..RUNS {
+        for (i, p) in programs.iter().enumerate() {
+            runs[i].push(per_loop(p));
+        }
+    }
+    runs.into_iter()
+        .map(|mut r| {
+            r.sort_by(f64::total_cmp);
+            r[RUNS / 2]
+        })
+        .collect()
+}
+
+/// Nanoseconds per iteration of `program`'s measured loop of [`LOOPS`] iterations.
+fn per_loop(program: &str) -> f64 {
     let run = run_engine(program, u64::MAX).expect("the program runs");
-    assert_eq!(run.done(), Some(format!("done({loops})").as_str()), "{program}");
-    run.elapsed_ns.expect("prints elapsed_ns") as f64 / loops as f64
+    assert_eq!(run.done(), Some(format!("done({LOOPS})").as_str()), "{program}");
+    run.elapsed_ns.expect("prints elapsed_ns") as f64 / LOOPS as f64
 }

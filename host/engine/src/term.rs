@@ -88,22 +88,32 @@ pub struct Cons {
 pub type Children<'a> =
     std::iter::Chain<std::slice::Iter<'a, Term>, std::option::IntoIter<&'a Term>>;
 
+/// Arguments kept inside their term's own allocation when there are few (most formulas have
+/// one to three), so building `count(I + 1)` allocates once, and reading it follows one
+/// pointer.
+pub type Args = smallvec::SmallVec<[Term; 3]>;
+
 /// The inside of a compound term.
 #[derive(Debug, PartialEq)]
 pub struct Struct {
     /// Functor.
     pub functor: Sym,
     /// Arguments (at least one).
-    pub args: Box<[Term]>,
+    pub args: Args,
 }
 
 impl Term {
     /// `functor(args)`, or the atom when `args` is empty.
     pub fn structure(functor: Sym, args: Vec<Term>) -> Term {
+        Term::compound(functor, Args::from_vec(args))
+    }
+
+    /// `functor(args)`, or the atom when `args` is empty.
+    pub fn compound(functor: Sym, args: Args) -> Term {
         if args.is_empty() {
             Term::Atom(functor)
         } else {
-            Term::Struct(Arc::new(Struct { functor, args: args.into() }))
+            Term::Struct(Arc::new(Struct { functor, args }))
         }
     }
 
@@ -217,7 +227,7 @@ impl Term {
             Term::Var(v) => f(*v),
             Term::Struct(s) => {
                 let args = s.args.iter().map(|a| a.map_vars(f)).collect();
-                Term::structure(s.functor, args)
+                Term::compound(s.functor, args)
             }
             Term::List(items) => Term::List(items.iter().map(|a| a.map_vars(f)).collect()),
             Term::Cons(c) => {

@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use crate::symbol::{Sym, Symbols, op};
-use crate::term::Term;
+use crate::term::{Args, Term};
 
 /// A frame's variable slots: `bindings[i]` is the value of `Term::Var(i)`, if bound.
 pub type Bindings = Vec<Option<Term>>;
@@ -183,18 +183,18 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
                 _ => unreachable!("one or two operands"),
             };
             let used = &operands[..s.args.len()];
-            arithmetic(s.functor, used).unwrap_or_else(|| Term::structure(s.functor, used.to_vec()))
+            arithmetic(s.functor, used).unwrap_or_else(|| Term::compound(s.functor, used.into()))
         }
         Term::Struct(s) => {
             let args = instantiate_all(&s.args, env);
             let shown = args.as_deref().unwrap_or(&s.args);
             arithmetic(s.functor, shown).unwrap_or_else(|| match args {
-                Some(args) => Term::structure(s.functor, args),
+                Some(args) => Term::compound(s.functor, args),
                 None => Term::Struct(s.clone()),
             })
         }
         Term::List(items) => match instantiate_all(items, env) {
-            Some(items) => Term::List(items.into()),
+            Some(items) => Term::List(items.into_iter().collect()),
             None => Term::List(items.clone()),
         },
         Term::Cons(c) => {
@@ -210,11 +210,11 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
 }
 
 /// `items` instantiated, or `None` when every one of them stays as it is.
-fn instantiate_all(items: &[Term], env: &Bindings) -> Option<Vec<Term>> {
+fn instantiate_all(items: &[Term], env: &Bindings) -> Option<Args> {
     for (i, item) in items.iter().enumerate() {
         let new = instantiate(item, env);
         if !same(&new, item) {
-            let mut out = Vec::with_capacity(items.len());
+            let mut out = Args::with_capacity(items.len());
             out.extend(items[..i].iter().cloned());
             out.push(new);
             out.extend(items[i + 1..].iter().map(|t| instantiate(t, env)));
