@@ -83,6 +83,19 @@ pub fn conformance_component(name: &str) -> PathBuf {
     path
 }
 
+/// The component of reference benchmark program `name` (`bench/programs/NAME.asl`), building
+/// them all on first use.
+pub fn bench_component(name: &str) -> PathBuf {
+    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    let dir = BUILT
+        .get_or_init(|| cargo_build(&["-p", "bench-programs", "--examples"]))
+        .as_ref()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let path = dir.join("examples").join(format!("{name}.wasm"));
+    assert!(path.exists(), "{} was not built", path.display());
+    path
+}
+
 fn build_guests() -> Result<PathBuf, String> {
     let packages: Vec<&str> = GUESTS.iter().flat_map(|p| ["-p", p]).collect();
     cargo_build(&packages)

@@ -1,0 +1,8 @@
+//! The reference program `bench/programs/plans_same.asl` as a strategy component.
+
+/// The program.
+pub fn strategy() -> profeta_sdk::Strategy {
+    profeta_sdk::include_asl!("../../bench/programs/plans_same.asl")
+}
+
+profeta_sdk::export_strategy!(strategy);
