@@ -79,6 +79,7 @@ impl Knowledge {
 
     /// A belief's or goal's formula and its annotations, `source(..)` added unless it names
     /// a source already (`+b[source(other)]`). Shared, not copied, when it has no others.
+    #[inline]
     pub(crate) fn sourced(&self, term: &Term, source: Source) -> (Term, Annots) {
         let from = match source {
             Source::Agent => &self.self_annots,

@@ -66,6 +66,17 @@ pub enum Term {
     Annotated(Arc<Annotated>),
 }
 
+/// What [`Term::extent`] finds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Extent {
+    /// Nodes (up to the limit asked plus one).
+    pub nodes: usize,
+    /// Levels of nesting, an atom being 1 (up to the limit asked plus one).
+    pub depth: usize,
+    /// Whether no variable was seen (meaningful only within the limits).
+    pub ground: bool,
+}
+
 /// The inside of an annotated formula.
 #[derive(Debug, PartialEq)]
 pub struct Annotated {
@@ -211,6 +222,25 @@ impl Term {
             return 0;
         }
         1 + self.children().map(|c| c.depth_up_to(cap - 1)).max().unwrap_or(0)
+    }
+
+    /// How many nodes and levels the term has (counting no further than `max_nodes + 1` and
+    /// `max_depth + 1`), and whether it is ground: one walk where the quotas need all three.
+    pub fn extent(&self, max_nodes: usize, max_depth: usize) -> Extent {
+        fn walk(t: &Term, level: usize, e: &mut Extent, max_nodes: usize, max_depth: usize) {
+            e.nodes += 1;
+            e.depth = e.depth.max(level);
+            e.ground &= !matches!(t, Term::Var(_));
+            for child in t.children() {
+                if e.nodes > max_nodes || e.depth > max_depth {
+                    return;
+                }
+                walk(child, level + 1, e, max_nodes, max_depth);
+            }
+        }
+        let mut e = Extent { nodes: 0, depth: 0, ground: true };
+        walk(self, 1, &mut e, max_nodes, max_depth);
+        e
     }
 
     /// Whether the term has no variables.

@@ -70,6 +70,7 @@ pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bo
 
 /// Whether every annotation in `wanted` unifies with one in `held` (the first that does, in
 /// order), binding variables as it goes.
+#[inline]
 pub fn unify_annots(
     wanted: &[Term],
     held: &[Term],
@@ -215,9 +216,13 @@ fn instantiate_all(items: &[Term], env: &Bindings) -> Option<Args> {
         let new = instantiate(item, env);
         if !same(&new, item) {
             let mut out = Args::with_capacity(items.len());
-            out.extend(items[..i].iter().cloned());
+            for item in &items[..i] {
+                out.push(item.clone());
+            }
             out.push(new);
-            out.extend(items[i + 1..].iter().map(|t| instantiate(t, env)));
+            for item in &items[i + 1..] {
+                out.push(instantiate(item, env));
+            }
             return Some(out);
         }
     }
@@ -295,6 +300,19 @@ pub fn relation(
 ) -> Option<bool> {
     let Term::Struct(s) = expr else { return None };
     let [lhs, rhs] = &s.args[..] else { return None };
+    // Two integers, the usual loop bound, compare as they are.
+    if let (Term::Int(x), Term::Int(y)) = (deref(lhs, env), deref(rhs, env)) {
+        let (x, y) = (*x, *y);
+        match s.functor {
+            op::LT => return Some(x < y),
+            op::LE => return Some(x <= y),
+            op::GT => return Some(x > y),
+            op::GE => return Some(x >= y),
+            op::EQ | op::UNIFY => return Some(x == y),
+            op::NE => return Some(x != y),
+            _ => {}
+        }
+    }
     let (l, r) = (instantiate(lhs, env), instantiate(rhs, env));
     if s.functor == op::UNIFY {
         return Some(unify(&l, &r, env, trail));

@@ -485,16 +485,17 @@ impl Agent {
         }
     }
 
-    /// Faults if `term`, which intention `id` is about to store or post, is over the size quota.
-    fn check_size(&self, term: &Term, id: u64) -> Result<(), Fault> {
+    /// Faults if `term`, which intention `id` is about to store or post, is over the size
+    /// quota; otherwise says whether it is ground.
+    fn check_size(&self, term: &Term, id: u64) -> Result<bool, Fault> {
         let (nodes, depth) = (self.quotas.term_nodes, self.quotas.term_depth);
         let place = || format!(" in `{}`", self.program.plans[self.top(id).plan as usize].source);
-        match (term.nodes_up_to(nodes + 1), term.depth_up_to(depth + 1)) {
-            (n, _) if n > nodes => Err(self.over("nodes in one term", n, nodes, &place())),
-            (_, d) if d > depth => {
-                Err(self.over("levels of nesting in one term", d, depth, &place()))
+        match term.extent(nodes, depth) {
+            e if e.nodes > nodes => Err(self.over("nodes in one term", e.nodes, nodes, &place())),
+            e if e.depth > depth => {
+                Err(self.over("levels of nesting in one term", e.depth, depth, &place()))
             }
-            _ => Ok(()),
+            e => Ok(e.ground),
         }
     }
 
@@ -713,8 +714,7 @@ impl Agent {
             Step::Test(pattern) => self.test(id, pattern, env)?,
             Step::AddBelief { belief, last } => {
                 let belief = instantiate(belief, &self.top(id).env);
-                self.check_size(&belief, id)?;
-                if !belief.is_ground() {
+                if !self.check_size(&belief, id)? {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
@@ -816,7 +816,7 @@ impl Agent {
     ) -> Result<(), Fault> {
         let top = self.top(id);
         let atom = instantiate(goal, &top.env);
-        self.check_size(&atom, id)?;
+        let ground = self.check_size(&atom, id)?;
         let top = self.top(id);
         if atom.signature().is_none() {
             let shown = atom.show(&self.knowledge.symbols);
@@ -824,7 +824,7 @@ impl Agent {
         }
         let plan = &self.program.plans[top.plan as usize];
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
-        let (atom, links) = compact(&atom);
+        let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
         let (atom, annots) = self.goal_annots(&atom);
         let intention = self.intentions.get_mut(&id).expect("live");
         let mut event = Event {
