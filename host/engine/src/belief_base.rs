@@ -328,6 +328,34 @@ impl BeliefBase {
         group.next(first, after).map(|(place, belief)| (place, belief.clone()))
     }
 
+    /// Removes the first belief matching `pattern`, binding its variables in `env`.
+    pub fn take_matching(
+        &mut self,
+        pattern: &Term,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+    ) -> Option<Belief> {
+        let mut after = None;
+        while let Some((place, belief)) = self.next_candidate(pattern, env, after) {
+            if belief.matches(pattern, env, trail) {
+                drop(belief);
+                let group = &mut self.groups[self.index[&signature(pattern)?]];
+                self.len -= 1;
+                return Some(group.remove(place));
+            }
+            after = Some(place);
+        }
+        None
+    }
+
+    /// Removes the first belief of signature `sig`.
+    pub fn take_first(&mut self, sig: Signature) -> Option<Belief> {
+        let group = &mut self.groups[*self.index.get(&sig)?];
+        let place = *group.beliefs.keys().next()?;
+        self.len -= 1;
+        Some(group.remove(place))
+    }
+
     /// The first belief matching `pattern` (annotations in the pattern must be among the
     /// belief's), binding its variables in `env`.
     pub fn query(&self, pattern: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> Option<Term> {

@@ -122,21 +122,33 @@ impl Knowledge {
     /// removes just those, and the belief only when it has none left.
     pub fn remove_matching(&mut self, pattern: &Term, env: &mut Bindings) -> Option<Term> {
         let mut trail = Vec::new();
-        let found = self.beliefs.query(pattern, env, &mut trail)?;
         let (_, wanted) = pattern.split_annots();
-        let removed = if wanted.is_empty() {
-            self.beliefs.take(&found)
-        } else {
+        if wanted.is_empty() {
+            let removed = self.beliefs.take_matching(pattern, env, &mut trail)?;
+            let found = removed.term.clone();
+            self.record_removal(removed);
+            return Some(found);
+        }
+        let found = self.beliefs.query(pattern, env, &mut trail)?;
+        let removed = {
             let wanted: Vec<Term> = wanted.iter().map(|a| instantiate(a, env)).collect();
             self.beliefs.remove_annots(&found, &wanted)
         };
-        let removed = removed?;
-        self.changes.push(Change {
-            op: TriggerOp::Del,
-            belief: removed.term,
-            annots: removed.annots,
-        });
+        self.record_removal(removed?);
         Some(found)
+    }
+
+    /// Removes the first belief of signature `sig` (what `-+b` replaces), recording a `-b`
+    /// event.
+    pub(crate) fn remove_first(&mut self, sig: crate::belief_base::Signature) {
+        if let Some(removed) = self.beliefs.take_first(sig) {
+            self.record_removal(removed);
+        }
+    }
+
+    fn record_removal(&mut self, removed: crate::belief_base::Belief) {
+        let (belief, annots) = (removed.term, removed.annots);
+        self.changes.push(Change { op: TriggerOp::Del, belief, annots });
     }
 
     /// Every belief unifying with `pattern`, in belief-base order.

@@ -115,11 +115,11 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let belief = instantiate(belief, &self.top(id).env);
-        self.check_size(&belief, id)?;
-        let Some((functor, arity)) = belief.signature() else {
+        let ground = self.check_size(&belief, id)?;
+        let Some(sig) = crate::belief_base::signature(&belief) else {
             return self.fail(id, format!("-+{}: not a belief", self.show(&belief)), None, env);
         };
-        if !belief.is_ground() {
+        if !ground {
             return self.fail(
                 id,
                 format!("-+{}: belief is not ground", self.show(&belief)),
@@ -127,8 +127,7 @@ impl Agent {
                 env,
             );
         }
-        let any = Term::structure(functor, (0..arity as u32).map(Term::Var).collect());
-        self.knowledge.remove_matching(&any, &mut vec![None; arity]);
+        self.knowledge.remove_first(sig);
         let (belief, annots) = self.knowledge.sourced(&belief, crate::Source::Agent);
         self.knowledge.add_with(belief, annots, false);
         if !self.raise_belief_events_in(Some(id)) {

@@ -48,6 +48,9 @@ impl Agent {
     /// An event happened: every intention waiting for one like it goes on, with the event's
     /// bindings.
     pub(super) fn notify_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
+        if self.waiters.is_empty() {
+            return;
+        }
         let matching: Vec<u64> = (self.waiters.iter())
             .filter(|(_, w)| (w.op, w.kind) == (op, kind))
             .map(|(id, _)| *id)
