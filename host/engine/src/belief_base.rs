@@ -66,6 +66,9 @@ struct Group {
     places: HashMap<u64, Places>,
     /// First-argument key to the places of the beliefs whose first argument has that key.
     by_first: HashMap<ArgKey, Places>,
+    /// Whether `places` and `by_first` are kept (see [`INDEX_FROM`]); once a group has grown
+    /// past it, it stays indexed.
+    indexed: bool,
     /// How many beliefs have a first argument that is not a constant (a structure, a list):
     /// while there are any, a query cannot trust `by_first` alone.
     unkeyed: usize,
@@ -175,13 +178,20 @@ fn unindex_place<K: Hash + Eq>(index: &mut HashMap<K, Places>, key: K, place: Pl
     }
 }
 
+/// Up to this many beliefs, a group is not indexed: looking through them all is quicker than
+/// keeping two hash indexes up to date (a counter churned by `-+` is the common case).
+const INDEX_FROM: usize = 8;
+
 impl Group {
     fn new() -> Group {
         let (beliefs, places, by_first) = Default::default();
-        Group { beliefs, places, by_first, unkeyed: 0, front: -1, back: 0 }
+        Group { beliefs, places, by_first, indexed: false, unkeyed: 0, front: -1, back: 0 }
     }
 
     fn place_of(&self, term: &Term) -> Option<Place> {
+        if !self.indexed {
+            return self.beliefs.iter().find(|(_, b)| b.term == *term).map(|(p, _)| *p);
+        }
         self.places.get(&term_hash(term))?.find(|b| b.term == *term)
     }
 
@@ -198,22 +208,38 @@ impl Group {
 
     fn insert_at(&mut self, place: Place, belief: Belief) {
         let belief = Arc::new(belief);
-        index_place(&mut self.places, term_hash(&belief.term), place, &belief);
+        if self.indexed {
+            self.index(place, &belief);
+        }
+        self.beliefs.insert(place, belief);
+        if !self.indexed && self.beliefs.len() > INDEX_FROM {
+            self.indexed = true;
+            let held: Vec<(Place, Arc<Belief>)> =
+                self.beliefs.iter().map(|(p, b)| (*p, b.clone())).collect();
+            for (place, belief) in held {
+                self.index(place, &belief);
+            }
+        }
+    }
+
+    fn index(&mut self, place: Place, belief: &Arc<Belief>) {
+        index_place(&mut self.places, term_hash(&belief.term), place, belief);
         match belief.term.args().first().map(ArgKey::of) {
-            Some(Some(key)) => index_place(&mut self.by_first, key, place, &belief),
+            Some(Some(key)) => index_place(&mut self.by_first, key, place, belief),
             Some(None) => self.unkeyed += 1,
             None => {}
         }
-        self.beliefs.insert(place, belief);
     }
 
     fn remove(&mut self, place: Place) -> Belief {
         let belief = self.beliefs.remove(&place).expect("a held place");
-        unindex_place(&mut self.places, term_hash(&belief.term), place);
-        match belief.term.args().first().map(ArgKey::of) {
-            Some(Some(key)) => unindex_place(&mut self.by_first, key, place),
-            Some(None) => self.unkeyed -= 1,
-            None => {}
+        if self.indexed {
+            unindex_place(&mut self.places, term_hash(&belief.term), place);
+            match belief.term.args().first().map(ArgKey::of) {
+                Some(Some(key)) => unindex_place(&mut self.by_first, key, place),
+                Some(None) => self.unkeyed -= 1,
+                None => {}
+            }
         }
         Arc::unwrap_or_clone(belief)
     }
@@ -230,7 +256,9 @@ impl Group {
     fn next(&self, first: Option<ArgKey>, after: Option<Place>) -> Option<(Place, &Arc<Belief>)> {
         let from = after.map_or(Bound::Unbounded, Bound::Excluded);
         match first {
-            Some(key) if self.unkeyed == 0 => self.by_first.get(&key)?.first_after(from),
+            Some(key) if self.indexed && self.unkeyed == 0 => {
+                self.by_first.get(&key)?.first_after(from)
+            }
             _ => self.beliefs.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b)),
         }
     }
@@ -421,5 +449,44 @@ mod tests {
         assert!(!bb.remove(&p2));
         assert_eq!(bb.candidates((p, 0)).len(), 0);
         assert_eq!(bb.to_strings(&symbols), vec!["p(1)".to_string()]);
+    }
+
+    /// Past [`INDEX_FROM`] beliefs a group is indexed: lookups by first argument, removal by
+    /// formula and belief-base order must be what they were with a scan.
+    #[test]
+    fn an_indexed_group_finds_removes_and_orders_as_a_scan_does() {
+        let mut symbols = Symbols::default();
+        let (fact, other) = (symbols.intern("fact"), symbols.intern("other"));
+        let f = |k: i64, v: i64| Term::structure(fact, vec![Term::Int(k), Term::Int(v)]);
+        let mut bb = BeliefBase::default();
+        for k in 0..100 {
+            assert!(bb.add(f(k % 10, k)));
+        }
+        assert!(bb.add_last(Term::structure(fact, vec![Term::Atom(other), Term::Int(0)])));
+        assert!(!bb.add(f(3, 13)), "held already");
+        // fact(3, V): the newest first, only those with 3 first.
+        let pattern = Term::structure(fact, vec![Term::Int(3), Term::Var(0)]);
+        let mut found = Vec::new();
+        let mut after = None;
+        while let Some((place, belief)) = bb.next_candidate(&pattern, &vec![None], after) {
+            found.push(belief.term.args()[1].clone());
+            after = Some(place);
+        }
+        let expected: Vec<Term> = (0..10).rev().map(|i| Term::Int(i * 10 + 3)).collect();
+        assert_eq!(found, expected);
+        // 3.0 is the number 3.
+        let float = Term::structure(fact, vec![Term::Float(3.0), Term::Var(0)]);
+        assert_eq!(bb.query(&float, &mut vec![None], &mut Vec::new()), Some(f(3, 93)));
+        assert!(bb.remove(&f(3, 93)));
+        assert_eq!(bb.query(&pattern, &mut vec![None], &mut Vec::new()), Some(f(3, 83)));
+        let first = bb.take_first((fact, 2)).map(|b| b.term);
+        assert_eq!(first, Some(f(9, 99)), "the newest of all");
+        assert_eq!(bb.len(), 99);
+        let last = bb.candidates((fact, 2)).last().cloned();
+        assert_eq!(last, Some(Term::structure(fact, vec![Term::Atom(other), Term::Int(0)])));
+        // A structure as first argument: lookups by a constant still find everything right.
+        let s = Term::structure(other, vec![Term::Int(1)]);
+        assert!(bb.add(Term::structure(fact, vec![s, Term::Int(5)])));
+        assert_eq!(bb.query(&pattern, &mut vec![None], &mut Vec::new()), Some(f(3, 83)));
     }
 }
