@@ -74,21 +74,25 @@ pub fn component(package: &str) -> PathBuf {
 /// building them all on first use.
 pub fn conformance_component(name: &str) -> PathBuf {
     static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    let dir = BUILT
-        .get_or_init(|| cargo_build(&["-p", "conformance", "--examples"]))
-        .as_ref()
-        .unwrap_or_else(|e| panic!("{e}"));
-    let path = dir.join("examples").join(format!("{name}.wasm"));
-    assert!(path.exists(), "{} was not built", path.display());
-    path
+    example_component(&BUILT, "conformance", name)
 }
 
 /// The component of reference benchmark program `name` (`bench/programs/NAME.asl`), building
 /// them all on first use.
 pub fn bench_component(name: &str) -> PathBuf {
     static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    let dir = BUILT
-        .get_or_init(|| cargo_build(&["-p", "bench-programs", "--examples"]))
+    example_component(&BUILT, "bench-programs", name)
+}
+
+/// Example `name` of crate `package` (one component per example), building all of them once
+/// (`built` remembers where, or why not).
+fn example_component(
+    built: &OnceLock<Result<PathBuf, String>>,
+    package: &str,
+    name: &str,
+) -> PathBuf {
+    let dir = built
+        .get_or_init(|| cargo_build(&["-p", package, "--examples"]))
         .as_ref()
         .unwrap_or_else(|e| panic!("{e}"));
     let path = dir.join("examples").join(format!("{name}.wasm"));
