@@ -16,11 +16,10 @@ pub(crate) use internal::known as internal_known;
 pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
-use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
-use crate::belief_base::signature;
+use crate::belief_base::{Annots, signature};
 use crate::knowledge::{Knowledge, Source};
 use crate::program::{Plan, Program, Step, TriggerKey};
 use crate::term::Term;
@@ -40,7 +39,7 @@ struct Event {
     result: Option<Term>,
     /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
     /// trigger may ask for. Shared: most goals carry just `[source(self)]`.
-    annots: Arc<[Term]>,
+    annots: Annots,
 }
 
 /// `source(S)`.
@@ -343,7 +342,7 @@ impl Agent {
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        let (atom, annots) = self.goal_annots(&atom);
+        let (atom, annots) = self.knowledge.sourced(&atom, Source::Agent);
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
@@ -551,11 +550,6 @@ impl Agent {
         }
         self.knowledge.return_changes(changes);
         waits
-    }
-
-    /// A goal's formula and its annotations, `source(self)` added unless it names a source.
-    fn goal_annots(&self, goal: &Term) -> (Term, Arc<[Term]>) {
-        self.knowledge.sourced(goal, Source::Agent)
     }
 
     fn show_event(&self, op: TriggerOp, kind: TriggerKind, atom: &Term) -> String {
@@ -825,7 +819,7 @@ impl Agent {
         let plan = &self.program.plans[top.plan as usize];
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
-        let (atom, annots) = self.goal_annots(&atom);
+        let (atom, annots) = self.knowledge.sourced(&atom, Source::Agent);
         let intention = self.intentions.get_mut(&id).expect("live");
         let mut event = Event {
             op: TriggerOp::Add,
