@@ -576,15 +576,17 @@ impl Agent {
             let plan = &self.program.plans[id as usize];
             let base = plan.vars;
             // The event's own variables (a caller's unbound ones) live above the plan's.
+            let renamed;
             let event = if links.is_empty() {
-                atom.clone()
+                atom
             } else {
-                atom.map_vars(&mut |v| Term::Var(base + v))
+                renamed = atom.map_vars(&mut |v| Term::Var(base + v));
+                &renamed
             };
             let mut bindings = self.spare.bindings(base as usize + links.len());
             let mut trail = std::mem::take(&mut self.spare.trail);
             trail.clear();
-            let relevant = unify(&plan.trigger, &event, &mut bindings, &mut trail)
+            let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
                 && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
             self.spare.trail = trail;
             if !relevant {
