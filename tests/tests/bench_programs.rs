@@ -18,6 +18,7 @@ fn every_benchmark_program_prints_its_done_line_at_a_small_size() {
         assert_eq!(done.first(), Some(&bench.expected_done(size).as_str()), "{}", bench.name);
         assert!(run.stdout.lines().any(|l| l.starts_with("elapsed_ns(")), "{}", bench.name);
     }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -41,6 +42,7 @@ fn an_asl_file_with_a_syntax_error_is_refused_with_its_place() {
     assert_eq!(run.code, 2, "{}", run.stderr);
     let shown = format!("{}:3:", path.display());
     assert!(run.stderr.contains(&shown), "names file and line: {}", run.stderr);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -53,6 +55,7 @@ fn an_asl_program_runs_against_a_scenario_too() {
     let run = profeta(&["run", path.to_str().unwrap(), "--scenario", scenario.to_str().unwrap()]);
     assert_eq!(run.code, 0, "{}", run.stderr);
     assert_eq!(run.actions(), ["wave(1)", "wave(2)"], "{}", run.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn tempdir() -> std::path::PathBuf {
