@@ -5,29 +5,10 @@
 //!
 //! `cargo bench -p profeta-bench --bench engine [-- NAME... ] [--size N]`
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicU64, Ordering};
-
+use profeta_bench::counting::{self, Counting};
 use profeta_bench::{ALL, Bench, run_engine};
 
 /// Counts allocations, to show how many a unit of work costs.
-struct Counting;
-
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
-
-// SAFETY: forwards to the system allocator; only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: the caller's contract is the system allocator's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: as above.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 
@@ -60,9 +41,9 @@ fn main() {
 /// Runs `bench` at `size` and returns its operations per second and allocations per
 /// operation (the whole run's, setup included), after checking its answer.
 fn measure(bench: &Bench, size: u64) -> (f64, f64) {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = counting::allocations();
     let run = run_engine(&bench.source(size), u64::MAX).expect("the program runs");
-    let allocs = (ALLOCATIONS.load(Ordering::Relaxed) - before) as f64 / bench.work(size) as f64;
+    let allocs = (counting::allocations() - before) as f64 / bench.work(size) as f64;
     assert_eq!(run.done(), Some(bench.expected_done(size).as_str()), "{} at {size}", bench.name);
     let ns = run.elapsed_ns.expect("the program prints elapsed_ns") as f64;
     (bench.work(size) as f64 / (ns / 1e9), allocs)

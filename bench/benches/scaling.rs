@@ -5,31 +5,8 @@
 //!
 //! `cargo bench -p profeta-bench --bench scaling`
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
+use profeta_bench::counting::{self, Counting};
 use profeta_bench::run_engine;
-
-/// Counts the bytes the engine holds, and the most it held.
-struct Counting;
-
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to the system allocator; only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
-        PEAK.fetch_max(live, Ordering::Relaxed);
-        // SAFETY: the caller's contract is the system allocator's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-        // SAFETY: as above.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
 
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
@@ -118,11 +95,10 @@ fn tail_recursion() {
         let program = format!(
             "!count(0).\n+!count(I) : I < {n} <- !count(I+1).\n+!count(I) <- .print(done(I)).\n"
         );
-        let before = LIVE.load(Ordering::Relaxed);
-        PEAK.store(before, Ordering::Relaxed);
+        let before = counting::reset_peak();
         let run = run_engine(&program, u64::MAX).expect("runs");
         assert_eq!(run.done(), Some(format!("done({n})").as_str()));
-        let peak = PEAK.load(Ordering::Relaxed) - before;
+        let peak = counting::peak() - before;
         let base = *first.get_or_insert(peak);
         println!("{n:>11} {peak:>14} {:>9.2}x", peak as f64 / base as f64);
     }

@@ -7,6 +7,8 @@
 
 use std::time::Instant;
 
+pub mod counting;
+
 use profeta_engine::{ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Term};
 
 /// One reference program.
