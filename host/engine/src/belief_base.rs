@@ -323,7 +323,8 @@ impl BeliefBase {
         let held = &group.beliefs[&place];
         let left: Annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
         if left.is_empty() {
-            return self.take(belief);
+            self.len -= 1;
+            return Some(group.remove(place));
         }
         group.reannotate(place, left);
         None
@@ -363,17 +364,11 @@ impl BeliefBase {
         env: &mut Bindings,
         trail: &mut Vec<u32>,
     ) -> Option<Belief> {
-        let mut after = None;
-        while let Some((place, belief)) = self.next_candidate(pattern, env, after) {
-            if belief.matches(pattern, env, trail) {
-                drop(belief);
-                let group = &mut self.groups[self.index[&signature(pattern)?]];
-                self.len -= 1;
-                return Some(group.remove(place));
-            }
-            after = Some(place);
-        }
-        None
+        let (place, belief) = self.find_matching(pattern, env, trail)?;
+        drop(belief);
+        let group = &mut self.groups[self.index[&signature(pattern)?]];
+        self.len -= 1;
+        Some(group.remove(place))
     }
 
     /// Removes the first belief of signature `sig`.
@@ -387,10 +382,20 @@ impl BeliefBase {
     /// The first belief matching `pattern` (annotations in the pattern must be among the
     /// belief's), binding its variables in `env`.
     pub fn query(&self, pattern: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> Option<Term> {
+        self.find_matching(pattern, env, trail).map(|(_, belief)| belief.term.clone())
+    }
+
+    /// The first belief matching `pattern`, and its place, binding its variables in `env`.
+    fn find_matching(
+        &self,
+        pattern: &Term,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+    ) -> Option<(Place, Arc<Belief>)> {
         let mut after = None;
         while let Some((place, belief)) = self.next_candidate(pattern, env, after) {
             if belief.matches(pattern, env, trail) {
-                return Some(belief.term.clone());
+                return Some((place, belief));
             }
             after = Some(place);
         }

@@ -4,8 +4,9 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::{Agent, Environment, Failed, Fault, Frame, Trace, compact, export, source};
+use super::{Agent, Environment, Failed, Fault, Frame, Trace, compact, export};
 use crate::belief_base::signature;
+use crate::knowledge::source_annot;
 use crate::symbol::op;
 use crate::term::Term;
 use crate::unify::instantiate;
@@ -121,7 +122,7 @@ impl Agent {
         vec![
             Term::structure(op::ERROR, vec![kind]),
             Term::structure(op::ERROR_MSG, vec![Term::Str(reason.into())]),
-            source(op::SELF),
+            source_annot(op::SELF),
         ]
     }
 }

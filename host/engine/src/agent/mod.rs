@@ -42,11 +42,6 @@ struct Event {
     annots: Annots,
 }
 
-/// `source(S)`.
-pub(crate) fn source(of: crate::Sym) -> Term {
-    crate::knowledge::source_annot(of)
-}
-
 /// A goal that failed: what to look for a failure plan for.
 struct Failed {
     kind: TriggerKind,
@@ -107,6 +102,13 @@ impl Spare {
         let mut env = self.envs.pop().unwrap_or_default();
         env.resize(slots, None);
         env
+    }
+
+    /// An empty trail (give it back by assigning `spare.trail` when done).
+    fn trail(&mut self) -> Vec<u32> {
+        let mut trail = std::mem::take(&mut self.trail);
+        trail.clear();
+        trail
     }
 
     /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
@@ -405,11 +407,7 @@ impl Agent {
             Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
             None => self.choose_event(),
         };
-        // The first is the usual choice: popped, not removed from the middle.
-        let take = |queue: &mut VecDeque<Event>, i| {
-            if i == 0 { queue.pop_front() } else { queue.remove(i) }
-        };
-        if let Some(event) = event.and_then(|i| take(&mut self.events, i)) {
+        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
             self.handle(event, env)?;
             worked = true;
         }
@@ -417,9 +415,7 @@ impl Agent {
             Some(a) => self.runnable.iter().position(|r| *r == a),
             None => self.choose_intention(),
         };
-        let take =
-            |queue: &mut VecDeque<u64>, i| if i == 0 { queue.pop_front() } else { queue.remove(i) };
-        if let Some(id) = next.and_then(|i| take(&mut self.runnable, i)) {
+        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
             self.execute(id, env)?;
             worked = true;
         }
@@ -584,8 +580,7 @@ impl Agent {
                 &renamed
             };
             let mut bindings = self.spare.bindings(base as usize + links.len());
-            let mut trail = std::mem::take(&mut self.spare.trail);
-            trail.clear();
+            let mut trail = self.spare.trail();
             let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
                 && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
             self.spare.trail = trail;

@@ -67,8 +67,7 @@ impl Agent {
         at: Where<'_>,
     ) -> Result<bool, Fault> {
         // The bindings stay; the record of them is only needed while searching.
-        let mut trail = std::mem::take(&mut self.spare.trail);
-        trail.clear();
+        let mut trail = self.spare.trail();
         let mut search = Search::new(at);
         let found =
             self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| {
