@@ -73,17 +73,20 @@ impl Knowledge {
     /// Adds a ground belief from `source` (annotated `source(self)` or `source(percept)`),
     /// recording a `+b` event; false if already held.
     pub fn add_from(&mut self, belief: Term, source: Source) -> bool {
-        let (belief, annots) = self.sourced(&belief, source);
+        let (belief, annots) = self.sourced(belief, source);
         self.add_with(belief, annots, false)
     }
 
     /// A belief's or goal's formula and its annotations, `source(..)` added unless it names
     /// a source already (`+b[source(other)]`). Shared, not copied, when it has no others.
     #[inline]
-    pub(crate) fn sourced(&self, term: &Term, source: Source) -> (Term, Annots) {
+    pub(crate) fn sourced(&self, term: Term, source: Source) -> (Term, Annots) {
         let from = match source {
             Source::Agent => &self.self_annots,
             Source::Percept => &self.percept_annots,
+        };
+        let Term::Annotated(_) = term else {
+            return (term, from.clone());
         };
         let (formula, annots) = term.split_annots();
         if annots.is_empty() {

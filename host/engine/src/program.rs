@@ -137,6 +137,13 @@ pub struct Plan {
     pub atomic: bool,
     /// The plan in AgentSpeak syntax, for traces and messages.
     pub source: String,
+    /// When the trigger's arguments are distinct variables and it asks for no annotations
+    /// (`+!count(I)`), their slots: a ground event then matches by binding them in order,
+    /// without unification.
+    pub open_trigger: Option<Box<[u32]>>,
+    /// Whether the context is only comparisons (`I < 10 & J != I`, no belief, no rule, no
+    /// `=`): it binds nothing, so it is checked in place, without the solver.
+    pub plain_context: bool,
 }
 
 /// A rule ready to use.
@@ -309,6 +316,25 @@ impl Program {
     }
 }
 
+/// The slots of `trigger`'s arguments, if each is a variable of its own.
+fn open_slots(trigger: &Term) -> Option<Box<[u32]>> {
+    let mut slots = Vec::new();
+    for arg in trigger.args() {
+        match arg {
+            Term::Var(v) if !slots.contains(v) => slots.push(*v),
+            _ => return None,
+        }
+    }
+    Some(slots.into())
+}
+
+/// Whether `literal` is a comparison, which binds nothing (`=` binds, so it is not one).
+fn is_comparison(literal: &Literal) -> bool {
+    use crate::symbol::op;
+    let Literal::Relation(Term::Struct(s)) = literal else { return false };
+    s.args.len() == 2 && [op::LT, op::LE, op::GT, op::GE, op::EQ, op::NE].contains(&s.functor)
+}
+
 /// Interns and compiles one program's parts.
 struct Compiler<'a> {
     symbols: &'a mut Symbols,
@@ -351,13 +377,17 @@ impl Compiler<'_> {
         let atomic = plan.annots.iter().any(|a| *a == syntax::Term::Atom("atomic".into()));
         let trigger = self.term(&plan.trigger.atom);
         let (trigger, trigger_annots) = trigger.split_annots();
-        let (trigger, trigger_annots) = (trigger.clone(), trigger_annots.into());
+        let (trigger, trigger_annots): (Term, Box<[Term]>) =
+            (trigger.clone(), trigger_annots.into());
+        let context = self.conjunction(&plan.context);
         Plan {
+            open_trigger: open_slots(&trigger).filter(|_| trigger_annots.is_empty()),
+            plain_context: context.iter().all(is_comparison),
             op: plan.trigger.op,
             kind: plan.trigger.kind,
             trigger,
             trigger_annots,
-            context: self.conjunction(&plan.context),
+            context,
             body: body.into(),
             vars: plan.var_names.len() as u32,
             atomic,

@@ -238,9 +238,21 @@ impl Term {
                 walk(child, level + 1, e, max_nodes, max_depth);
             }
         }
+        // A formula of constants, the usual goal or belief, needs no walk.
+        if let Term::Struct(s) = self {
+            let nodes = 1 + s.args.len();
+            if nodes <= max_nodes && max_depth >= 2 && s.args.iter().all(Term::is_constant) {
+                return Extent { nodes, depth: 2, ground: true };
+            }
+        }
         let mut e = Extent { nodes: 0, depth: 0, ground: true };
         walk(self, 1, &mut e, max_nodes, max_depth);
         e
+    }
+
+    /// Whether the term is an atom, a number or a string.
+    pub fn is_constant(&self) -> bool {
+        matches!(self, Term::Atom(_) | Term::Int(_) | Term::Float(_) | Term::Str(_))
     }
 
     /// Whether the term has no variables.

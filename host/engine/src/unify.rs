@@ -23,6 +23,14 @@ pub fn deref<'a>(mut term: &'a Term, env: &'a Bindings) -> &'a Term {
 /// Unifies `a` and `b` (both in `env`'s variable space), recording every new binding in
 /// `trail` so that a caller can [`undo`] a failed attempt.
 pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
+    // Two formulas given as they are (not reached through a binding) can be walked without
+    // holding on to them: `env` does not own them.
+    if let (Term::Struct(s), Term::Struct(t)) = (a, b) {
+        return s.functor == t.functor
+            && s.args.len() == t.args.len()
+            && (Arc::ptr_eq(s, t)
+                || s.args.iter().zip(t.args.iter()).all(|(x, y)| unify(x, y, env, trail)));
+    }
     let (da, db) = (deref(a, env), deref(b, env));
     // The common cases first, without copying anything but what gets bound.
     match (da, db) {

@@ -128,7 +128,7 @@ impl Agent {
             );
         }
         self.knowledge.remove_first(sig);
-        let (belief, annots) = self.knowledge.sourced(&belief, crate::Source::Agent);
+        let (belief, annots) = self.knowledge.sourced(belief, crate::Source::Agent);
         self.knowledge.add_with(belief, annots, false);
         if !self.raise_belief_events_in(Some(id)) {
             self.advance(id, env)?;

@@ -224,7 +224,7 @@ impl Agent {
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
         for belief in me.program.beliefs.clone().into_iter().rev() {
-            let (belief, annots) = me.knowledge.sourced(&belief, Source::Agent);
+            let (belief, annots) = me.knowledge.sourced(belief, Source::Agent);
             me.knowledge.add_with(belief, annots, false);
         }
         me.knowledge
@@ -344,14 +344,14 @@ impl Agent {
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        let (atom, annots) = self.knowledge.sourced(&atom, Source::Agent);
+        let (atom, annots) = self.knowledge.sourced(atom, Source::Agent);
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
 
     /// A perception: adds a belief (raising `+b` if it is new), annotated `source(percept)`.
     pub fn perceive(&mut self, belief: Term) {
-        let (belief, annots) = self.knowledge.sourced(&belief, Source::Percept);
+        let (belief, annots) = self.knowledge.sourced(belief, Source::Percept);
         self.knowledge.add_with(belief, annots, false);
         self.raise_belief_events();
     }
@@ -468,6 +468,14 @@ impl Agent {
             return Err(fault);
         }
         let q = &self.quotas;
+        // The usual case, every count well within its limit, without building the list.
+        if self.events.len() <= q.events
+            && self.intentions.len() <= q.intentions
+            && self.knowledge.beliefs.len() <= q.beliefs
+            && self.knowledge.added <= q.beliefs_per_cycle
+        {
+            return Ok(());
+        }
         let counts = [
             ("pending events", self.events.len(), q.events),
             ("live intentions", self.intentions.len(), q.intentions),
@@ -569,28 +577,10 @@ impl Agent {
         let first = atom.args().first().filter(|a| !matches!(a, Term::Var(_)));
         let mut candidates = self.program.candidates(&key, first);
         while let Some(id) = candidates.next(&self.program) {
-            let plan = &self.program.plans[id as usize];
-            let base = plan.vars;
-            // The event's own variables (a caller's unbound ones) live above the plan's.
-            let renamed;
-            let event = if links.is_empty() {
-                atom
-            } else {
-                renamed = atom.map_vars(&mut |v| Term::Var(base + v));
-                &renamed
-            };
-            let mut bindings = self.spare.bindings(base as usize + links.len());
-            let mut trail = self.spare.trail();
-            let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
-                && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
-            self.spare.trail = trail;
-            if !relevant {
-                self.spare.keep(bindings);
+            let Some(mut bindings) = self.match_trigger(id, atom, links, annots) else {
                 continue;
-            }
-            let context = plan.context.clone();
-            let place = solve::Where::Context(id);
-            if self.solve_first(&context, &mut bindings, env, place)? {
+            };
+            if self.context_holds(id, &mut bindings, env)? {
                 let links = links.to_vec();
                 let frame = Frame {
                     plan: id,
@@ -614,6 +604,68 @@ impl Agent {
         let plans: Vec<usize> = options.iter().map(|f| f.plan as usize).collect();
         let chosen = selection.option(&plans).min(options.len() - 1);
         Ok(Some(options.swap_remove(chosen)))
+    }
+
+    /// Plan `id`'s bindings with its trigger unified with the event, if they unify.
+    fn match_trigger(
+        &mut self,
+        id: u32,
+        atom: &Term,
+        links: &[u32],
+        annots: &[Term],
+    ) -> Option<Bindings> {
+        let plan = &self.program.plans[id as usize];
+        let base = plan.vars;
+        let mut bindings = self.spare.bindings(base as usize + links.len());
+        // A ground event against `+!g(X, Y)`: unification would only bind the slots.
+        if let Some(slots) = plan.open_trigger.as_deref().filter(|_| links.is_empty()) {
+            if matches!(atom, Term::Struct(_) | Term::Atom(_)) {
+                for (slot, value) in slots.iter().zip(atom.args()) {
+                    bindings[*slot as usize] = Some(value.clone());
+                }
+                return Some(bindings);
+            }
+        }
+        // The event's own variables (a caller's unbound ones) live above the plan's.
+        let renamed;
+        let event = if links.is_empty() {
+            atom
+        } else {
+            renamed = atom.map_vars(&mut |v| Term::Var(base + v));
+            &renamed
+        };
+        let mut trail = self.spare.trail();
+        let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
+            && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
+        self.spare.trail = trail;
+        if relevant {
+            return Some(bindings);
+        }
+        self.spare.keep(bindings);
+        None
+    }
+
+    /// Whether plan `id`'s context has a solution (bound in `bindings`).
+    fn context_holds(
+        &mut self,
+        id: u32,
+        bindings: &mut Bindings,
+        env: &mut dyn Environment,
+    ) -> Result<bool, Fault> {
+        let plan = &self.program.plans[id as usize];
+        if plan.plain_context {
+            // Comparisons bind nothing: no search, no trail.
+            let symbols = &self.knowledge.symbols;
+            let holds = |literal: &crate::program::Literal| match literal {
+                crate::program::Literal::Relation(e) => {
+                    relation(e, bindings, &mut Vec::new(), symbols) == Some(true)
+                }
+                _ => unreachable!("a plain context has comparisons only"),
+            };
+            return Ok(plan.context.iter().all(holds));
+        }
+        let context = plan.context.clone();
+        self.solve_first(&context, bindings, env, solve::Where::Context(id))
     }
 
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
@@ -709,7 +761,7 @@ impl Agent {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
                 }
-                let (belief, annots) = self.knowledge.sourced(&belief, Source::Agent);
+                let (belief, annots) = self.knowledge.sourced(belief, Source::Agent);
                 self.knowledge.add_with(belief, annots, *last);
                 if !self.raise_belief_events_in(Some(id)) {
                     self.advance(id, env)?;
@@ -816,7 +868,7 @@ impl Agent {
         let plan = &self.program.plans[top.plan as usize];
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
-        let (atom, annots) = self.knowledge.sourced(&atom, Source::Agent);
+        let (atom, annots) = self.knowledge.sourced(atom, Source::Agent);
         let intention = self.intentions.get_mut(&id).expect("live");
         let mut event = Event {
             op: TriggerOp::Add,
