@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use crate::symbol::{Sym, Symbols, op};
-use crate::term::{Args, Term};
+use crate::term::{Args, Struct, Term};
 
 /// A frame's variable slots: `bindings[i]` is the value of `Term::Var(i)`, if bound.
 pub type Bindings = Vec<Option<Term>>;
@@ -181,6 +181,58 @@ fn number(t: &Term) -> Option<f64> {
 /// `term` with every bound variable replaced by its value and every arithmetic expression over
 /// numbers evaluated (`N + 1` with `N = 2` gives `3`). Unbound variables stay.
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
+    if let Term::Struct(s) = term {
+        if !op::is_arithmetic(s.functor) {
+            if let Some(flat) = instantiate_flat(s, term, env) {
+                return flat;
+            }
+        }
+    }
+    instantiate_deep(term, env)
+}
+
+/// The usual goal or belief, `count(I + 1)`: a formula whose arguments are constants,
+/// variables bound to constants, or integer arithmetic over those, built in one loop.
+/// `None` for anything else (the general walk handles it).
+fn instantiate_flat(s: &Struct, term: &Term, env: &Bindings) -> Option<Term> {
+    Some(match instantiate_flat_args(s, env)? {
+        Some(args) => Term::compound(s.functor, args),
+        // Nothing substituted: the term itself, shared.
+        None => term.clone(),
+    })
+}
+
+/// The arguments of [`instantiate_flat`]'s formula: `Some(None)` when nothing is substituted
+/// (the formula is ground), `None` when they are not all that simple.
+pub(crate) fn instantiate_flat_args(s: &Struct, env: &Bindings) -> Option<Option<Args>> {
+    let value = |arg: &Term| -> Option<(Term, bool)> {
+        match arg {
+            Term::Var(_) => match deref(arg, env) {
+                c if c.is_constant() => Some((c.clone(), true)),
+                _ => None,
+            },
+            Term::Struct(e) if e.args.len() == 2 && op::is_arithmetic(e.functor) => {
+                let (Term::Int(x), Term::Int(y)) = (deref(&e.args[0], env), deref(&e.args[1], env))
+                else {
+                    return None;
+                };
+                Some((int_arithmetic(e.functor, *x, *y)?, true))
+            }
+            c if c.is_constant() => Some((c.clone(), false)),
+            _ => None,
+        }
+    };
+    let mut args = Args::new();
+    let mut changed = false;
+    for arg in &s.args {
+        let (v, new) = value(arg)?;
+        changed |= new;
+        args.push(v);
+    }
+    Some(changed.then_some(args))
+}
+
+fn instantiate_deep(term: &Term, env: &Bindings) -> Term {
     // Parts with nothing to substitute are shared, not copied: most of a ground term is.
     match deref(term, env) {
         // An expression is evaluated from its operands on the stack: `I + 1` allocates
@@ -449,6 +501,32 @@ mod tests {
         // An unbound operand has no order.
         let open = Term::structure(op::LT, vec![Term::Var(5), Term::Int(1)]);
         assert_eq!(relation(&open, &mut vec![None; 6], &mut Vec::new(), &s), None);
+    }
+
+    #[test]
+    fn flat_formulas_instantiate_as_the_general_walk_does() {
+        let mut s = Symbols::default();
+        let x_plus_1 = Term::structure(op::ADD, vec![Term::Var(0), Term::Int(1)]);
+        let goal = f(&mut s, "g", vec![x_plus_1, Term::Var(1)]);
+        // Bound: evaluated in the flat loop.
+        let env = vec![Some(Term::Int(4)), Some(Term::Int(7))];
+        assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Int(7)]));
+        // An unbound variable stays, through the general walk.
+        let env = vec![Some(Term::Int(4)), None];
+        assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(1)]));
+        // `mod` by zero has no value: the expression stays.
+        let by_zero = Term::structure(op::MOD, vec![Term::Var(0), Term::Int(0)]);
+        let goal = f(&mut s, "g", vec![by_zero]);
+        let env = vec![Some(Term::Int(4))];
+        let kept = Term::structure(op::MOD, vec![Term::Int(4), Term::Int(0)]);
+        assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![kept]));
+        // A ground formula is shared, not copied.
+        let a = f(&mut s, "a", vec![]);
+        let ground = f(&mut s, "g", vec![Term::Int(1), a]);
+        let (Term::Struct(a), Term::Struct(b)) = (&ground, &instantiate(&ground, &env)) else {
+            panic!("a formula")
+        };
+        assert!(Arc::ptr_eq(a, b));
     }
 
     #[test]

@@ -16,14 +16,16 @@ pub(crate) use internal::known as internal_known;
 pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
+use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Annots, signature};
 use crate::knowledge::{Knowledge, Source};
 use crate::program::{Plan, Program, Step, TriggerKey};
-use crate::term::Term;
-use crate::unify::{Bindings, instantiate, relation, unify, unify_annots};
+use crate::symbol::Sym;
+use crate::term::{Args, Struct, Term};
+use crate::unify::{Bindings, instantiate, instantiate_flat_args, relation, unify, unify_annots};
 
 /// A pending event: a trigger and, for internal events, the intention waiting for it.
 #[derive(Debug, Clone)]
@@ -94,6 +96,8 @@ struct Loop {
 struct Spare {
     envs: Vec<Bindings>,
     trail: Vec<u32>,
+    /// Goal formulas no longer used by anything, kept to build the next ones in.
+    formulas: Vec<Arc<Struct>>,
 }
 
 impl Spare {
@@ -109,6 +113,31 @@ impl Spare {
         let mut trail = std::mem::take(&mut self.trail);
         trail.clear();
         trail
+    }
+
+    /// `functor(args)`, built in a kept allocation when there is one (a loop posting
+    /// `!count(I + 1)` then allocates nothing).
+    fn formula(&mut self, functor: Sym, args: Args) -> Term {
+        if let Some(mut kept) = self.formulas.pop() {
+            if let Some(inside) = Arc::get_mut(&mut kept) {
+                (inside.functor, inside.args) = (functor, args);
+                return Term::Struct(kept);
+            }
+        }
+        Term::compound(functor, args)
+    }
+
+    /// Keeps `atom`'s allocation if nothing else holds it (an event's formula, once its plan
+    /// has copied what it needs).
+    fn recycle(&mut self, atom: Term) {
+        if let Term::Struct(mut held) = atom {
+            if self.formulas.len() < 16 {
+                if let Some(inside) = Arc::get_mut(&mut held) {
+                    inside.args.clear();
+                    self.formulas.push(held);
+                }
+            }
+        }
     }
 
     /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
@@ -690,6 +719,7 @@ impl Agent {
                 Trace::PlanSelected { event, plan, intention: id }
             });
             self.push_frame(id, frame);
+            self.spare.recycle(event.atom);
             return Ok(());
         }
         if event.kind == TriggerKind::Belief {
@@ -858,7 +888,16 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let top = self.top(id);
-        let atom = instantiate(goal, &top.env);
+        let atom = match goal {
+            Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
+                match instantiate_flat_args(s, &top.env) {
+                    Some(Some(args)) => self.spare.formula(s.functor, args),
+                    Some(None) => goal.clone(),
+                    None => instantiate(goal, &top.env),
+                }
+            }
+            _ => instantiate(goal, &top.env),
+        };
         let ground = self.check_size(&atom, id)?;
         let top = self.top(id);
         if atom.signature().is_none() {
