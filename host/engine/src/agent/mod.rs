@@ -118,11 +118,11 @@ impl Spare {
     /// `functor(args)`, built in a kept allocation when there is one (a loop posting
     /// `!count(I + 1)` then allocates nothing).
     fn formula(&mut self, functor: Sym, args: Args) -> Term {
-        if let Some(mut kept) = self.formulas.pop() {
-            if let Some(inside) = Arc::get_mut(&mut kept) {
-                (inside.functor, inside.args) = (functor, args);
-                return Term::Struct(kept);
-            }
+        if let Some(mut kept) = self.formulas.pop()
+            && let Some(inside) = Arc::get_mut(&mut kept)
+        {
+            (inside.functor, inside.args) = (functor, args);
+            return Term::Struct(kept);
         }
         Term::compound(functor, args)
     }
@@ -130,13 +130,12 @@ impl Spare {
     /// Keeps `atom`'s allocation if nothing else holds it (an event's formula, once its plan
     /// has copied what it needs).
     fn recycle(&mut self, atom: Term) {
-        if let Term::Struct(mut held) = atom {
-            if self.formulas.len() < 16 {
-                if let Some(inside) = Arc::get_mut(&mut held) {
-                    inside.args.clear();
-                    self.formulas.push(held);
-                }
-            }
+        if let Term::Struct(mut held) = atom
+            && self.formulas.len() < 16
+            && let Some(inside) = Arc::get_mut(&mut held)
+        {
+            inside.args.clear();
+            self.formulas.push(held);
         }
     }
 
