@@ -181,12 +181,11 @@ fn number(t: &Term) -> Option<f64> {
 /// `term` with every bound variable replaced by its value and every arithmetic expression over
 /// numbers evaluated (`N + 1` with `N = 2` gives `3`). Unbound variables stay.
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
-    if let Term::Struct(s) = term {
-        if !op::is_arithmetic(s.functor) {
-            if let Some(flat) = instantiate_flat(s, term, env) {
-                return flat;
-            }
-        }
+    if let Term::Struct(s) = term
+        && !op::is_arithmetic(s.functor)
+        && let Some(flat) = instantiate_flat(s, term, env)
+    {
+        return flat;
     }
     instantiate_deep(term, env)
 }

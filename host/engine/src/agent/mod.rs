@@ -646,13 +646,14 @@ impl Agent {
         let base = plan.vars;
         let mut bindings = self.spare.bindings(base as usize + links.len());
         // A ground event against `+!g(X, Y)`: unification would only bind the slots.
-        if let Some(slots) = plan.open_trigger.as_deref().filter(|_| links.is_empty()) {
-            if matches!(atom, Term::Struct(_) | Term::Atom(_)) {
-                for (slot, value) in slots.iter().zip(atom.args()) {
-                    bindings[*slot as usize] = Some(value.clone());
-                }
-                return Some(bindings);
+        if let Some(slots) = plan.open_trigger.as_deref()
+            && links.is_empty()
+            && matches!(atom, Term::Struct(_) | Term::Atom(_))
+        {
+            for (slot, value) in slots.iter().zip(atom.args()) {
+                bindings[*slot as usize] = Some(value.clone());
             }
+            return Some(bindings);
         }
         // The event's own variables (a caller's unbound ones) live above the plan's.
         let renamed;
