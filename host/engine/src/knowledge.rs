@@ -39,7 +39,7 @@ pub struct Knowledge {
     pub symbols: Symbols,
     changes: Vec<Change>,
     /// `[source(self)]`, `[source(percept)]` and `[]`, made once and shared.
-    self_annots: Annots,
+    pub(crate) self_annots: Annots,
     percept_annots: Annots,
     no_annots: Annots,
     /// Beliefs added since the engine last reset the count (once per cycle).
@@ -96,6 +96,18 @@ impl Knowledge {
         let own = annots.iter().cloned();
         let all = if named { own.collect() } else { own.chain(from.iter().cloned()).collect() };
         (formula.clone(), all)
+    }
+
+    /// A goal's formula and its annotations, as [`Knowledge::sourced`] from the agent, but
+    /// `None` for the usual `[source(self)]` alone (which the engine then need not share).
+    pub(crate) fn goal_annots(&self, goal: Term) -> (Term, Option<Annots>) {
+        match goal {
+            Term::Annotated(_) => {
+                let (goal, annots) = self.sourced(goal, Source::Agent);
+                (goal, Some(annots))
+            }
+            goal => (goal, None),
+        }
     }
 
     /// Adds a ground belief with no annotations, recording a `+b` event; false if already held.

@@ -40,8 +40,9 @@ struct Event {
     /// For a tail call: what flows back to the caller when the goal is achieved.
     result: Option<Term>,
     /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
-    /// trigger may ask for. Shared: most goals carry just `[source(self)]`.
-    annots: Annots,
+    /// trigger may ask for; `None` for the agent's own `[source(self)]`, what most goals
+    /// carry.
+    annots: Option<Annots>,
 }
 
 /// A goal that failed: what to look for a failure plan for.
@@ -372,7 +373,7 @@ impl Agent {
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        let (atom, annots) = self.knowledge.sourced(atom, Source::Agent);
+        let (atom, annots) = self.knowledge.goal_annots(atom);
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
@@ -576,7 +577,7 @@ impl Agent {
                 links: Vec::new(),
                 intention,
                 result: None,
-                annots,
+                annots: Some(annots),
             };
             self.events.push_back(event);
         }
@@ -596,7 +597,7 @@ impl Agent {
         key: TriggerKey,
         atom: &Term,
         links: &[u32],
-        annots: &[Term],
+        annots: Option<&[Term]>,
         env: &mut dyn Environment,
     ) -> Result<Option<Frame>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
@@ -640,7 +641,7 @@ impl Agent {
         id: u32,
         atom: &Term,
         links: &[u32],
-        annots: &[Term],
+        annots: Option<&[Term]>,
     ) -> Option<Bindings> {
         let plan = &self.program.plans[id as usize];
         let base = plan.vars;
@@ -663,6 +664,7 @@ impl Agent {
             renamed = atom.map_vars(&mut |v| Term::Var(base + v));
             &renamed
         };
+        let annots = annots.unwrap_or(&self.knowledge.self_annots);
         let mut trail = self.spare.trail();
         let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
             && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
@@ -700,7 +702,9 @@ impl Agent {
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
         let sig = signature(&event.atom).expect("events are posted for atomic formulas only");
         let key = (event.op, event.kind, sig);
-        if let Some(mut frame) = self.select(key, &event.atom, &event.links, &event.annots, env)? {
+        if let Some(mut frame) =
+            self.select(key, &event.atom, &event.links, event.annots.as_deref(), env)?
+        {
             frame.result = event.result;
             let plan = frame.plan as usize;
             let id = match event.intention {
@@ -777,13 +781,19 @@ impl Agent {
         };
         let frame = intention.frames.last().expect("a runnable intention has a plan");
         let plan: &Plan = &self.program.plans[frame.plan as usize];
+        // The usual step, a subgoal, reads its goal only to build the event's formula: no
+        // need to hold on to the body.
+        if let Some(Step::Achieve(goal)) = plan.body.get(frame.pc) {
+            let atom = goal_formula(goal, &frame.env, &mut self.spare);
+            return self.post_subgoal(id, TriggerKind::Achieve, atom, env);
+        }
         let body = plan.body.clone();
         let Some(step) = body.get(frame.pc) else {
             return self.advance_finished(id, env);
         };
         match step {
             Step::Act { id: action, args } => self.act(id, *action, args, env)?,
-            Step::Achieve(goal) => self.post_subgoal(id, TriggerKind::Achieve, goal, env)?,
+            Step::Achieve(_) => unreachable!("run above"),
             Step::Test(pattern) => self.test(id, pattern, env)?,
             Step::AddBelief { belief, last } => {
                 let belief = instantiate(belief, &self.top(id).env);
@@ -884,30 +894,16 @@ impl Agent {
         &mut self,
         id: u64,
         kind: TriggerKind,
-        goal: &Term,
+        atom: Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let top = self.top(id);
-        let atom = match goal {
-            Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
-                match instantiate_flat_args(s, &top.env) {
-                    Some(Some(args)) => self.spare.formula(s.functor, args),
-                    Some(None) => goal.clone(),
-                    None => instantiate(goal, &top.env),
-                }
-            }
-            _ => instantiate(goal, &top.env),
-        };
         let ground = self.check_size(&atom, id)?;
-        let top = self.top(id);
         if atom.signature().is_none() {
             let shown = atom.show(&self.knowledge.symbols);
             return self.fail(id, format!("`{shown}` is not a goal"), None, env);
         }
-        let plan = &self.program.plans[top.plan as usize];
-        let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
-        let (atom, annots) = self.knowledge.sourced(atom, Source::Agent);
+        let (atom, annots) = self.knowledge.goal_annots(atom);
         let intention = self.intentions.get_mut(&id).expect("live");
         let mut event = Event {
             op: TriggerOp::Add,
@@ -921,6 +917,8 @@ impl Agent {
         let frames = &mut intention.frames;
         let bottom = frames.len() == 1;
         let top = frames.last().expect("a posting intention has a plan");
+        let plan = &self.program.plans[top.plan as usize];
+        let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
         if tail && (bottom || top.result.is_some() || !shared()) {
             let done = frames.pop().expect("checked");
@@ -935,7 +933,7 @@ impl Agent {
         }
         intention.state = State::AwaitingPlan;
         self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom)));
-        self.notify_waiters(event.op, event.kind, &event.atom.clone());
+        self.notify_waiters(event.op, event.kind, &event.atom);
         self.events.push_back(event);
         Ok(())
     }
@@ -959,7 +957,7 @@ impl Agent {
             let reason = format!("test goal ?{shown} failed: no such belief and no +? plan");
             return self.fail(id, reason, None, env);
         }
-        self.post_subgoal(id, TriggerKind::Test, &pattern, env)
+        self.post_subgoal(id, TriggerKind::Test, pattern, env)
     }
 
     /// Moves past the current step, then pops every plan that has finished.
@@ -1010,6 +1008,21 @@ impl Agent {
             }
             caller.pc += 1;
         }
+    }
+}
+
+/// A subgoal's formula, instantiated in `env`; the usual flat one is built in a kept
+/// allocation.
+fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
+    match goal {
+        Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
+            match instantiate_flat_args(s, env) {
+                Some(Some(args)) => spare.formula(s.functor, args),
+                Some(None) => goal.clone(),
+                None => instantiate(goal, env),
+            }
+        }
+        _ => instantiate(goal, env),
     }
 }
 
