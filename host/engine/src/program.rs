@@ -234,7 +234,9 @@ impl Candidates {
 pub struct Program {
     /// Plans in source order.
     pub plans: Vec<Plan>,
-    index: HashMap<TriggerKey, Relevant>,
+    /// The relevant plans by trigger: by the functor's symbol (symbols are dense numbers, so
+    /// this is a vector), then a short list of operation, kind and arity.
+    index: Vec<Vec<(TriggerKey, Relevant)>>,
     /// Rules by head signature, each list in source order.
     rules: HashMap<Signature, Vec<Rule>>,
     /// The action table.
@@ -285,22 +287,28 @@ impl Program {
         keys.sort_unstable_by_key(|(first, _)| *first);
         for (_, key) in keys {
             let relevant = Relevant::new(&program.plans, &by_key[&key], &mut program.lists);
-            program.index.insert(key, relevant);
+            let functor = key.2.0.0 as usize;
+            if program.index.len() <= functor {
+                program.index.resize_with(functor + 1, Vec::new);
+            }
+            program.index[functor].push((key, relevant));
         }
         program
     }
 
     /// The plans relevant to an event, in source order.
     pub fn relevant(&self, key: &TriggerKey) -> &[u32] {
-        self.index.get(key).map_or(&[], |r| &self.lists[r.all.clone()])
+        self.relevant_of(key).map_or(&[], |r| &self.lists[r.all.clone()])
     }
 
     /// The relevant plans that could unify with an event whose atom has `first` as its first
     /// argument (in source order): all of them unless it is a constant.
     pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {
-        let Some(relevant) = self.index.get(key) else {
+        let Some(relevant) = self.relevant_of(key) else {
             return Candidates { keyed: 0..0, open: 0..0 };
         };
+        // With no plan keyed by a constant first argument, every relevant plan is open.
+        let first = first.filter(|_| !relevant.by_first.is_empty());
         match first.and_then(ArgKey::of) {
             Some(arg) => {
                 let keyed = relevant.by_first.get(&arg).cloned().unwrap_or(0..0);
@@ -308,6 +316,11 @@ impl Program {
             }
             None => Candidates { keyed: relevant.all.clone(), open: 0..0 },
         }
+    }
+
+    fn relevant_of(&self, key: &TriggerKey) -> Option<&Relevant> {
+        let by_functor = self.index.get(key.2.0.0 as usize)?;
+        by_functor.iter().find(|(k, _)| k == key).map(|(_, relevant)| relevant)
     }
 
     /// The rules whose head has signature `sig`, in source order.
