@@ -57,11 +57,118 @@ pub struct BeliefBase {
 /// Where a belief sits in its group: smaller comes first.
 pub type Place = i64;
 
+/// A group's beliefs by place, in order: a short sorted vector while the group is small (a
+/// counter churned by `-+` holds one belief, and a B-tree would allocate and rebalance a node
+/// for it at every change), a B-tree once it has grown past [`INDEX_FROM`].
+#[derive(Debug, Clone)]
+enum ByPlace {
+    Few(Vec<(Place, Arc<Belief>)>),
+    Many(BTreeMap<Place, Arc<Belief>>),
+}
+
+impl ByPlace {
+    fn len(&self) -> usize {
+        match self {
+            ByPlace::Few(few) => few.len(),
+            ByPlace::Many(many) => many.len(),
+        }
+    }
+
+    /// The belief at `place`, which is held.
+    fn get(&self, place: Place) -> &Arc<Belief> {
+        match self {
+            ByPlace::Few(few) => {
+                &few[few.binary_search_by_key(&place, |(p, _)| *p).expect("held")].1
+            }
+            ByPlace::Many(many) => &many[&place],
+        }
+    }
+
+    fn insert(&mut self, place: Place, belief: Arc<Belief>) {
+        match self {
+            ByPlace::Few(few) => {
+                let at = few.partition_point(|(p, _)| *p < place);
+                few.insert(at, (place, belief));
+            }
+            ByPlace::Many(many) => {
+                many.insert(place, belief);
+            }
+        }
+    }
+
+    fn remove(&mut self, place: Place) -> Option<Arc<Belief>> {
+        match self {
+            ByPlace::Few(few) => {
+                let at = few.binary_search_by_key(&place, |(p, _)| *p).ok()?;
+                Some(few.remove(at).1)
+            }
+            ByPlace::Many(many) => many.remove(&place),
+        }
+    }
+
+    /// The first belief at or after `from`.
+    fn first_from(&self, from: Bound<Place>) -> Option<(Place, &Arc<Belief>)> {
+        match self {
+            ByPlace::Few(few) => {
+                let at = match from {
+                    Bound::Excluded(after) => few.partition_point(|(p, _)| *p <= after),
+                    Bound::Included(at) => few.partition_point(|(p, _)| *p < at),
+                    Bound::Unbounded => 0,
+                };
+                few.get(at).map(|(p, b)| (*p, b))
+            }
+            ByPlace::Many(many) => {
+                many.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b))
+            }
+        }
+    }
+
+    fn iter(&self) -> PlaceIter<'_> {
+        match self {
+            ByPlace::Few(few) => PlaceIter::Few(few.iter()),
+            ByPlace::Many(many) => PlaceIter::Many(many.iter()),
+        }
+    }
+
+    /// Into a B-tree, for good.
+    fn grow(&mut self) {
+        if let ByPlace::Few(few) = self {
+            *self = ByPlace::Many(std::mem::take(few).into_iter().collect());
+        }
+    }
+}
+
+/// The beliefs of a [`ByPlace`], in order.
+enum PlaceIter<'a> {
+    Few(std::slice::Iter<'a, (Place, Arc<Belief>)>),
+    Many(std::collections::btree_map::Iter<'a, Place, Arc<Belief>>),
+}
+
+impl<'a> Iterator for PlaceIter<'a> {
+    type Item = (Place, &'a Arc<Belief>);
+
+    fn next(&mut self) -> Option<Self::Item> {
+        match self {
+            PlaceIter::Few(few) => few.next().map(|(p, b)| (*p, b)),
+            PlaceIter::Many(many) => many.next().map(|(p, b)| (*p, b)),
+        }
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        match self {
+            PlaceIter::Few(few) => few.size_hint(),
+            PlaceIter::Many(many) => many.size_hint(),
+        }
+    }
+}
+
+impl ExactSizeIterator for PlaceIter<'_> {}
+
 /// The beliefs of one signature.
 #[derive(Debug, Clone)]
 struct Group {
     /// By place: iteration order is belief-base order.
-    beliefs: BTreeMap<Place, Arc<Belief>>,
+    beliefs: ByPlace,
     /// Formula hash to the places of the beliefs with that hash.
     places: HashMap<u64, Places>,
     /// First-argument key to the places of the beliefs whose first argument has that key.
@@ -185,12 +292,13 @@ const INDEX_FROM: usize = 8;
 impl Group {
     fn new() -> Group {
         let (beliefs, places, by_first) = Default::default();
+        let beliefs = ByPlace::Few(beliefs);
         Group { beliefs, places, by_first, indexed: false, unkeyed: 0, front: -1, back: 0 }
     }
 
     fn place_of(&self, term: &Term) -> Option<Place> {
         if !self.indexed {
-            return self.beliefs.iter().find(|(_, b)| b.term == *term).map(|(p, _)| *p);
+            return self.beliefs.iter().find(|(_, b)| b.term == *term).map(|(p, _)| p);
         }
         self.places.get(&term_hash(term))?.find(|b| b.term == *term)
     }
@@ -214,8 +322,9 @@ impl Group {
         self.beliefs.insert(place, belief);
         if !self.indexed && self.beliefs.len() > INDEX_FROM {
             self.indexed = true;
+            self.beliefs.grow();
             let held: Vec<(Place, Arc<Belief>)> =
-                self.beliefs.iter().map(|(p, b)| (*p, b.clone())).collect();
+                self.beliefs.iter().map(|(p, b)| (p, b.clone())).collect();
             for (place, belief) in held {
                 self.index(place, &belief);
             }
@@ -232,7 +341,7 @@ impl Group {
     }
 
     fn remove(&mut self, place: Place) -> Belief {
-        let belief = self.beliefs.remove(&place).expect("a held place");
+        let belief = self.beliefs.remove(place).expect("a held place");
         if self.indexed {
             unindex_place(&mut self.places, term_hash(&belief.term), place);
             match belief.term.args().first().map(ArgKey::of) {
@@ -259,7 +368,7 @@ impl Group {
             Some(key) if self.indexed && self.unkeyed == 0 => {
                 self.by_first.get(&key)?.first_after(from)
             }
-            _ => self.beliefs.range((from, Bound::Unbounded)).next().map(|(p, b)| (*p, b)),
+            _ => self.beliefs.first_from(from),
         }
     }
 }
@@ -289,7 +398,7 @@ impl BeliefBase {
         }
         let group = &mut self.groups[group];
         if let Some(place) = group.place_of(&belief) {
-            let held = &group.beliefs[&place];
+            let held = group.beliefs.get(place);
             let new: Vec<&Term> = annots.iter().filter(|a| !held.annots.contains(a)).collect();
             if !new.is_empty() {
                 let joined = held.annots.iter().chain(new).cloned().collect();
@@ -320,7 +429,7 @@ impl BeliefBase {
     pub fn remove_annots(&mut self, belief: &Term, annots: &[Term]) -> Option<Belief> {
         let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
         let place = group.place_of(belief)?;
-        let held = &group.beliefs[&place];
+        let held = group.beliefs.get(place);
         let left: Annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
         if left.is_empty() {
             self.len -= 1;
@@ -338,8 +447,8 @@ impl BeliefBase {
     /// The beliefs of signature `sig` with their annotations, newest first.
     pub fn beliefs(&self, sig: Signature) -> impl ExactSizeIterator<Item = &Belief> {
         let group = self.index.get(&sig).map(|&g| &self.groups[g].beliefs);
-        static EMPTY: BTreeMap<Place, Arc<Belief>> = BTreeMap::new();
-        group.unwrap_or(&EMPTY).values().map(|b| &**b)
+        static EMPTY: ByPlace = ByPlace::Few(Vec::new());
+        group.unwrap_or(&EMPTY).iter().map(|(_, b)| &**b)
     }
 
     /// The next belief after place `after` (from the first if `None`) that could match
@@ -374,7 +483,7 @@ impl BeliefBase {
     /// Removes the first belief of signature `sig`.
     pub fn take_first(&mut self, sig: Signature) -> Option<Belief> {
         let group = &mut self.groups[*self.index.get(&sig)?];
-        let place = *group.beliefs.keys().next()?;
+        let (place, _) = group.beliefs.iter().next()?;
         self.len -= 1;
         Some(group.remove(place))
     }
@@ -404,7 +513,7 @@ impl BeliefBase {
 
     /// Every belief's formula, group by group.
     pub fn iter(&self) -> impl Iterator<Item = &Term> {
-        self.groups.iter().flat_map(|g| g.beliefs.values().map(|b| &b.term))
+        self.groups.iter().flat_map(|g| g.beliefs.iter().map(|(_, b)| &b.term))
     }
 
     /// How many beliefs are held.
@@ -454,6 +563,31 @@ mod tests {
         assert!(!bb.remove(&p2));
         assert_eq!(bb.candidates((p, 0)).len(), 0);
         assert_eq!(bb.to_strings(&symbols), vec!["p(1)".to_string()]);
+    }
+
+    /// A small group keeps `+b` (first) and `+>b` (last) order, and removal from the middle,
+    /// as the B-tree it turns into does.
+    #[test]
+    fn a_small_group_orders_as_a_large_one() {
+        let mut symbols = Symbols::default();
+        let p = symbols.intern("p");
+        let b = |i: i64| Term::structure(p, vec![Term::Int(i)]);
+        let mut bb = BeliefBase::default();
+        let order = |bb: &BeliefBase| -> Vec<Term> { bb.candidates((p, 1)).cloned().collect() };
+        assert!(bb.add(b(1)) && bb.add_last(b(2)) && bb.add(b(3)) && bb.add_last(b(4)));
+        assert_eq!(order(&bb), vec![b(3), b(1), b(2), b(4)]);
+        assert!(bb.remove(&b(1)));
+        assert_eq!(order(&bb), vec![b(3), b(2), b(4)]);
+        let pattern = Term::structure(p, vec![Term::Var(0)]);
+        let (first, _) = bb.next_candidate(&pattern, &vec![None], None).expect("three held");
+        let (_, second) = bb.next_candidate(&pattern, &vec![None], Some(first)).expect("two more");
+        assert_eq!(second.term, b(2));
+        for i in 5..20 {
+            assert!(bb.add(b(i)));
+        }
+        let mut expected: Vec<Term> = (5..20).rev().map(b).collect();
+        expected.extend([b(3), b(2), b(4)]);
+        assert_eq!(order(&bb), expected, "the same order once grown");
     }
 
     /// Past [`INDEX_FROM`] beliefs a group is indexed: lookups by first argument, removal by
