@@ -1015,6 +1015,7 @@ impl Agent {
 /// allocation.
 fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
     match goal {
+        Term::Atom(_) => goal.clone(),
         Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
             match instantiate_flat_args(s, env) {
                 Some(Some(args)) => spare.formula(s.functor, args),
@@ -1030,6 +1031,9 @@ fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
 /// slots the plan inherited from the caller map back to the caller's own; variables the plan
 /// left unbound become fresh caller slots (one per variable).
 fn export(trigger: &Term, base: u32, links: &[u32], env: &Bindings, caller: &mut Frame) -> Term {
+    if let Term::Atom(_) = trigger {
+        return trigger.clone();
+    }
     let mut fresh: Vec<(u32, u32)> = Vec::new();
     instantiate(trigger, env).map_vars(&mut |v| {
         if let Some(link) = v.checked_sub(base).and_then(|i| links.get(i as usize)) {
