@@ -114,7 +114,7 @@ impl Agent {
         belief: &Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let belief = instantiate(belief, &self.top(id).env);
+        let belief = self.formula_in_top(id, belief);
         let ground = self.check_size(&belief, id)?;
         let Some(sig) = crate::belief_base::signature(&belief) else {
             return self.fail(id, format!("-+{}: not a belief", self.show(&belief)), None, env);

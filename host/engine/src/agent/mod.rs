@@ -561,6 +561,8 @@ impl Agent {
             // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
             self.notify_waiters(op, TriggerKind::Belief, &belief);
             if !relevant {
+                // A removed belief nothing reacts to: its formula can hold the next one.
+                self.spare.recycle(belief);
                 continue;
             }
             self.detail(|me| Trace::Event(me.show_event(op, TriggerKind::Belief, &belief)));
@@ -796,7 +798,7 @@ impl Agent {
             Step::Achieve(_) => unreachable!("run above"),
             Step::Test(pattern) => self.test(id, pattern, env)?,
             Step::AddBelief { belief, last } => {
-                let belief = instantiate(belief, &self.top(id).env);
+                let belief = self.formula_in_top(id, belief);
                 if !self.check_size(&belief, id)? {
                     let shown = belief.show(&self.knowledge.symbols);
                     return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
@@ -831,6 +833,12 @@ impl Agent {
             other => self.execute_extended(id, other, env)?,
         }
         Ok(())
+    }
+
+    /// `term` instantiated in intention `id`'s top frame (a flat formula in a kept allocation).
+    fn formula_in_top(&mut self, id: u64, term: &Term) -> Term {
+        let frame = self.intentions[&id].frames.last().expect("intention has a frame");
+        goal_formula(term, &frame.env, &mut self.spare)
     }
 
     fn top(&self, id: u64) -> &Frame {
