@@ -48,8 +48,10 @@ impl Belief {
 /// (`fact(42, V)`) looks only at the beliefs that could match.
 #[derive(Default, Debug, Clone)]
 pub struct BeliefBase {
-    // Looked up only; iteration goes through `groups`, whose order is insertion order.
-    index: HashMap<Signature, usize>,
+    /// Group numbers by signature: by the functor's symbol (symbols are dense numbers, so
+    /// this is a vector), then by arity in a short list. Looked up only; iteration goes
+    /// through `groups`, whose order is insertion order.
+    index: Vec<Vec<(u32, usize)>>,
     groups: Vec<Group>,
     len: usize,
 }
@@ -374,6 +376,12 @@ impl Group {
 }
 
 impl BeliefBase {
+    /// The number of the group of signature `sig`, if there is one.
+    fn group_of(&self, (functor, arity): Signature) -> Option<usize> {
+        let by_arity = self.index.get(functor.0 as usize)?;
+        by_arity.iter().find(|(a, _)| *a == arity).map(|(_, group)| *group)
+    }
+
     /// Adds a ground belief; false (and no change) if it is already held.
     pub fn add(&mut self, belief: Term) -> bool {
         self.add_annotated(belief, Annots::from([]), false)
@@ -391,11 +399,18 @@ impl BeliefBase {
         let Some(sig) = signature(&belief) else {
             return false;
         };
-        let next = self.groups.len();
-        let group = *self.index.entry(sig).or_insert(next);
-        if group == next {
-            self.groups.push(Group::new());
-        }
+        let group = match self.group_of(sig) {
+            Some(group) => group,
+            None => {
+                let (functor, next) = (sig.0.0 as usize, self.groups.len());
+                if self.index.len() <= functor {
+                    self.index.resize_with(functor + 1, Vec::new);
+                }
+                self.index[functor].push((sig.1, next));
+                self.groups.push(Group::new());
+                next
+            }
+        };
         let group = &mut self.groups[group];
         if let Some(place) = group.place_of(&belief) {
             let held = group.beliefs.get(place);
@@ -418,7 +433,8 @@ impl BeliefBase {
 
     /// Removes the belief with this formula, returning it with its annotations.
     pub fn take(&mut self, belief: &Term) -> Option<Belief> {
-        let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
+        let group = self.group_of(signature(belief)?)?;
+        let group = &mut self.groups[group];
         let place = group.place_of(belief)?;
         self.len -= 1;
         Some(group.remove(place))
@@ -427,7 +443,8 @@ impl BeliefBase {
     /// Removes `annots` from the belief with this formula; when none is left, the belief goes
     /// too (then it is returned).
     pub fn remove_annots(&mut self, belief: &Term, annots: &[Term]) -> Option<Belief> {
-        let group = &mut self.groups[*self.index.get(&signature(belief)?)?];
+        let group = self.group_of(signature(belief)?)?;
+        let group = &mut self.groups[group];
         let place = group.place_of(belief)?;
         let held = group.beliefs.get(place);
         let left: Annots = held.annots.iter().filter(|a| !annots.contains(a)).cloned().collect();
@@ -446,7 +463,7 @@ impl BeliefBase {
 
     /// The beliefs of signature `sig` with their annotations, newest first.
     pub fn beliefs(&self, sig: Signature) -> impl ExactSizeIterator<Item = &Belief> {
-        let group = self.index.get(&sig).map(|&g| &self.groups[g].beliefs);
+        let group = self.group_of(sig).map(|g| &self.groups[g].beliefs);
         static EMPTY: ByPlace = ByPlace::Few(Vec::new());
         group.unwrap_or(&EMPTY).iter().map(|(_, b)| &**b)
     }
@@ -461,7 +478,7 @@ impl BeliefBase {
         env: &Bindings,
         after: Option<Place>,
     ) -> Option<(Place, Arc<Belief>)> {
-        let group = &self.groups[*self.index.get(&signature(pattern)?)?];
+        let group = &self.groups[self.group_of(signature(pattern)?)?];
         let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
         group.next(first, after).map(|(place, belief)| (place, belief.clone()))
     }
@@ -475,14 +492,16 @@ impl BeliefBase {
     ) -> Option<Belief> {
         let (place, belief) = self.find_matching(pattern, env, trail)?;
         drop(belief);
-        let group = &mut self.groups[self.index[&signature(pattern)?]];
+        let group = self.group_of(signature(pattern)?)?;
+        let group = &mut self.groups[group];
         self.len -= 1;
         Some(group.remove(place))
     }
 
     /// Removes the first belief of signature `sig`.
     pub fn take_first(&mut self, sig: Signature) -> Option<Belief> {
-        let group = &mut self.groups[*self.index.get(&sig)?];
+        let group = self.group_of(sig)?;
+        let group = &mut self.groups[group];
         let (place, _) = group.beliefs.iter().next()?;
         self.len -= 1;
         Some(group.remove(place))

@@ -345,7 +345,7 @@ fn open_slots(trigger: &Term) -> Option<Box<[u32]>> {
 fn is_comparison(literal: &Literal) -> bool {
     use crate::symbol::op;
     let Literal::Relation(Term::Struct(s)) = literal else { return false };
-    s.args.len() == 2 && [op::LT, op::LE, op::GT, op::GE, op::EQ, op::NE].contains(&s.functor)
+    s.args.len() == 2 && op::is_comparison(s.functor)
 }
 
 /// Interns and compiles one program's parts.

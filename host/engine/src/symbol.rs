@@ -76,6 +76,11 @@ pub mod op {
     pub fn is_relation(f: Sym) -> bool {
         (GT.0..=UNIFY.0).contains(&f.0) || f == UNIV
     }
+
+    /// Whether `f` compares without binding (`<`, `==`, `\==`, ...; not `=`).
+    pub fn is_comparison(f: Sym) -> bool {
+        (GT.0..=NE.0).contains(&f.0)
+    }
 }
 
 /// A name table.

@@ -125,8 +125,8 @@ fn unify_lists(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> 
 
 fn bind(var: u32, value: Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
     // The occurs check: `X = f(X)` has no finite solution, and would make every later
-    // instantiation recurse forever.
-    if occurs(var, &value, env) {
+    // instantiation recurse forever. (A constant, the usual value, holds no variable.)
+    if !value.is_constant() && occurs(var, &value, env) {
         return false;
     }
     let slot = var as usize;

@@ -109,6 +109,17 @@ impl Agent {
         search: &mut Search<'_>,
         found: &mut Found<'_>,
     ) -> Result<bool, Fault> {
+        let mut goals = goals;
+        // Comparisons bind nothing, so they are checked in a loop, not by recursion: a
+        // context like `counter(C) & C < 10` costs one level, not two.
+        while let Some((Literal::Relation(expr), rest)) = goals.literals.split_first()
+            && is_comparison(expr)
+        {
+            if relation(expr, env, trail, &self.knowledge.symbols) != Some(true) {
+                return Ok(false);
+            }
+            goals = Goals { literals: rest, then: goals.then };
+        }
         let Some((literal, rest)) = goals.literals.split_first() else {
             return match goals.then {
                 Some(then) => self.solve(*then, env, trail, world, search, found),
@@ -294,6 +305,11 @@ impl Agent {
         }
         Ok(())
     }
+}
+
+/// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
+fn is_comparison(expr: &Term) -> bool {
+    matches!(expr, Term::Struct(s) if s.args.len() == 2 && op::is_comparison(s.functor))
 }
 
 /// A literal with every variable moved up by `base`.
