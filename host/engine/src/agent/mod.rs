@@ -436,7 +436,12 @@ impl Agent {
             Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
             None => self.choose_event(),
         };
-        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
+        let event = match event {
+            Some(0) => self.events.pop_front(),
+            Some(i) => self.events.remove(i),
+            None => None,
+        };
+        if let Some(event) = event {
             self.handle(event, env)?;
             worked = true;
         }
@@ -444,7 +449,12 @@ impl Agent {
             Some(a) => self.runnable.iter().position(|r| *r == a),
             None => self.choose_intention(),
         };
-        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
+        let next = match next {
+            Some(0) => self.runnable.pop_front(),
+            Some(i) => self.runnable.remove(i),
+            None => None,
+        };
+        if let Some(id) = next {
             self.execute(id, env)?;
             worked = true;
         }

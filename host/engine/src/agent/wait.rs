@@ -84,6 +84,9 @@ impl Agent {
     /// Wakes the intentions whose `.wait(ms)` is over and fails those whose `.wait` for an
     /// event timed out, in order of id.
     pub(super) fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
+        if self.waiters.is_empty() && self.sleepers.is_empty() {
+            return Ok(());
+        }
         let now = self.clock.ms;
         self.waiters.retain(|id, _| self.intentions.contains_key(id));
         let mut due = Vec::new();
