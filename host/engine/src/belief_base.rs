@@ -483,6 +483,22 @@ impl BeliefBase {
         group.next(first, after).map(|(place, belief)| (place, belief.clone()))
     }
 
+    /// Like [`BeliefBase::next_candidate`], but matches the candidate against `pattern` in
+    /// place (binding `env` when it matches, as [`Belief::matches`]): its place, and whether
+    /// it matched.
+    pub fn next_match(
+        &self,
+        pattern: &Term,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        after: Option<Place>,
+    ) -> Option<(Place, bool)> {
+        let group = &self.groups[self.group_of(signature(pattern)?)?];
+        let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
+        let (place, belief) = group.next(first, after)?;
+        Some((place, belief.matches(pattern, env, trail)))
+    }
+
     /// Removes the first belief matching `pattern`, binding its variables in `env`.
     pub fn take_matching(
         &mut self,

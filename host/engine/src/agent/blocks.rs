@@ -35,7 +35,6 @@ impl Agent {
                 self.post_goal(goal);
                 self.advance(id, env)
             }
-            Step::ReplaceBelief(belief) => self.replace_belief(id, belief, env),
             Step::Internal { name, args } => self.internal_step(id, name, args, env),
             Step::Branch { condition, otherwise } => {
                 let mut bindings = std::mem::take(&mut self.top_mut(id).env);
@@ -107,14 +106,13 @@ impl Agent {
         Where::Body(self.top(id).plan, what)
     }
 
-    /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes.
-    fn replace_belief(
+    /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes (`belief` instantiated).
+    pub(super) fn replace_belief(
         &mut self,
         id: u64,
-        belief: &Term,
+        belief: Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let belief = self.formula_in_top(id, belief);
         let ground = self.check_size(&belief, id)?;
         let Some(sig) = crate::belief_base::signature(&belief) else {
             return self.fail(id, format!("-+{}: not a belief", self.show(&belief)), None, env);

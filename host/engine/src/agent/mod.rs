@@ -793,11 +793,23 @@ impl Agent {
         };
         let frame = intention.frames.last().expect("a runnable intention has a plan");
         let plan: &Plan = &self.program.plans[frame.plan as usize];
-        // The usual step, a subgoal, reads its goal only to build the event's formula: no
-        // need to hold on to the body.
-        if let Some(Step::Achieve(goal)) = plan.body.get(frame.pc) {
-            let atom = goal_formula(goal, &frame.env, &mut self.spare);
-            return self.post_subgoal(id, TriggerKind::Achieve, atom, env);
+        // The usual steps read their term only to build a formula: no need to hold on to
+        // the body while they run.
+        match plan.body.get(frame.pc) {
+            Some(Step::Achieve(goal)) => {
+                let atom = goal_formula(goal, &frame.env, &mut self.spare);
+                return self.post_subgoal(id, TriggerKind::Achieve, atom, env);
+            }
+            Some(Step::AddBelief { belief, last }) => {
+                let last = *last;
+                let belief = goal_formula(belief, &frame.env, &mut self.spare);
+                return self.add_belief(id, belief, last, env);
+            }
+            Some(Step::ReplaceBelief(belief)) => {
+                let belief = goal_formula(belief, &frame.env, &mut self.spare);
+                return self.replace_belief(id, belief, env);
+            }
+            _ => {}
         }
         let body = plan.body.clone();
         let Some(step) = body.get(frame.pc) else {
@@ -805,20 +817,10 @@ impl Agent {
         };
         match step {
             Step::Act { id: action, args } => self.act(id, *action, args, env)?,
-            Step::Achieve(_) => unreachable!("run above"),
-            Step::Test(pattern) => self.test(id, pattern, env)?,
-            Step::AddBelief { belief, last } => {
-                let belief = self.formula_in_top(id, belief);
-                if !self.check_size(&belief, id)? {
-                    let shown = belief.show(&self.knowledge.symbols);
-                    return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
-                }
-                let (belief, annots) = self.knowledge.sourced(belief, Source::Agent);
-                self.knowledge.add_with(belief, annots, *last);
-                if !self.raise_belief_events_in(Some(id)) {
-                    self.advance(id, env)?;
-                }
+            Step::Achieve(_) | Step::AddBelief { .. } | Step::ReplaceBelief(_) => {
+                unreachable!("run above")
             }
+            Step::Test(pattern) => self.test(id, pattern, env)?,
             Step::DelBelief(pattern) => {
                 let mut frame_env = std::mem::take(&mut self.top_mut(id).env);
                 let pattern = instantiate(pattern, &frame_env);
@@ -845,10 +847,24 @@ impl Agent {
         Ok(())
     }
 
-    /// `term` instantiated in intention `id`'s top frame (a flat formula in a kept allocation).
-    fn formula_in_top(&mut self, id: u64, term: &Term) -> Term {
-        let frame = self.intentions[&id].frames.last().expect("intention has a frame");
-        goal_formula(term, &frame.env, &mut self.spare)
+    /// `+b` (`+>b` if `last`), `belief` instantiated.
+    fn add_belief(
+        &mut self,
+        id: u64,
+        belief: Term,
+        last: bool,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        if !self.check_size(&belief, id)? {
+            let shown = belief.show(&self.knowledge.symbols);
+            return self.fail(id, format!("+{shown}: belief is not ground"), None, env);
+        }
+        let (belief, annots) = self.knowledge.sourced(belief, Source::Agent);
+        self.knowledge.add_with(belief, annots, last);
+        if !self.raise_belief_events_in(Some(id)) {
+            self.advance(id, env)?;
+        }
+        Ok(())
     }
 
     fn top(&self, id: u64) -> &Frame {

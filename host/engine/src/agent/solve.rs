@@ -222,32 +222,40 @@ impl Agent {
         search: &mut Search<'_>,
         found: &mut Found<'_>,
     ) -> Result<bool, Fault> {
-        // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it.
-        let mut pattern = deref(pattern, env).clone();
-        // Arguments that are expressions (`fact(C mod 10000, V)`) are evaluated first, as
-        // Jason does.
-        if pattern
-            .args()
-            .iter()
-            .any(|a| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor)))
-        {
-            pattern = instantiate(&pattern, env);
-        }
-        if let Some(formula) = formula(&pattern) {
+        // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it;
+        // arguments that are expressions (`fact(C mod 10000, V)`) are evaluated first, as
+        // Jason does. Otherwise the pattern is used as it is, not copied.
+        let evaluated;
+        let pattern = match pattern {
+            Term::Var(_) => {
+                evaluated = deref(pattern, env).clone();
+                &evaluated
+            }
+            _ => pattern,
+        };
+        let arithmetic = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
+        let instantiated;
+        let pattern = if pattern.args().iter().any(arithmetic) {
+            instantiated = instantiate(pattern, env);
+            &instantiated
+        } else {
+            pattern
+        };
+        if let Some(formula) = formula(pattern) {
             let goals = Goals { literals: &formula, then: Some(&next) };
             return self.solve(goals, env, trail, world, search, found);
         }
-        let Some(sig) = signature(&pattern) else { return Ok(false) };
+        let Some(sig) = signature(pattern) else { return Ok(false) };
         let mark = trail.len();
         let mut after = None;
-        while let Some((place, belief)) =
-            self.knowledge.beliefs.next_candidate(&pattern, env, after)
+        // Each candidate is matched while the belief base is borrowed, so the belief is not
+        // copied out; only the search that goes on needs the agent.
+        while let Some((place, matched)) =
+            self.knowledge.beliefs.next_match(pattern, env, trail, after)
         {
             after = Some(place);
             self.count_match(search.at)?;
-            if belief.matches(&pattern, env, trail)
-                && self.solve(next, env, trail, world, search, found)?
-            {
+            if matched && self.solve(next, env, trail, world, search, found)? {
                 return Ok(true);
             }
             undo(env, trail, mark);
