@@ -277,7 +277,7 @@ impl Agent {
             env.resize(env.len() + rule.vars as usize, None);
             let rename = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
             let head = rename(&rule.head);
-            if unify(&pattern, &head, env, trail) {
+            if unify(pattern, &head, env, trail) {
                 let body: Vec<Literal> =
                     rule.body.iter().map(|l| rename_literal(l, base)).collect();
                 search.depth += 1;
