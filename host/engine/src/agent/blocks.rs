@@ -47,7 +47,7 @@ impl Agent {
             Step::LoopEnter => {
                 let top = self.top_mut(id);
                 let start = top.env.clone();
-                top.loops.push(Loop { start, solutions: VecDeque::new() });
+                top.loops().push(Loop { start, solutions: VecDeque::new() });
                 self.advance(id, env)
             }
             Step::WhileTest { condition, exit } => {
@@ -62,12 +62,12 @@ impl Agent {
                 let place = self.place(id, "a `for` condition");
                 let solutions = self.solve_all(condition, &mut bindings, env, place)?;
                 let top = self.top_mut(id);
-                top.loops.last_mut().expect("entered").solutions = solutions.into();
+                top.innermost().solutions = solutions.into();
                 self.advance(id, env)
             }
             Step::ForNext { exit } => {
                 let top = self.top_mut(id);
-                match top.loops.last_mut().expect("entered").solutions.pop_front() {
+                match top.innermost().solutions.pop_front() {
                     Some(solution) => {
                         top.env = solution;
                         self.advance(id, env)
@@ -77,7 +77,7 @@ impl Agent {
             }
             Step::LoopExit => {
                 let top = self.top_mut(id);
-                let done = top.loops.pop().expect("entered");
+                let done = top.loops().pop().expect("entered");
                 // Bindings made inside the loop stay inside it; slots added since remain
                 // (terms may refer to them) but unbound.
                 let size = top.env.len();
@@ -90,10 +90,11 @@ impl Agent {
     }
 
     /// The bindings of the innermost loop's start, as a fresh copy (slots added since kept).
-    fn loop_start(&self, id: u64) -> Bindings {
-        let top = self.top(id);
-        let mut start = top.loops.last().expect("entered").start.clone();
-        start.resize(top.env.len().max(start.len()), None);
+    fn loop_start(&mut self, id: u64) -> Bindings {
+        let top = self.top_mut(id);
+        let size = top.env.len();
+        let mut start = top.innermost().start.clone();
+        start.resize(size.max(start.len()), None);
         start
     }
 

@@ -82,9 +82,9 @@ impl Agent {
                     plan: 0,
                     pc: 0,
                     env: Vec::new(),
-                    links: Vec::new(),
+                    links: Box::new([]),
                     result: None,
-                    loops: Vec::new(),
+                    loops: None,
                 };
                 let caller = intention.frames.last_mut().unwrap_or(&mut scratch);
                 let goal = export(&plan.trigger, plan.vars, &frame.links, &frame.env, caller);

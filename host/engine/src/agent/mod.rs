@@ -61,12 +61,25 @@ struct Frame {
     /// Slots `0..vars` are the plan's variables, the next `links.len()` the event's (slot
     /// `vars + i` stands for the caller's slot `links[i]`), and anything after that fresh.
     env: Bindings,
-    links: Vec<u32>,
+    links: Box<[u32]>,
     /// Set when this plan replaced a finished caller (tail call): the caller's result, which
     /// flows back instead of this plan's own trigger.
     result: Option<Term>,
-    /// Loops entered and not yet left, innermost last.
-    loops: Vec<Loop>,
+    /// Loops entered and not yet left, innermost last; out of line, since few plans have
+    /// loops and a frame is moved around at every step.
+    loops: Option<Box<Vec<Loop>>>,
+}
+
+impl Frame {
+    /// The loops under way, for entering or leaving one.
+    fn loops(&mut self) -> &mut Vec<Loop> {
+        self.loops.get_or_insert_with(Default::default)
+    }
+
+    /// The innermost loop under way.
+    fn innermost(&mut self) -> &mut Loop {
+        self.loops().last_mut().expect("a loop was entered")
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -622,15 +635,9 @@ impl Agent {
                 continue;
             };
             if self.context_holds(id, &mut bindings, env)? {
-                let links = links.to_vec();
-                let frame = Frame {
-                    plan: id,
-                    pc: 0,
-                    env: bindings,
-                    links,
-                    result: None,
-                    loops: Vec::new(),
-                };
+                let links = links.into();
+                let frame =
+                    Frame { plan: id, pc: 0, env: bindings, links, result: None, loops: None };
                 if !every {
                     return Ok(Some(frame));
                 }
