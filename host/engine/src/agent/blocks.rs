@@ -253,7 +253,7 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let mut targets = Vec::new();
-        for (&i, intention) in &self.intentions {
+        for (&i, intention) in self.intentions.iter() {
             let position = intention.frames.iter().position(|frame| {
                 let plan = &self.program.plans[frame.plan as usize];
                 let pursued = instantiate(&plan.trigger, &frame.env);

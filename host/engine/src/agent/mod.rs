@@ -2,6 +2,7 @@
 
 mod blocks;
 mod failure;
+mod intentions;
 mod interface;
 mod internal;
 mod selection;
@@ -189,7 +190,7 @@ pub struct Agent {
     matches: usize,
     program: Program,
     events: VecDeque<Event>,
-    intentions: BTreeMap<u64, Intention>,
+    intentions: intentions::Intentions,
     runnable: VecDeque<u64>,
     /// Durative actions under way: ticket -> (intention, the action as traced).
     pending_actions: BTreeMap<u64, (u64, String)>,
@@ -248,7 +249,7 @@ impl Agent {
             matches: 0,
             program,
             events: VecDeque::new(),
-            intentions: BTreeMap::new(),
+            intentions: Default::default(),
             runnable: VecDeque::new(),
             pending_actions: BTreeMap::new(),
             next_id: 1,
