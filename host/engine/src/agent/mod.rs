@@ -67,7 +67,8 @@ struct Frame {
     /// flows back instead of this plan's own trigger.
     result: Option<Term>,
     /// Loops entered and not yet left, innermost last; out of line, since few plans have
-    /// loops and a frame is moved around at every step.
+    /// loops and a frame is moved around at every step (one word here, not three).
+    #[allow(clippy::box_collection)]
     loops: Option<Box<Vec<Loop>>>,
 }
 
