@@ -586,8 +586,11 @@ impl Agent {
             // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
             self.notify_waiters(op, TriggerKind::Belief, &belief);
             if !relevant {
-                // A removed belief nothing reacts to: its formula can hold the next one.
-                self.spare.recycle(belief);
+                // A removed belief nothing reacts to: its formula can hold the next one. (An
+                // added one is held by the belief base.)
+                if op == TriggerOp::Del {
+                    self.spare.recycle(belief);
+                }
                 continue;
             }
             self.detail(|me| Trace::Event(me.show_event(op, TriggerKind::Belief, &belief)));

@@ -47,10 +47,15 @@ impl Agent {
 
     /// An event happened: every intention waiting for one like it goes on, with the event's
     /// bindings.
+    #[inline]
     pub(super) fn notify_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
-        if self.waiters.is_empty() {
-            return;
+        if !self.waiters.is_empty() {
+            self.wake_waiters(op, kind, atom);
         }
+    }
+
+    /// [`Agent::notify_waiters`] when someone waits.
+    fn wake_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
         let matching: Vec<u64> = (self.waiters.iter())
             .filter(|(_, w)| (w.op, w.kind) == (op, kind))
             .map(|(id, _)| *id)
