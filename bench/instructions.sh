@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Instructions the engine executes per unit of work on each reference program, counted by
+# callgrind: unlike a wall clock, the count does not drift with the machine, so it is the fair
+# A/B between two versions of the engine (docs/performance.md, "What each change bought").
+#
+# Each program runs twice, at its size and at twice that; the difference, divided by the extra
+# work, leaves out start-up, parsing and setup. (The engine bench also runs each program at a
+# tenth of its size, as its baseline: 1.1 times the work per run, counted in.)
+#
+#   bench/instructions.sh [PROGRAM...]    default: all six
+set -euo pipefail
+
+case "${1:-}" in
+-h | --help)
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    exit 0
+    ;;
+esac
+if ! command -v valgrind >/dev/null; then
+    echo "instructions: valgrind is required (apt install valgrind)" >&2
+    exit 2
+fi
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export CARGO_PROFILE_BENCH_DEBUG=line-tables-only
+binary=$(cargo bench -p profeta-bench --bench engine --no-run --message-format=json 2>/dev/null |
+    python3 -c 'import json, sys
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "engine" and m.get("executable"):
+        print(m["executable"])')
+if [ -z "$binary" ]; then
+    echo "instructions: could not build the engine bench (cargo bench -p profeta-bench --bench engine)" >&2
+    exit 1
+fi
+
+# Sizes that keep one callgrind run to a few seconds.
+declare -A size=([count]=20000 [churn]=20000 [query]=12000 [plans]=20 [plans_same]=3 [concurrent]=2000)
+programs=("$@")
+[ ${#programs[@]} -gt 0 ] || programs=(count churn query plans plans_same concurrent)
+
+# Instructions executed by one run, and the work it did at the given size.
+run() {
+    local out
+    out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$binary" "$1" --size "$2" 2>&1)
+    local refs work
+    refs=$(echo "$out" | sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,)
+    work=$(echo "$out" | awk -v p="$1" '$1 == p { print $2 }')
+    echo "$refs $work"
+}
+
+printf '%-11s %12s %16s\n' program work instructions/op
+for program in "${programs[@]}"; do
+    n=${size[$program]:-}
+    if [ -z "$n" ]; then
+        echo "instructions: unknown program \`$program\` (count, churn, query, plans, plans_same, concurrent)" >&2
+        exit 2
+    fi
+    read -r small work_small < <(run "$program" "$n")
+    read -r large work_large < <(run "$program" $((2 * n)))
+    # Each run is the program at its size plus at a tenth of it.
+    per_op=$(python3 -c "print(round(($large - $small) / (1.1 * ($work_large - $work_small))))")
+    printf '%-11s %12s %16s\n' "$program" "$work_small" "$per_op"
+done
