@@ -325,6 +325,10 @@ impl Program {
 
     /// The rules whose head has signature `sig`, in source order.
     pub fn rules(&self, sig: Signature) -> &[Rule] {
+        // Most programs have none: no need to hash.
+        if self.rules.is_empty() {
+            return &[];
+        }
         self.rules.get(&sig).map_or(&[], Vec::as_slice)
     }
 }

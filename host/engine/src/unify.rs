@@ -151,6 +151,7 @@ fn occurs(var: u32, term: &Term, env: &Bindings) -> bool {
 }
 
 /// Unbinds everything bound since the trail had length `mark`.
+#[inline]
 pub fn undo(env: &mut Bindings, trail: &mut Vec<u32>, mark: usize) {
     for var in trail.drain(mark..) {
         env[var as usize] = None;

@@ -6,7 +6,7 @@
 //! slots; a rule's variables get fresh slots above them for the time the rule is in use.
 
 use super::{Agent, Environment, Fault};
-use crate::belief_base::signature;
+use crate::belief_base::{Place, signature};
 use crate::program::{Conjunction, Literal};
 use crate::symbol::op;
 use crate::term::Term;
@@ -66,6 +66,9 @@ impl Agent {
         world: &mut dyn Environment,
         at: Where<'_>,
     ) -> Result<bool, Fault> {
+        if let Some(found) = self.solve_beliefs_and_comparisons(literals, env, at) {
+            return found;
+        }
         // The bindings stay; the record of them is only needed while searching.
         let mut trail = self.spare.trail();
         let mut search = Search::new(at);
@@ -75,6 +78,110 @@ impl Agent {
             });
         self.spare.trail = trail;
         found
+    }
+
+    /// The usual context, `counter(C) & C < 10 & fact(C, V)`: beliefs that no rule defines,
+    /// and comparisons. Its first solution is found by a loop that backtracks over the
+    /// candidate beliefs exactly as the general search does (same order, same candidates
+    /// counted), without the search's recursion and continuations. `None` when `literals` are
+    /// not of that shape.
+    fn solve_beliefs_and_comparisons(
+        &mut self,
+        literals: &[Literal],
+        env: &mut Bindings,
+        at: Where<'_>,
+    ) -> Option<Result<bool, Fault>> {
+        if !literals.iter().all(|l| self.plain_literal(l)) {
+            return None;
+        }
+        let mut trail = self.spare.trail();
+        let found = self.backtrack(literals, env, &mut trail, at);
+        if found.as_ref().is_ok_and(|found| !found) {
+            undo(env, &mut trail, 0);
+        }
+        self.spare.trail = trail;
+        Some(found)
+    }
+
+    /// Whether [`Agent::solve_beliefs_and_comparisons`] can solve `literal`.
+    fn plain_literal(&self, literal: &Literal) -> bool {
+        match literal {
+            Literal::Relation(e) => is_comparison(e),
+            Literal::Belief(pattern @ (Term::Struct(_) | Term::Atom(_))) => {
+                !is_formula(pattern)
+                    && signature(pattern).is_some_and(|sig| self.program.rules(sig).is_empty())
+            }
+            _ => false,
+        }
+    }
+
+    /// The loop of [`Agent::solve_beliefs_and_comparisons`].
+    fn backtrack(
+        &mut self,
+        literals: &[Literal],
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        at: Where<'_>,
+    ) -> Result<bool, Fault> {
+        /// A belief literal being tried: which one, the last candidate tried, the trail before
+        /// it, and its pattern if arguments had to be evaluated first.
+        struct Choice {
+            literal: usize,
+            after: Option<Place>,
+            mark: usize,
+            evaluated: Option<Term>,
+        }
+        let arithmetic = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
+        let mut choices: smallvec::SmallVec<[Choice; 4]> = smallvec::SmallVec::new();
+        let mut i = 0;
+        loop {
+            // Forward: comparisons are checked, a belief literal opens a choice.
+            let retry = match literals.get(i) {
+                None => return Ok(true),
+                Some(Literal::Relation(e)) => {
+                    if relation(e, env, trail, &self.knowledge.symbols) == Some(true) {
+                        i += 1;
+                        continue;
+                    }
+                    false
+                }
+                Some(Literal::Belief(pattern)) => {
+                    // Arguments that are expressions are evaluated when the literal is reached.
+                    let evaluated =
+                        pattern.args().iter().any(arithmetic).then(|| instantiate(pattern, env));
+                    choices.push(Choice { literal: i, after: None, mark: trail.len(), evaluated });
+                    true
+                }
+                Some(_) => unreachable!("checked by plain_literal"),
+            };
+            if !retry && choices.is_empty() {
+                return Ok(false);
+            }
+            // The newest choice takes its next candidate; one with none left is dropped and
+            // the one before it tries its next.
+            loop {
+                let Some(choice) = choices.last_mut() else { return Ok(false) };
+                undo(env, trail, choice.mark);
+                let Literal::Belief(pattern) = &literals[choice.literal] else {
+                    unreachable!("choices are belief literals")
+                };
+                let pattern = choice.evaluated.as_ref().unwrap_or(pattern);
+                let beliefs = &self.knowledge.beliefs;
+                match beliefs.next_match(pattern, env, trail, choice.after) {
+                    None => {
+                        choices.pop();
+                    }
+                    Some((place, matched)) => {
+                        choice.after = Some(place);
+                        i = choice.literal + 1;
+                        self.count_match(at)?;
+                        if matched {
+                            break;
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Every solution of `literals` in `env`, each as the frame's bindings; `env` is left as
@@ -337,6 +444,16 @@ fn rename_literal(literal: &Literal, base: u32) -> Literal {
         }
         Literal::Not(c) => Literal::Not(all(c)),
         Literal::Or(alternatives) => Literal::Or(alternatives.iter().map(all).collect()),
+    }
+}
+
+/// Whether [`formula`] would take `term` apart (without building the literals).
+fn is_formula(term: &Term) -> bool {
+    let Term::Struct(s) = term else { return false };
+    match (s.functor, s.args.len()) {
+        (op::AND | op::OR, 2) | (op::NOT, 1) => true,
+        (f, 2) => op::is_relation(f),
+        _ => false,
     }
 }
 

@@ -1,0 +1,85 @@
+//! Contexts of beliefs and comparisons are solved by a loop of their own (the common case),
+//! everything else by the general search: both must find the same first solution, after the
+//! same candidates. Each program here runs twice, once as written and once with a literal the
+//! loop does not take (`not absent`), which sends the same context to the general search.
+
+use profeta_engine::{
+    ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
+};
+
+struct NoWorld;
+
+impl Environment for NoWorld {
+    fn act(&mut self, _: &mut Knowledge, _: ActionRequest<'_>) -> Result<Outcome, Fault> {
+        unreachable!("these programs call no actions")
+    }
+    fn guard(&mut self, _: &mut Knowledge, _: u32, _: &[Term]) -> Result<bool, Fault> {
+        unreachable!("these programs have no Rust guards")
+    }
+}
+
+/// What `source` prints, or the fault that stopped it, within `quotas`.
+fn run(source: &str, quotas: Quotas) -> Result<Vec<String>, String> {
+    let program = profeta_syntax::parse_agent(source).expect("the program parses");
+    let mut agent = Agent::with_quotas("test", &program, quotas).expect("a valid program");
+    let mut printed = Vec::new();
+    for _ in 0..1_000 {
+        agent.cycle(&mut NoWorld).map_err(|fault| fault.0)?;
+        for entry in agent.take_trace() {
+            if let Trace::Print(line) = entry {
+                printed.push(line);
+            }
+        }
+        if agent.is_finished() {
+            break;
+        }
+    }
+    Ok(printed)
+}
+
+/// `source` as written, and with every `CONTEXT_END` marker turned into `& not absent`.
+fn both_ways(
+    source: &str,
+    quotas: Quotas,
+) -> (Result<Vec<String>, String>, Result<Vec<String>, String>) {
+    let plain = source.replace(" CONTEXT_END", "");
+    let general = source.replace(" CONTEXT_END", " & not absent");
+    (run(&plain, quotas.clone()), run(&general, quotas))
+}
+
+const BACKTRACKING: &str = r#"
+p(1). p(2). p(3).
+q(2, a). q(3, b). q(3, c).
+fact(0, zero). fact(1, one). fact(2, two).
+!go.
++!go <- !pair; !none; !evaluated; !counted.
++!pair : p(X) & q(X, Y) & Y \== a CONTEXT_END <- .print(pair(X, Y)).
++!none : p(X) & X > 2 & q(X, Y) & Y == d CONTEXT_END <- .print(wrong).
++!none <- .print(none).
++!evaluated : p(X) & X > 1 & fact(X mod 2, N) CONTEXT_END <- .print(evaluated(X, N)).
++!counted : p(X) & X >= 3 CONTEXT_END <- .print(counted(X)).
+"#;
+
+#[test]
+fn the_loop_and_the_general_search_find_the_same_first_solution() {
+    let (plain, general) = both_ways(BACKTRACKING, Quotas::default());
+    let expected = ["pair(3,b)", "none", "evaluated(2,zero)", "counted(3)"];
+    assert_eq!(plain.as_deref(), Ok(&expected.map(String::from)[..]));
+    assert_eq!(plain, general);
+}
+
+#[test]
+fn the_loop_counts_the_beliefs_it_tries_as_the_general_search_does() {
+    // `p(X) & X > 4` tries all five beliefs before it finds p(5).
+    let source =
+        "p(1). p(2). p(3). p(4). p(5).\n!go.\n+!go : p(X) & X > 4 CONTEXT_END <- .print(X).";
+    let within = Quotas { matches_per_cycle: 5, ..Quotas::default() };
+    let (plain, general) = both_ways(source, within);
+    assert_eq!(plain.as_deref(), Ok(&["5".to_string()][..]));
+    assert_eq!(plain, general);
+    let over = Quotas { matches_per_cycle: 4, ..Quotas::default() };
+    let (plain, general) = both_ways(source, over);
+    let fault = plain.expect_err("five beliefs tried, four allowed");
+    assert!(fault.contains("beliefs tried in contexts in one cycle"), "{fault}");
+    assert!(general.is_err());
+}
