@@ -514,6 +514,30 @@ impl BeliefBase {
         Some(group.remove(place))
     }
 
+    /// `-+b` in place: the first belief of signature `sig` gives its slot to `belief`, when
+    /// that is the same as removing it and adding `belief` first (a small group, where nothing
+    /// else holds the slot, and `belief` not held further on). The removed belief, or what was
+    /// given back when it cannot be done so.
+    pub fn replace_first(
+        &mut self,
+        sig: Signature,
+        belief: Term,
+        annots: Annots,
+    ) -> Result<Belief, (Term, Annots)> {
+        let Some(group) = self.group_of(sig) else { return Err((belief, annots)) };
+        let group = &mut self.groups[group];
+        let ByPlace::Few(few) = &mut group.beliefs else { return Err((belief, annots)) };
+        if group.indexed || few.iter().skip(1).any(|(_, b)| b.term == belief) {
+            return Err((belief, annots));
+        }
+        let Some(held) = few.first_mut().and_then(|(_, b)| Arc::get_mut(b)) else {
+            return Err((belief, annots));
+        };
+        let term = std::mem::replace(&mut held.term, belief);
+        let annots = std::mem::replace(&mut held.annots, annots);
+        Ok(Belief { term, annots })
+    }
+
     /// Removes the first belief of signature `sig`.
     pub fn take_first(&mut self, sig: Signature) -> Option<Belief> {
         let group = self.group_of(sig)?;
@@ -623,6 +647,40 @@ mod tests {
         let mut expected: Vec<Term> = (5..20).rev().map(b).collect();
         expected.extend([b(3), b(2), b(4)]);
         assert_eq!(order(&bb), expected, "the same order once grown");
+    }
+
+    /// `-+b` in place leaves the group as removing the first belief and adding the new one
+    /// first does, or declines (a belief held further on, a large group).
+    #[test]
+    fn replacing_in_place_is_removing_then_adding() {
+        let mut symbols = Symbols::default();
+        let p = symbols.intern("p");
+        let b = |i: i64| Term::structure(p, vec![Term::Int(i)]);
+        let annots = || Annots::from([Term::Atom(p)]);
+        let (mut in_place, mut by_hand) = (BeliefBase::default(), BeliefBase::default());
+        for i in [1, 2, 3] {
+            assert!(in_place.add_last(b(i)) && by_hand.add_last(b(i)));
+        }
+        let order = |bb: &BeliefBase| -> Vec<Term> { bb.candidates((p, 1)).cloned().collect() };
+        for new in [7, 7, 2, 8] {
+            let removed = match in_place.replace_first((p, 1), b(new), annots()) {
+                Ok(removed) => Some(removed),
+                Err((belief, annots)) => {
+                    let removed = in_place.take_first((p, 1));
+                    in_place.add_annotated(belief, annots, false);
+                    removed
+                }
+            };
+            let expected = by_hand.take_first((p, 1));
+            by_hand.add_annotated(b(new), annots(), false);
+            assert_eq!(removed, expected, "-+p({new}) removes the same belief");
+            assert_eq!(order(&in_place), order(&by_hand), "after -+p({new})");
+        }
+        // p(2) is held behind the first: not in place.
+        assert!(in_place.replace_first((p, 1), b(3), annots()).is_err());
+        let mut large = BeliefBase::default();
+        (0..20).for_each(|i| assert!(large.add(b(i))));
+        assert!(large.replace_first((p, 1), b(99), annots()).is_err(), "an indexed group");
     }
 
     /// Past [`INDEX_FROM`] beliefs a group is indexed: lookups by first argument, removal by

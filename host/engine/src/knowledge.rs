@@ -161,6 +161,27 @@ impl Knowledge {
         }
     }
 
+    /// `-+b`: removes the first belief of `belief`'s signature `sig` (recording `-b`), then
+    /// adds `belief` first (recording `+b`); in the removed one's place when that is the same.
+    pub(crate) fn replace_first(
+        &mut self,
+        sig: crate::belief_base::Signature,
+        belief: Term,
+        annots: Annots,
+    ) {
+        match self.beliefs.replace_first(sig, belief.clone(), annots.clone()) {
+            Ok(removed) => {
+                self.record_removal(removed);
+                self.added += 1;
+                self.changes.push(Change { op: TriggerOp::Add, belief, annots });
+            }
+            Err((belief, annots)) => {
+                self.remove_first(sig);
+                self.add_with(belief, annots, false);
+            }
+        }
+    }
+
     fn record_removal(&mut self, removed: crate::belief_base::Belief) {
         let (belief, annots) = (removed.term, removed.annots);
         self.changes.push(Change { op: TriggerOp::Del, belief, annots });

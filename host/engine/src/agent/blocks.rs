@@ -126,9 +126,8 @@ impl Agent {
                 env,
             );
         }
-        self.knowledge.remove_first(sig);
         let (belief, annots) = self.knowledge.sourced(belief, crate::Source::Agent);
-        self.knowledge.add_with(belief, annots, false);
+        self.knowledge.replace_first(sig, belief, annots);
         if !self.raise_belief_events_in(Some(id)) {
             self.advance(id, env)?;
         }
