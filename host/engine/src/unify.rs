@@ -352,6 +352,7 @@ fn int_arithmetic(functor: Sym, x: i64, y: i64) -> Option<Term> {
 /// Evaluates a relational expression, binding variables for `=`. `None` means the term is not
 /// a relation the engine knows, or an operand is still an unbound variable. Like Jason, the
 /// ordering covers every term ([`order`]), so `b > a` and `"x" < f(1)` have answers.
+#[inline]
 pub fn relation(
     expr: &Term,
     env: &mut Bindings,
@@ -360,7 +361,7 @@ pub fn relation(
 ) -> Option<bool> {
     let Term::Struct(s) = expr else { return None };
     let [lhs, rhs] = &s.args[..] else { return None };
-    // Two integers, the usual loop bound, compare as they are.
+    // Two integers, the usual loop bound, compare as they are (inlined where it is asked).
     if let (Term::Int(x), Term::Int(y)) = (deref(lhs, env), deref(rhs, env)) {
         let (x, y) = (*x, *y);
         match s.functor {
@@ -373,8 +374,20 @@ pub fn relation(
             _ => {}
         }
     }
+    relation_of_terms(s.functor, lhs, rhs, env, trail, symbols)
+}
+
+/// [`relation`] beyond two integers.
+fn relation_of_terms(
+    functor: Sym,
+    lhs: &Term,
+    rhs: &Term,
+    env: &mut Bindings,
+    trail: &mut Vec<u32>,
+    symbols: &Symbols,
+) -> Option<bool> {
     let (l, r) = (instantiate(lhs, env), instantiate(rhs, env));
-    if s.functor == op::UNIFY {
+    if functor == op::UNIFY {
         return Some(unify(&l, &r, env, trail));
     }
     if !l.is_ground() || !r.is_ground() {
@@ -382,7 +395,7 @@ pub fn relation(
     }
     let order = order(&l, &r, symbols);
     use std::cmp::Ordering::*;
-    Some(match s.functor {
+    Some(match functor {
         op::EQ => order == Equal,
         op::NE => order != Equal,
         op::GT => order == Greater,
