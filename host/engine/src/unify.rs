@@ -22,6 +22,7 @@ pub fn deref<'a>(mut term: &'a Term, env: &'a Bindings) -> &'a Term {
 
 /// Unifies `a` and `b` (both in `env`'s variable space), recording every new binding in
 /// `trail` so that a caller can [`undo`] a failed attempt.
+#[inline]
 pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
     // Two formulas given as they are (not reached through a binding) can be walked without
     // holding on to them: `env` does not own them.
@@ -29,8 +30,13 @@ pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bo
         return s.functor == t.functor
             && s.args.len() == t.args.len()
             && (Arc::ptr_eq(s, t)
-                || s.args.iter().zip(t.args.iter()).all(|(x, y)| unify(x, y, env, trail)));
+                || s.args.iter().zip(t.args.iter()).all(|(x, y)| unify_terms(x, y, env, trail)));
     }
+    unify_terms(a, b, env, trail)
+}
+
+/// [`unify`] past two formulas given directly.
+fn unify_terms(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
     let (da, db) = (deref(a, env), deref(b, env));
     // The common cases first, without copying anything but what gets bound.
     match (da, db) {
