@@ -118,7 +118,11 @@ struct Spare {
 
 impl Spare {
     /// Bindings with `slots` unbound slots.
+    #[inline]
     fn bindings(&mut self, slots: usize) -> Bindings {
+        if slots == 0 {
+            return Bindings::new();
+        }
         let mut env = self.envs.pop().unwrap_or_default();
         env.resize(slots, None);
         env
@@ -145,6 +149,7 @@ impl Spare {
 
     /// Keeps `atom`'s allocation if nothing else holds it (an event's formula, once its plan
     /// has copied what it needs).
+    #[inline]
     fn recycle(&mut self, atom: Term) {
         if let Term::Struct(mut held) = atom
             && self.formulas.len() < 16
@@ -156,8 +161,9 @@ impl Spare {
     }
 
     /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
+    #[inline]
     fn keep(&mut self, mut env: Bindings) {
-        if self.envs.len() < 16 {
+        if env.capacity() > 0 && self.envs.len() < 16 {
             env.clear();
             self.envs.push(env);
         }
@@ -517,19 +523,27 @@ impl Agent {
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
+    #[inline]
     fn check_quotas(&mut self, place: &str) -> Result<(), Fault> {
-        if let Some(fault) = self.breach.take() {
-            return Err(fault);
-        }
         let q = &self.quotas;
         // The usual case, every count well within its limit, without building the list.
-        if self.events.len() <= q.events
+        if self.breach.is_none()
+            && self.events.len() <= q.events
             && self.intentions.len() <= q.intentions
             && self.knowledge.beliefs.len() <= q.beliefs
             && self.knowledge.added <= q.beliefs_per_cycle
         {
             return Ok(());
         }
+        self.quota_exceeded(place)
+    }
+
+    /// The fault [`Agent::check_quotas`] found.
+    fn quota_exceeded(&mut self, place: &str) -> Result<(), Fault> {
+        if let Some(fault) = self.breach.take() {
+            return Err(fault);
+        }
+        let q = &self.quotas;
         let counts = [
             ("pending events", self.events.len(), q.events),
             ("live intentions", self.intentions.len(), q.intentions),
@@ -544,7 +558,17 @@ impl Agent {
 
     /// Faults if `term`, which intention `id` is about to store or post, is over the size
     /// quota; otherwise says whether it is ground.
+    #[inline]
     fn check_size(&self, term: &Term, id: u64) -> Result<bool, Fault> {
+        // A constant, the usual atom goal, is within any quota.
+        if term.is_constant() && self.quotas.term_nodes >= 1 && self.quotas.term_depth >= 1 {
+            return Ok(true);
+        }
+        self.check_extent(term, id)
+    }
+
+    /// [`Agent::check_size`] for a term that has parts.
+    fn check_extent(&self, term: &Term, id: u64) -> Result<bool, Fault> {
         let (nodes, depth) = (self.quotas.term_nodes, self.quotas.term_depth);
         let place = || format!(" in `{}`", self.program.plans[self.top(id).plan as usize].source);
         match term.extent(nodes, depth) {
