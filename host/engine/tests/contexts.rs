@@ -1,7 +1,9 @@
-//! Contexts of beliefs and comparisons are solved by a loop of their own (the common case),
-//! everything else by the general search: both must find the same first solution, after the
-//! same candidates. Each program here runs twice, once as written and once with a literal the
-//! loop does not take (`not absent`), which sends the same context to the general search.
+//! The engine's fast paths against its general ones. Contexts of beliefs and comparisons are
+//! solved by a loop of their own (the common case), everything else by the general search:
+//! both must find the same first solution, after the same candidates; each such program runs
+//! twice, once as written and once with a literal the loop does not take (`not absent`), which
+//! sends the same context to the general search. A trigger of plain variables binds a ground
+//! event's arguments directly, one with annotations is unified: both must bind the same.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
@@ -52,7 +54,9 @@ p(1). p(2). p(3).
 q(2, a). q(3, b). q(3, c).
 fact(0, zero). fact(1, one). fact(2, two).
 !go.
-+!go <- !pair; !none; !evaluated; !counted.
++!go <- !pair; !none; !evaluated; !counted; !k(1); !k(5).
++!k(N) : N < 3 & N \== 2 CONTEXT_END <- .print(small(N)).
++!k(N) <- .print(big(N)).
 +!pair : p(X) & q(X, Y) & Y \== a CONTEXT_END <- .print(pair(X, Y)).
 +!none : p(X) & X > 2 & q(X, Y) & Y == d CONTEXT_END <- .print(wrong).
 +!none <- .print(none).
@@ -63,7 +67,7 @@ fact(0, zero). fact(1, one). fact(2, two).
 #[test]
 fn the_loop_and_the_general_search_find_the_same_first_solution() {
     let (plain, general) = both_ways(BACKTRACKING, Quotas::default());
-    let expected = ["pair(3,b)", "none", "evaluated(2,zero)", "counted(3)"];
+    let expected = ["pair(3,b)", "none", "evaluated(2,zero)", "counted(3)", "small(1)", "big(5)"];
     assert_eq!(plain.as_deref(), Ok(&expected.map(String::from)[..]));
     assert_eq!(plain, general);
 }
@@ -82,4 +86,19 @@ fn the_loop_counts_the_beliefs_it_tries_as_the_general_search_does() {
     let fault = plain.expect_err("five beliefs tried, four allowed");
     assert!(fault.contains("beliefs tried in contexts in one cycle"), "{fault}");
     assert!(general.is_err());
+}
+
+#[test]
+fn a_plain_trigger_binds_what_unification_binds() {
+    // Trigger annotations make the trigger not plain: it is then unified with the event.
+    let source = r#"
+!g(1, f(a, [b, 2.5]), "s").
+!g(x, [], y).
++!g(X, Y, Z) ANNOTS <- .print(X, Y, Z).
+"#;
+    let plain = run(&source.replace(" ANNOTS", ""), Quotas::default());
+    let unified = run(&source.replace(" ANNOTS", "[source(self)]"), Quotas::default());
+    let expected = ["1f(a,[b,2.5])s", "x[]y"];
+    assert_eq!(plain.as_deref(), Ok(&expected.map(String::from)[..]));
+    assert_eq!(plain, unified);
 }
