@@ -104,6 +104,38 @@ pub type Children<'a> =
 /// pointer.
 pub type Args = smallvec::SmallVec<[Term; 3]>;
 
+/// An atomic formula held by value, its arguments inline: what an event carries, so that
+/// posting `!count(I + 1)` builds no shared term (and touches no reference count).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Formula {
+    pub functor: Sym,
+    pub args: Args,
+}
+
+impl Formula {
+    /// `term` as a formula, if it is an atom or a compound term.
+    pub fn of(term: Term) -> Option<Formula> {
+        match term {
+            Term::Atom(functor) => Some(Formula { functor, args: Args::new() }),
+            Term::Struct(s) => Some(match Arc::try_unwrap(s) {
+                Ok(s) => Formula { functor: s.functor, args: s.args },
+                Err(shared) => Formula { functor: shared.functor, args: shared.args.clone() },
+            }),
+            _ => None,
+        }
+    }
+
+    /// The formula as a term (for traces, messages and the rare paths that need one).
+    pub fn to_term(&self) -> Term {
+        Term::compound(self.functor, self.args.clone())
+    }
+
+    /// Functor and arity.
+    pub fn signature(&self) -> (Sym, u32) {
+        (self.functor, self.args.len() as u32)
+    }
+}
+
 /// The inside of a compound term.
 #[derive(Debug, PartialEq)]
 pub struct Struct {

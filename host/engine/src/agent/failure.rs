@@ -41,7 +41,8 @@ impl Agent {
                 let (atom, links) = compact(&f.goal);
                 let annots = self.failure_annots(&reason);
                 if relevant
-                    && let Some(mut frame) = self.select(key, &atom, &links, Some(&annots), env)?
+                    && let Some(mut frame) =
+                        self.select(key, atom.args(), &links, Some(&annots), env)?
                 {
                     frame.result = f.result;
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);

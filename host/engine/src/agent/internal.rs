@@ -180,7 +180,7 @@ impl Agent {
                 .events
                 .iter()
                 .filter(|e| (e.op, e.kind) == (TriggerOp::Add, TriggerKind::Achieve));
-            goals.extend(waiting.map(|e| e.atom.clone()));
+            goals.extend(waiting.map(|e| e.atom.to_term()));
         }
         goals.into_iter().map(|g| vec![(goal.clone(), g)]).collect()
     }

@@ -25,7 +25,7 @@ use crate::belief_base::{Annots, signature};
 use crate::knowledge::{Knowledge, Source};
 use crate::program::{Plan, Program, Step, TriggerKey};
 use crate::symbol::Sym;
-use crate::term::{Args, Struct, Term};
+use crate::term::{Args, Formula, Struct, Term};
 use crate::unify::{Bindings, instantiate, instantiate_flat_args, relation, unify, unify_annots};
 
 /// A pending event: a trigger and, for internal events, the intention waiting for it.
@@ -33,7 +33,7 @@ use crate::unify::{Bindings, instantiate, instantiate_flat_args, relation, unify
 struct Event {
     op: TriggerOp,
     kind: TriggerKind,
-    atom: Term,
+    atom: Formula,
     /// `atom`'s variables are numbered `0..links.len()`; variable `i` is the posting frame's
     /// slot `links[i]`.
     links: Vec<u32>,
@@ -392,9 +392,15 @@ impl Agent {
     pub fn post_goal(&mut self, goal: Term) {
         let (atom, links) = compact(&goal);
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
+        let (atom, annots) = self.knowledge.goal_annots(atom);
+        let Some(formula) = Formula::of(atom.clone()) else {
+            let shown = goal.show(&self.knowledge.symbols);
+            self.trace.push(Trace::Warning(format!("`{shown}` is not a goal: not posted")));
+            return;
+        };
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
-        let (atom, annots) = self.knowledge.goal_annots(atom);
+        let atom = formula;
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
@@ -490,8 +496,9 @@ impl Agent {
         if self.events.is_empty() {
             return None;
         }
-        let info: Vec<EventInfo<'_>> = (self.events.iter())
-            .map(|e| EventInfo { op: e.op, kind: e.kind, atom: &e.atom, intention: e.intention })
+        let atoms: Vec<Term> = self.events.iter().map(|e| e.atom.to_term()).collect();
+        let info: Vec<EventInfo<'_>> = (self.events.iter().zip(&atoms))
+            .map(|(e, atom)| EventInfo { op: e.op, kind: e.kind, atom, intention: e.intention })
             .collect();
         Some(selection.event(&info).min(self.events.len() - 1))
     }
@@ -624,10 +631,11 @@ impl Agent {
                 waits = true;
             }
             let kind = TriggerKind::Belief;
+            let Some(atom) = Formula::of(belief) else { continue };
             let event = Event {
                 op,
                 kind,
-                atom: belief,
+                atom,
                 links: Vec::new(),
                 intention,
                 result: None,
@@ -649,7 +657,7 @@ impl Agent {
     fn select(
         &mut self,
         key: TriggerKey,
-        atom: &Term,
+        args: &[Term],
         links: &[u32],
         annots: Option<&[Term]>,
         env: &mut dyn Environment,
@@ -657,10 +665,10 @@ impl Agent {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
         let mut options = Vec::new();
         // The first argument, as far as the event binds it.
-        let first = atom.args().first().filter(|a| !matches!(a, Term::Var(_)));
+        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
         let mut candidates = self.program.candidates(&key, first);
         while let Some(id) = candidates.next(&self.program) {
-            let Some(mut bindings) = self.match_trigger(id, atom, links, annots) else {
+            let Some(mut bindings) = self.match_trigger(id, args, links, annots) else {
                 continue;
             };
             if self.context_holds(id, &mut bindings, env)? {
@@ -683,11 +691,12 @@ impl Agent {
         Ok(Some(options.swap_remove(chosen)))
     }
 
-    /// Plan `id`'s bindings with its trigger unified with the event, if they unify.
+    /// Plan `id`'s bindings with its trigger unified with the event (whose arguments are
+    /// `args`: the plan is relevant, so functor and arity are the trigger's), if they unify.
     fn match_trigger(
         &mut self,
         id: u32,
-        atom: &Term,
+        args: &[Term],
         links: &[u32],
         annots: Option<&[Term]>,
     ) -> Option<Bindings> {
@@ -697,24 +706,24 @@ impl Agent {
         // A ground event against `+!g(X, Y)`: unification would only bind the slots.
         if let Some(slots) = plan.open_trigger.as_deref()
             && links.is_empty()
-            && matches!(atom, Term::Struct(_) | Term::Atom(_))
         {
-            for (slot, value) in slots.iter().zip(atom.args()) {
+            for (slot, value) in slots.iter().zip(args) {
                 bindings[*slot as usize] = Some(value.clone());
             }
             return Some(bindings);
         }
         // The event's own variables (a caller's unbound ones) live above the plan's.
-        let renamed;
-        let event = if links.is_empty() {
-            atom
+        let renamed: Args;
+        let args = if links.is_empty() {
+            args
         } else {
-            renamed = atom.map_vars(&mut |v| Term::Var(base + v));
+            renamed = args.iter().map(|a| a.map_vars(&mut |v| Term::Var(base + v))).collect();
             &renamed
         };
         let annots = annots.unwrap_or(&self.knowledge.self_annots);
         let mut trail = self.spare.trail();
-        let relevant = unify(&plan.trigger, event, &mut bindings, &mut trail)
+        let pairs = plan.trigger.args().iter().zip(args);
+        let relevant = pairs.into_iter().all(|(x, y)| unify(x, y, &mut bindings, &mut trail))
             && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
         self.spare.trail = trail;
         if relevant {
@@ -748,10 +757,9 @@ impl Agent {
     }
 
     fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
-        let sig = signature(&event.atom).expect("events are posted for atomic formulas only");
-        let key = (event.op, event.kind, sig);
+        let key = (event.op, event.kind, event.atom.signature());
         if let Some(mut frame) =
-            self.select(key, &event.atom, &event.links, event.annots.as_deref(), env)?
+            self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
         {
             frame.result = event.result;
             let plan = frame.plan as usize;
@@ -767,11 +775,10 @@ impl Agent {
                 }
             };
             self.detail(|me| {
-                let event = me.show_event(event.op, event.kind, &event.atom);
+                let event = me.show_event(event.op, event.kind, &event.atom.to_term());
                 Trace::PlanSelected { event, plan, intention: id }
             });
             self.push_frame(id, frame);
-            self.spare.recycle(event.atom);
             return Ok(());
         }
         if event.kind == TriggerKind::Belief {
@@ -782,7 +789,8 @@ impl Agent {
                 None => Ok(()),
             };
         }
-        let shown = self.show_event(event.op, event.kind, &event.atom);
+        let atom = event.atom.to_term();
+        let shown = self.show_event(event.op, event.kind, &atom);
         // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
         let none = if self.program.relevant(&key).is_empty() { "relevant" } else { "applicable" };
         let (id, reason) = match event.intention {
@@ -790,7 +798,7 @@ impl Agent {
             None => (self.start_intention(), format!("no {none} plan for external event {shown}")),
         };
         // Back in the poster's variable space, where failure handling looks for it.
-        let goal = event.atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
+        let goal = atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
         let (kind, result) = (event.kind, event.result);
         self.fail(id, reason, Some(Failed { kind, goal, result }), env)
     }
@@ -833,7 +841,10 @@ impl Agent {
         // the body while they run.
         match plan.body.get(frame.pc) {
             Some(Step::Achieve(goal)) => {
-                let atom = goal_formula(goal, &frame.env, &mut self.spare);
+                if let Some(atom) = flat_goal(goal, &frame.env) {
+                    return self.post_flat(id, atom, env);
+                }
+                let atom = instantiate(goal, &frame.env);
                 return self.post_subgoal(id, TriggerKind::Achieve, atom, env);
             }
             Some(Step::AddBelief { belief, last }) => {
@@ -974,6 +985,38 @@ impl Agent {
         }
         let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
         let (atom, annots) = self.knowledge.goal_annots(atom);
+        let atom = Formula::of(atom).expect("an atomic formula, checked above");
+        self.post_event(id, kind, atom, links, annots);
+        Ok(())
+    }
+
+    /// [`Agent::post_subgoal`] for the usual goal, a formula of constants
+    /// ([`flat_goal`]): nothing to compact, no annotations, and its size known at a glance.
+    fn post_flat(
+        &mut self,
+        id: u64,
+        atom: Formula,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let nodes = 1 + atom.args.len();
+        let depth = if atom.args.is_empty() { 1 } else { 2 };
+        if nodes > self.quotas.term_nodes || depth > self.quotas.term_depth {
+            return self.post_subgoal(id, TriggerKind::Achieve, atom.to_term(), env);
+        }
+        self.post_event(id, TriggerKind::Achieve, atom, Vec::new(), None);
+        Ok(())
+    }
+
+    /// Queues intention `id`'s event for `atom` and suspends the intention (popping its plan
+    /// first for a tail call; see [`Agent::post_subgoal`]).
+    fn post_event(
+        &mut self,
+        id: u64,
+        kind: TriggerKind,
+        atom: Formula,
+        links: Vec<u32>,
+        annots: Option<Annots>,
+    ) {
         let intention = self.intentions.get_mut(&id).expect("live");
         let mut event = Event {
             op: TriggerOp::Add,
@@ -1002,10 +1045,11 @@ impl Agent {
             self.spare.keep(done.env);
         }
         intention.state = State::AwaitingPlan;
-        self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom)));
-        self.notify_waiters(event.op, event.kind, &event.atom);
+        self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom.to_term())));
+        if !self.waiters.is_empty() {
+            self.notify_waiters(event.op, event.kind, &event.atom.to_term());
+        }
         self.events.push_back(event);
-        Ok(())
     }
 
     /// `?b`: the belief base first, then `+?b` plans, else failure.
@@ -1081,7 +1125,21 @@ impl Agent {
     }
 }
 
-/// A subgoal's formula, instantiated in `env`; the usual flat one is built in a kept
+/// A goal of constants, variables bound to constants and integer arithmetic over those
+/// (`!count(I + 1)`, `!g_1`), instantiated in `env` as a formula held by value; `None` for
+/// anything else.
+fn flat_goal(goal: &Term, env: &Bindings) -> Option<Formula> {
+    match goal {
+        Term::Atom(functor) => Some(Formula { functor: *functor, args: Args::new() }),
+        Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
+            let args = instantiate_flat_args(s, env)?.unwrap_or_else(|| s.args.clone());
+            Some(Formula { functor: s.functor, args })
+        }
+        _ => None,
+    }
+}
+
+/// A belief's formula, instantiated in `env`; the usual flat one is built in a kept
 /// allocation.
 fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
     match goal {
