@@ -51,14 +51,14 @@ pub enum Term {
     Int(i64),
     /// A float.
     Float(f64),
-    /// A string.
-    Str(Arc<str>),
+    /// A string (behind one more pointer, so that a term is two words).
+    Str(Arc<Box<str>>),
     /// A variable: a slot in the bindings of the frame the term belongs to.
     Var(u32),
     /// `functor(args)`.
     Struct(Arc<Struct>),
-    /// A list.
-    List(Arc<[Term]>),
+    /// A list (its items behind one more pointer, so that a term is two words).
+    List(Arc<Vec<Term>>),
     /// A list with a tail, `[a, b | T]` (at least one item); see [`Term::cons`].
     Cons(Arc<Cons>),
     /// An atomic formula with annotations, as a pattern: `b(X)[source(S)]`. Beliefs and
@@ -146,6 +146,16 @@ pub struct Struct {
 }
 
 impl Term {
+    /// A string.
+    pub fn string(text: impl Into<Box<str>>) -> Term {
+        Term::Str(Arc::new(text.into()))
+    }
+
+    /// A list of `items`.
+    pub fn list(items: Vec<Term>) -> Term {
+        Term::List(Arc::new(items))
+    }
+
     /// `functor(args)`, or the atom when `args` is empty.
     pub fn structure(functor: Sym, args: Vec<Term>) -> Term {
         Term::compound(functor, Args::from_vec(args))
@@ -306,7 +316,7 @@ impl Term {
                 let args = s.args.iter().map(|a| a.map_vars(f)).collect();
                 Term::compound(s.functor, args)
             }
-            Term::List(items) => Term::List(items.iter().map(|a| a.map_vars(f)).collect()),
+            Term::List(items) => Term::list(items.iter().map(|a| a.map_vars(f)).collect()),
             Term::Cons(c) => {
                 let items = c.items.iter().map(|a| a.map_vars(f)).collect();
                 Term::cons(items, c.tail.map_vars(f))
@@ -325,7 +335,7 @@ impl Term {
             syntax::Term::Atom(a) => Term::Atom(symbols.intern(a)),
             syntax::Term::Int(i) => Term::Int(*i),
             syntax::Term::Float(x) => Term::Float(*x),
-            syntax::Term::Str(s) => Term::Str(s.as_str().into()),
+            syntax::Term::Str(s) => Term::string(s.as_str()),
             syntax::Term::Var(v) => Term::Var(*v),
             syntax::Term::Compound { functor, args } => {
                 let functor = symbols.intern(functor);
@@ -335,7 +345,7 @@ impl Term {
                 )
             }
             syntax::Term::List(items) => {
-                Term::List(items.iter().map(|a| Term::from_syntax(a, symbols)).collect())
+                Term::list(items.iter().map(|a| Term::from_syntax(a, symbols)).collect())
             }
             syntax::Term::Cons { items, tail } => {
                 let items = items.iter().map(|a| Term::from_syntax(a, symbols)).collect();
@@ -359,7 +369,7 @@ impl Term {
             syntax::Term::Atom(a) => Term::Atom(symbols.get(a)?),
             syntax::Term::Int(i) => Term::Int(*i),
             syntax::Term::Float(x) => Term::Float(*x),
-            syntax::Term::Str(s) => Term::Str(s.as_str().into()),
+            syntax::Term::Str(s) => Term::string(s.as_str()),
             syntax::Term::Var(v) => Term::Var(*v),
             syntax::Term::Compound { functor, args } => {
                 Term::structure(symbols.get(functor)?, all(args)?)
@@ -415,5 +425,18 @@ pub struct Show<'a> {
 impl fmt::Display for Show<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         self.term.to_syntax(self.symbols).fmt(f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Terms are copied into every binding, argument and event: two words each (a tag and one
+    /// pointer or number), which the strings and lists behind one more pointer keep them to.
+    #[test]
+    fn a_term_is_two_words() {
+        assert_eq!(std::mem::size_of::<Term>(), 16);
+        assert_eq!(std::mem::size_of::<Option<Term>>(), 16);
     }
 }

@@ -112,7 +112,7 @@ fn unify_lists(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> 
     let split = |t: &Term| -> (Vec<Term>, Term) {
         match t {
             Term::Cons(c) => (c.items.to_vec(), c.tail.clone()),
-            Term::List(items) => (items.to_vec(), Term::List(Arc::from([]))),
+            Term::List(items) => (items.to_vec(), Term::list(Vec::new())),
             _ => unreachable!("lists only"),
         }
     };
@@ -261,7 +261,7 @@ fn instantiate_deep(term: &Term, env: &Bindings) -> Term {
             })
         }
         Term::List(items) => match instantiate_all(items, env) {
-            Some(items) => Term::List(items.into_iter().collect()),
+            Some(items) => Term::list(items.into_vec()),
             None => Term::List(items.clone()),
         },
         Term::Cons(c) => {
@@ -550,7 +550,7 @@ mod tests {
 
     #[test]
     fn lists_with_tails_unify_item_by_item() {
-        let list = |items: &[i64]| Term::List(items.iter().map(|i| Term::Int(*i)).collect());
+        let list = |items: &[i64]| Term::list(items.iter().map(|i| Term::Int(*i)).collect());
         let (mut env, mut trail) = (vec![None; 3], Vec::new());
         // [X | T] = [1, 2, 3]
         let head_tail = Term::cons(vec![Term::Var(0)], Term::Var(1));

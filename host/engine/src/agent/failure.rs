@@ -122,7 +122,7 @@ impl Agent {
         let kind = Term::Atom(self.knowledge.symbols.intern(kind));
         vec![
             Term::structure(op::ERROR, vec![kind]),
-            Term::structure(op::ERROR_MSG, vec![Term::Str(reason.into())]),
+            Term::structure(op::ERROR_MSG, vec![Term::string(reason)]),
             source_annot(op::SELF),
         ]
     }

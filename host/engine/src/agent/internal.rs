@@ -228,7 +228,7 @@ fn concat(parts: &[Term]) -> Option<Term> {
             _ => None,
         })
         .collect();
-    text.map(|t| Term::Str(t.into()))
+    text.map(Term::string)
 }
 
 /// `term` with every whole float as an integer.
@@ -236,7 +236,7 @@ fn whole_numbers(term: &Term) -> Term {
     match term {
         Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Term::Int(*x as i64),
         Term::Struct(s) => Term::structure(s.functor, s.args.iter().map(whole_numbers).collect()),
-        Term::List(items) => Term::List(items.iter().map(whole_numbers).collect()),
+        Term::List(items) => Term::list(items.iter().map(whole_numbers).collect()),
         other => other.clone(),
     }
 }

@@ -17,6 +17,7 @@ pub(crate) use internal::known as internal_known;
 pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
+use std::num::NonZeroU64;
 use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
@@ -36,14 +37,23 @@ struct Event {
     atom: Formula,
     /// `atom`'s variables are numbered `0..links.len()`; variable `i` is the posting frame's
     /// slot `links[i]`.
-    links: Vec<u32>,
-    intention: Option<u64>,
+    links: Box<[u32]>,
+    /// The intention waiting for it (internal events); one word, since an event moves through
+    /// the queue at every step.
+    intention: Option<NonZeroU64>,
     /// For a tail call: what flows back to the caller when the goal is achieved.
     result: Option<Term>,
     /// The event's annotations (`source(self)`, `error(ia_failed)`, ...), which a plan's
     /// trigger may ask for; `None` for the agent's own `[source(self)]`, what most goals
     /// carry.
     annots: Option<Annots>,
+}
+
+impl Event {
+    /// The intention waiting for the event, if it is internal.
+    fn intention(&self) -> Option<u64> {
+        self.intention.map(NonZeroU64::get)
+    }
 }
 
 /// A goal that failed: what to look for a failure plan for.
@@ -401,6 +411,7 @@ impl Agent {
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom)));
         self.notify_waiters(op, kind, &atom);
         let atom = formula;
+        let links = links.into();
         let event = Event { op, kind, atom, links, intention: None, result: None, annots };
         self.events.push_back(event);
     }
@@ -460,7 +471,7 @@ impl Agent {
         // its own events are handled.
         let atomic = self.atomic_intention();
         let event = match atomic {
-            Some(a) => self.events.iter().position(|e| e.intention == Some(a)),
+            Some(a) => self.events.iter().position(|e| e.intention() == Some(a)),
             None => self.choose_event(),
         };
         let event = match event {
@@ -498,7 +509,7 @@ impl Agent {
         }
         let atoms: Vec<Term> = self.events.iter().map(|e| e.atom.to_term()).collect();
         let info: Vec<EventInfo<'_>> = (self.events.iter().zip(&atoms))
-            .map(|(e, atom)| EventInfo { op: e.op, kind: e.kind, atom, intention: e.intention })
+            .map(|(e, atom)| EventInfo { op: e.op, kind: e.kind, atom, intention: e.intention() })
             .collect();
         Some(selection.event(&info).min(self.events.len() - 1))
     }
@@ -636,8 +647,8 @@ impl Agent {
                 op,
                 kind,
                 atom,
-                links: Vec::new(),
-                intention,
+                links: Box::new([]),
+                intention: intention.and_then(NonZeroU64::new),
                 result: None,
                 annots: Some(annots),
             };
@@ -761,9 +772,10 @@ impl Agent {
         if let Some(mut frame) =
             self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
         {
+            let waiting = event.intention();
             frame.result = event.result;
             let plan = frame.plan as usize;
-            let id = match event.intention {
+            let id = match waiting {
                 Some(id) => id,
                 None => {
                     if self.intentions.len() >= self.quotas.intentions {
@@ -784,7 +796,7 @@ impl Agent {
         if event.kind == TriggerKind::Belief {
             // A belief change with no applicable plan is simply not reacted to; the intention
             // that made it (if any) goes on.
-            return match event.intention {
+            return match event.intention() {
                 Some(id) => self.advance(id, env),
                 None => Ok(()),
             };
@@ -793,7 +805,7 @@ impl Agent {
         let shown = self.show_event(event.op, event.kind, &atom);
         // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
         let none = if self.program.relevant(&key).is_empty() { "relevant" } else { "applicable" };
-        let (id, reason) = match event.intention {
+        let (id, reason) = match event.intention() {
             Some(id) => (id, format!("no {none} plan for {shown}")),
             None => (self.start_intention(), format!("no {none} plan for external event {shown}")),
         };
@@ -986,7 +998,7 @@ impl Agent {
         let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
         let (atom, annots) = self.knowledge.goal_annots(atom);
         let atom = Formula::of(atom).expect("an atomic formula, checked above");
-        self.post_event(id, kind, atom, links, annots);
+        self.post_event(id, kind, atom, links.into(), annots);
         Ok(())
     }
 
@@ -1003,7 +1015,7 @@ impl Agent {
         if nodes > self.quotas.term_nodes || depth > self.quotas.term_depth {
             return self.post_subgoal(id, TriggerKind::Achieve, atom.to_term(), env);
         }
-        self.post_event(id, TriggerKind::Achieve, atom, Vec::new(), None);
+        self.post_event(id, TriggerKind::Achieve, atom, Box::new([]), None);
         Ok(())
     }
 
@@ -1014,7 +1026,7 @@ impl Agent {
         id: u64,
         kind: TriggerKind,
         atom: Formula,
-        links: Vec<u32>,
+        links: Box<[u32]>,
         annots: Option<Annots>,
     ) {
         let intention = self.intentions.get_mut(&id).expect("live");
@@ -1023,7 +1035,7 @@ impl Agent {
             kind,
             atom,
             links,
-            intention: Some(id),
+            intention: NonZeroU64::new(id),
             result: None,
             annots,
         };
