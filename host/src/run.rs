@@ -9,7 +9,7 @@ use profeta_engine::{
 use profeta_syntax as syntax;
 
 use crate::sandbox::{Guest, LogLine};
-use crate::scenario::{Scenario, ScenarioFile};
+use crate::scenario::{Perception, Scenario, ScenarioFile};
 
 /// One line of a run's output, in the order things happened.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -309,6 +309,11 @@ pub fn run(
     let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started: Instant::now() };
     let mut lines = Vec::new();
     let last_perception = scenario.perceptions.iter().map(|p| p.cycle).max();
+    // The perceptions in the order they arrive (those of one cycle in file order), taken in
+    // turn as the cycles pass.
+    let mut arriving: Vec<&Perception> = scenario.perceptions.iter().collect();
+    arriving.sort_by_key(|p| p.cycle);
+    let mut arriving = arriving.into_iter().peekable();
     let mut end = End::CycleLimit;
     // Time waited for with `.wait` when nothing else could happen (see `skip_idle_time`).
     let mut skipped = 0;
@@ -317,13 +322,19 @@ pub fn run(
             end = End::Stopped;
             break;
         }
-        perceive(agent, scenario, cycle);
+        while let Some(p) = arriving.next_if(|p| p.cycle <= cycle) {
+            perceive(agent, p);
+        }
         let ms = cycle.saturating_mul(scenario.ms_per_cycle).saturating_add(skipped);
         agent.set_clock(Clock { ms, nanos: 0 });
         world.guest.start_cycle(ms, cycle);
         let result = agent.cycle(&mut world);
-        let happened = std::mem::take(&mut world.lines);
-        merge(agent.take_trace(), happened, agent, options.trace, &mut lines);
+        let trace = agent.take_trace();
+        // Most cycles, unless traced, print and do nothing the world sees.
+        if !trace.is_empty() || !world.lines.is_empty() {
+            let happened = std::mem::take(&mut world.lines);
+            merge(trace, happened, agent, options.trace, &mut lines);
+        }
         if let Err(fault) = result {
             end = End::Fault(fault.0);
             break;
@@ -351,12 +362,11 @@ pub fn run(
     Report { lines, cycles: agent.cycles(), end, beliefs }
 }
 
-fn perceive(agent: &mut Agent, scenario: &Scenario, cycle: u64) {
-    for p in scenario.perceptions.iter().filter(|p| p.cycle == cycle) {
-        p.remove.iter().for_each(|pattern| agent.forget(pattern));
-        p.add.iter().for_each(|belief| agent.perceive(belief.clone()));
-        p.goals.iter().for_each(|goal| agent.post_goal(goal.clone()));
-    }
+/// Hands the agent what arrives with `p`.
+fn perceive(agent: &mut Agent, p: &Perception) {
+    p.remove.iter().for_each(|pattern| agent.forget(pattern));
+    p.add.iter().for_each(|belief| agent.perceive(belief.clone()));
+    p.goals.iter().for_each(|goal| agent.post_goal(goal.clone()));
 }
 
 /// Puts one cycle's engine trace and the world's lines (actions and the logs that follow
