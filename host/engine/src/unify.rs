@@ -197,24 +197,32 @@ pub fn instantiate(term: &Term, env: &Bindings) -> Term {
     instantiate_deep(term, env)
 }
 
-/// The usual goal or belief, `count(I + 1)`: a formula whose arguments are constants,
-/// variables bound to constants, or integer arithmetic over those, built in one loop.
-/// `None` for anything else (the general walk handles it).
+/// The usual goal, belief or query, `count(I + 1)`, `fact(K mod 10, V)`: a formula whose
+/// arguments are constants, variables, or integer arithmetic over bound ones, built in one
+/// loop. `None` for anything else (the general walk handles it).
 fn instantiate_flat(s: &Struct, term: &Term, env: &Bindings) -> Option<Term> {
-    Some(match instantiate_flat_args(s, env)? {
+    Some(match flat_args(s, env, true)? {
         Some(args) => Term::compound(s.functor, args),
         // Nothing substituted: the term itself, shared.
         None => term.clone(),
     })
 }
 
-/// The arguments of [`instantiate_flat`]'s formula: `Some(None)` when nothing is substituted
-/// (the formula is ground), `None` when they are not all that simple.
+/// The arguments of a formula of constants, variables bound to constants and integer
+/// arithmetic over those, instantiated (so the formula is ground): `Some(None)` when nothing
+/// is substituted, `None` when they are not all that simple.
 pub(crate) fn instantiate_flat_args(s: &Struct, env: &Bindings) -> Option<Option<Args>> {
+    flat_args(s, env, false)
+}
+
+/// [`instantiate_flat_args`], and unbound variables kept as they are if `keep_unbound`.
+fn flat_args(s: &Struct, env: &Bindings, keep_unbound: bool) -> Option<Option<Args>> {
     let value = |arg: &Term| -> Option<(Term, bool)> {
         match arg {
             Term::Var(_) => match deref(arg, env) {
                 c if c.is_constant() => Some((c.clone(), true)),
+                // The end of the chain of bindings, as the general walk leaves it.
+                unbound @ Term::Var(_) if keep_unbound => Some((unbound.clone(), unbound != arg)),
                 _ => None,
             },
             Term::Struct(e) if e.args.len() == 2 && op::is_arithmetic(e.functor) => {
@@ -530,9 +538,12 @@ mod tests {
         // Bound: evaluated in the flat loop.
         let env = vec![Some(Term::Int(4)), Some(Term::Int(7))];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Int(7)]));
-        // An unbound variable stays, through the general walk.
+        // An unbound variable stays; one bound to another gives the end of the chain.
         let env = vec![Some(Term::Int(4)), None];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(1)]));
+        let env = vec![Some(Term::Int(4)), Some(Term::Var(2)), None];
+        assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(2)]));
+        assert_eq!(instantiate(&goal, &env), instantiate_deep(&goal, &env));
         // `mod` by zero has no value: the expression stays.
         let by_zero = Term::structure(op::MOD, vec![Term::Var(0), Term::Int(0)]);
         let goal = f(&mut s, "g", vec![by_zero]);
