@@ -11,7 +11,7 @@ use crate::symbol::{Sym, Symbols};
 
 /// A constant first argument, as the index sees it. Numbers are keyed by value (`1` and
 /// `1.0` unify); keys may collide, candidates are unified anyway.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) enum ArgKey {
     Atom(Sym),
     Number(u64),
