@@ -270,45 +270,46 @@ impl Places {
     }
 }
 
+/// A group's index from a key (a formula hash, a first argument) to the places under it: a
+/// hash map or, where neighbouring keys are looked up together, a B-tree.
+trait PlaceIndex<K> {
+    fn places_mut(&mut self, key: &K) -> Option<&mut Places>;
+    fn put(&mut self, key: K, places: Places);
+    fn take(&mut self, key: &K);
+}
+
+/// [`PlaceIndex`] for a map type, each method the map's own.
+macro_rules! place_index {
+    ($map:ident, $($bound:tt)+) => {
+        impl<K: $($bound)+> PlaceIndex<K> for $map<K, Places> {
+            fn places_mut(&mut self, key: &K) -> Option<&mut Places> {
+                self.get_mut(key)
+            }
+            fn put(&mut self, key: K, places: Places) {
+                self.insert(key, places);
+            }
+            fn take(&mut self, key: &K) {
+                self.remove(key);
+            }
+        }
+    };
+}
+place_index!(HashMap, Hash + Eq);
+place_index!(BTreeMap, Ord);
+
 /// Adds `belief` at `place` under `key` in `index`.
-fn index_place<K: Hash + Eq>(
-    index: &mut HashMap<K, Places>,
-    key: K,
-    place: Place,
-    belief: &Arc<Belief>,
-) {
-    let held = index.get_mut(&key);
+fn index_place<K>(index: &mut impl PlaceIndex<K>, key: K, place: Place, belief: &Arc<Belief>) {
+    let held = index.places_mut(&key);
     if let Some(new) = Places::add(held, place, belief) {
-        index.insert(key, new);
+        index.put(key, new);
     }
 }
 
 /// Removes `place` from under `key` in `index`.
-fn unindex_place<K: Hash + Eq>(index: &mut HashMap<K, Places>, key: K, place: Place) {
-    let held = index.get_mut(&key).expect("indexed");
+fn unindex_place<K>(index: &mut impl PlaceIndex<K>, key: K, place: Place) {
+    let held = index.places_mut(&key).expect("indexed");
     if held.remove(place) {
-        index.remove(&key);
-    }
-}
-
-/// Adds `belief` at `place` under `key` in the ordered `index`.
-fn index_place_ordered(
-    index: &mut BTreeMap<ArgKey, Places>,
-    key: ArgKey,
-    place: Place,
-    belief: &Arc<Belief>,
-) {
-    let held = index.get_mut(&key);
-    if let Some(new) = Places::add(held, place, belief) {
-        index.insert(key, new);
-    }
-}
-
-/// Removes `place` from under `key` in the ordered `index`.
-fn unindex_place_ordered(index: &mut BTreeMap<ArgKey, Places>, key: ArgKey, place: Place) {
-    let held = index.get_mut(&key).expect("indexed");
-    if held.remove(place) {
-        index.remove(&key);
+        index.take(&key);
     }
 }
 
@@ -361,7 +362,7 @@ impl Group {
     fn index(&mut self, place: Place, belief: &Arc<Belief>) {
         index_place(&mut self.places, term_hash(&belief.term), place, belief);
         match belief.term.args().first().map(ArgKey::of) {
-            Some(Some(key)) => index_place_ordered(&mut self.by_first, key, place, belief),
+            Some(Some(key)) => index_place(&mut self.by_first, key, place, belief),
             Some(None) => self.unkeyed += 1,
             None => {}
         }
@@ -372,7 +373,7 @@ impl Group {
         if self.indexed {
             unindex_place(&mut self.places, term_hash(&belief.term), place);
             match belief.term.args().first().map(ArgKey::of) {
-                Some(Some(key)) => unindex_place_ordered(&mut self.by_first, key, place),
+                Some(Some(key)) => unindex_place(&mut self.by_first, key, place),
                 Some(None) => self.unkeyed -= 1,
                 None => {}
             }
