@@ -4,7 +4,8 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::{Agent, Environment, Failed, Fault, Frame, Trace, compact, export};
+use super::events::compact;
+use super::{Agent, Environment, Failed, Fault, Frame, Trace, export};
 use crate::belief_base::signature;
 use crate::knowledge::source_annot;
 use crate::symbol::op;

@@ -1,13 +1,18 @@
 //! The reasoning cycle: events, plan selection, intentions, failure handling.
 
 mod blocks;
+mod events;
 mod failure;
 mod intentions;
 mod interface;
 mod internal;
 mod selection;
 mod solve;
+mod spare;
 mod wait;
+
+use events::{compact, flat_goal};
+use spare::{Spare, goal_formula};
 
 pub use interface::{
     ActionRequest, Environment, Fault, FrameView, IntentionStatus, IntentionView, Outcome,
@@ -18,16 +23,14 @@ pub use selection::{EventInfo, JasonSelection, Selection};
 
 use std::collections::{BTreeMap, VecDeque};
 use std::num::NonZeroU64;
-use std::sync::Arc;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Annots, signature};
 use crate::knowledge::{Knowledge, Source};
-use crate::program::{Plan, Program, Step, TriggerKey};
-use crate::symbol::Sym;
-use crate::term::{Args, Formula, Struct, Term};
-use crate::unify::{Bindings, instantiate, instantiate_flat_args, relation, unify, unify_annots};
+use crate::program::{Plan, Program, Step};
+use crate::term::{Formula, Term};
+use crate::unify::{Bindings, instantiate, relation, unify};
 
 /// A pending event: a trigger and, for internal events, the intention waiting for it.
 #[derive(Debug, Clone)]
@@ -114,70 +117,6 @@ struct Loop {
     start: Bindings,
     /// A `for`'s solutions not yet run.
     solutions: VecDeque<Bindings>,
-}
-
-/// Buffers kept for the next plan instance, so that a reasoning step in the common case
-/// allocates no bindings and no trail.
-#[derive(Debug, Default)]
-struct Spare {
-    envs: Vec<Bindings>,
-    trail: Vec<u32>,
-    /// Goal formulas no longer used by anything, kept to build the next ones in.
-    formulas: Vec<Arc<Struct>>,
-}
-
-impl Spare {
-    /// Bindings with `slots` unbound slots.
-    #[inline]
-    fn bindings(&mut self, slots: usize) -> Bindings {
-        if slots == 0 {
-            return Bindings::new();
-        }
-        let mut env = self.envs.pop().unwrap_or_default();
-        env.resize(slots, None);
-        env
-    }
-
-    /// An empty trail (give it back by assigning `spare.trail` when done).
-    fn trail(&mut self) -> Vec<u32> {
-        let mut trail = std::mem::take(&mut self.trail);
-        trail.clear();
-        trail
-    }
-
-    /// `functor(args)`, built in a kept allocation when there is one (a loop posting
-    /// `!count(I + 1)` then allocates nothing).
-    fn formula(&mut self, functor: Sym, args: Args) -> Term {
-        if let Some(mut kept) = self.formulas.pop()
-            && let Some(inside) = Arc::get_mut(&mut kept)
-        {
-            (inside.functor, inside.args) = (functor, args);
-            return Term::Struct(kept);
-        }
-        Term::compound(functor, args)
-    }
-
-    /// Keeps `atom`'s allocation if nothing else holds it (an event's formula, once its plan
-    /// has copied what it needs).
-    #[inline]
-    fn recycle(&mut self, atom: Term) {
-        if let Term::Struct(mut held) = atom
-            && self.formulas.len() < 16
-            && let Some(inside) = Arc::get_mut(&mut held)
-        {
-            inside.args.clear();
-            self.formulas.push(held);
-        }
-    }
-
-    /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
-    #[inline]
-    fn keep(&mut self, mut env: Bindings) {
-        if env.capacity() > 0 && self.envs.len() < 16 {
-            env.clear();
-            self.envs.push(env);
-        }
-    }
 }
 
 /// What the engine knows of time: set by the host before each cycle.
@@ -603,218 +542,6 @@ impl Agent {
         Fault(format!("strategy `{name}` exceeded its limit of {limit} {what} ({n}{place})"))
     }
 
-    fn raise_belief_events(&mut self) {
-        self.raise_belief_events_in(None);
-    }
-
-    /// Turns recorded belief changes into events. A change made by a plan body (`focus` is
-    /// its intention) is handled in that intention, as Jason does by default (`sameFocus`):
-    /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
-    fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
-        let mut waits = false;
-        let mut changes = self.knowledge.take_changes();
-        for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {
-            // As in Jason, an event no plan could handle is not queued at all.
-            let relevant = signature(&belief).is_some_and(|sig| {
-                !self.program.relevant(&(op, TriggerKind::Belief, sig)).is_empty()
-            });
-            self.detail(|me| {
-                let shown = belief.show(&me.knowledge.symbols).to_string();
-                match op {
-                    TriggerOp::Add => Trace::BeliefAdded(shown),
-                    TriggerOp::Del => Trace::BeliefRemoved(shown),
-                }
-            });
-            // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
-            self.notify_waiters(op, TriggerKind::Belief, &belief);
-            if !relevant {
-                // A removed belief nothing reacts to: its formula can hold the next one. (An
-                // added one is held by the belief base.)
-                if op == TriggerOp::Del {
-                    self.spare.recycle(belief);
-                }
-                continue;
-            }
-            self.detail(|me| Trace::Event(me.show_event(op, TriggerKind::Belief, &belief)));
-            let intention = if waits { None } else { focus };
-            if let Some(id) = intention {
-                self.intentions.get_mut(&id).expect("live").state = State::AwaitingPlan;
-                waits = true;
-            }
-            let kind = TriggerKind::Belief;
-            let Some(atom) = Formula::of(belief) else { continue };
-            let event = Event {
-                op,
-                kind,
-                atom,
-                links: Box::new([]),
-                intention: intention.and_then(NonZeroU64::new),
-                result: None,
-                annots: Some(annots),
-            };
-            self.events.push_back(event);
-        }
-        self.knowledge.return_changes(changes);
-        waits
-    }
-
-    fn show_event(&self, op: TriggerOp, kind: TriggerKind, atom: &Term) -> String {
-        let trigger = syntax::Trigger { op, kind, atom: syntax::Term::Int(0) };
-        format!("{}{}", trigger.prefix(), atom.show(&self.knowledge.symbols))
-    }
-
-    /// Finds the first applicable plan for an event: relevant plans in source order, the
-    /// trigger unified with the event, then the context solved. Returns the new frame.
-    fn select(
-        &mut self,
-        key: TriggerKey,
-        args: &[Term],
-        links: &[u32],
-        annots: Option<&[Term]>,
-        env: &mut dyn Environment,
-    ) -> Result<Option<Frame>, Fault> {
-        let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
-        let mut options = Vec::new();
-        // The first argument, as far as the event binds it.
-        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
-        let mut candidates = self.program.candidates(&key, first);
-        while let Some(id) = candidates.next(&self.program) {
-            let Some(mut bindings) = self.match_trigger(id, args, links, annots) else {
-                continue;
-            };
-            if self.context_holds(id, &mut bindings, env)? {
-                let links = links.into();
-                let frame =
-                    Frame { plan: id, pc: 0, env: bindings, links, result: None, loops: None };
-                if !every {
-                    return Ok(Some(frame));
-                }
-                options.push(frame);
-                continue;
-            }
-            self.spare.keep(bindings);
-        }
-        let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
-            return Ok(options.pop());
-        };
-        let plans: Vec<usize> = options.iter().map(|f| f.plan as usize).collect();
-        let chosen = selection.option(&plans).min(options.len() - 1);
-        Ok(Some(options.swap_remove(chosen)))
-    }
-
-    /// Plan `id`'s bindings with its trigger unified with the event (whose arguments are
-    /// `args`: the plan is relevant, so functor and arity are the trigger's), if they unify.
-    fn match_trigger(
-        &mut self,
-        id: u32,
-        args: &[Term],
-        links: &[u32],
-        annots: Option<&[Term]>,
-    ) -> Option<Bindings> {
-        let plan = &self.program.plans[id as usize];
-        let base = plan.vars;
-        let mut bindings = self.spare.bindings(base as usize + links.len());
-        // A ground event against `+!g(X, Y)`: unification would only bind the slots.
-        if let Some(slots) = plan.open_trigger.as_deref()
-            && links.is_empty()
-        {
-            for (slot, value) in slots.iter().zip(args) {
-                bindings[*slot as usize] = Some(value.clone());
-            }
-            return Some(bindings);
-        }
-        // The event's own variables (a caller's unbound ones) live above the plan's.
-        let renamed: Args;
-        let args = if links.is_empty() {
-            args
-        } else {
-            renamed = args.iter().map(|a| a.map_vars(&mut |v| Term::Var(base + v))).collect();
-            &renamed
-        };
-        let annots = annots.unwrap_or(&self.knowledge.self_annots);
-        let mut trail = self.spare.trail();
-        let pairs = plan.trigger.args().iter().zip(args);
-        let relevant = pairs.into_iter().all(|(x, y)| unify(x, y, &mut bindings, &mut trail))
-            && unify_annots(&plan.trigger_annots, annots, &mut bindings, &mut trail);
-        self.spare.trail = trail;
-        if relevant {
-            return Some(bindings);
-        }
-        self.spare.keep(bindings);
-        None
-    }
-
-    /// Whether plan `id`'s context has a solution (bound in `bindings`).
-    fn context_holds(
-        &mut self,
-        id: u32,
-        bindings: &mut Bindings,
-        env: &mut dyn Environment,
-    ) -> Result<bool, Fault> {
-        let plan = &self.program.plans[id as usize];
-        if plan.plain_context {
-            // Comparisons bind nothing: no search, no trail.
-            let symbols = &self.knowledge.symbols;
-            let holds = |literal: &crate::program::Literal| match literal {
-                crate::program::Literal::Relation(e) => {
-                    relation(e, bindings, &mut Vec::new(), symbols) == Some(true)
-                }
-                _ => unreachable!("a plain context has comparisons only"),
-            };
-            return Ok(plan.context.iter().all(holds));
-        }
-        let context = plan.context.clone();
-        self.solve_first(&context, bindings, env, solve::Where::Context(id))
-    }
-
-    fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
-        let key = (event.op, event.kind, event.atom.signature());
-        if let Some(mut frame) =
-            self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
-        {
-            let waiting = event.intention();
-            frame.result = event.result;
-            let plan = frame.plan as usize;
-            let id = match waiting {
-                Some(id) => id,
-                None => {
-                    if self.intentions.len() >= self.quotas.intentions {
-                        let (n, limit) = (self.intentions.len() + 1, self.quotas.intentions);
-                        let place = format!(" started by `{}`", self.program.plans[plan].source);
-                        return Err(self.over("live intentions", n, limit, &place));
-                    }
-                    self.start_intention()
-                }
-            };
-            self.detail(|me| {
-                let event = me.show_event(event.op, event.kind, &event.atom.to_term());
-                Trace::PlanSelected { event, plan, intention: id }
-            });
-            self.push_frame(id, frame);
-            return Ok(());
-        }
-        if event.kind == TriggerKind::Belief {
-            // A belief change with no applicable plan is simply not reacted to; the intention
-            // that made it (if any) goes on.
-            return match event.intention() {
-                Some(id) => self.advance(id, env),
-                None => Ok(()),
-            };
-        }
-        let atom = event.atom.to_term();
-        let shown = self.show_event(event.op, event.kind, &atom);
-        // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
-        let none = if self.program.relevant(&key).is_empty() { "relevant" } else { "applicable" };
-        let (id, reason) = match event.intention() {
-            Some(id) => (id, format!("no {none} plan for {shown}")),
-            None => (self.start_intention(), format!("no {none} plan for external event {shown}")),
-        };
-        // Back in the poster's variable space, where failure handling looks for it.
-        let goal = atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
-        let (kind, result) = (event.kind, event.result);
-        self.fail(id, reason, Some(Failed { kind, goal, result }), env)
-    }
-
     fn start_intention(&mut self) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
@@ -977,93 +704,6 @@ impl Agent {
         Ok(())
     }
 
-    /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.
-    ///
-    /// A `!g` that is the last step of its plan is a tail call: the finished plan is popped
-    /// first, so a recursive loop runs in constant memory. What it would have passed back to
-    /// its caller travels with the event instead. (When the goal shares an unbound variable
-    /// with the plan's trigger, the plan has to wait for its result, and stays.)
-    fn post_subgoal(
-        &mut self,
-        id: u64,
-        kind: TriggerKind,
-        atom: Term,
-        env: &mut dyn Environment,
-    ) -> Result<(), Fault> {
-        let ground = self.check_size(&atom, id)?;
-        if atom.signature().is_none() {
-            let shown = atom.show(&self.knowledge.symbols);
-            return self.fail(id, format!("`{shown}` is not a goal"), None, env);
-        }
-        let (atom, links) = if ground { (atom, Vec::new()) } else { compact(&atom) };
-        let (atom, annots) = self.knowledge.goal_annots(atom);
-        let atom = Formula::of(atom).expect("an atomic formula, checked above");
-        self.post_event(id, kind, atom, links.into(), annots);
-        Ok(())
-    }
-
-    /// [`Agent::post_subgoal`] for the usual goal, a formula of constants
-    /// ([`flat_goal`]): nothing to compact, no annotations, and its size known at a glance.
-    fn post_flat(
-        &mut self,
-        id: u64,
-        atom: Formula,
-        env: &mut dyn Environment,
-    ) -> Result<(), Fault> {
-        let nodes = 1 + atom.args.len();
-        let depth = if atom.args.is_empty() { 1 } else { 2 };
-        if nodes > self.quotas.term_nodes || depth > self.quotas.term_depth {
-            return self.post_subgoal(id, TriggerKind::Achieve, atom.to_term(), env);
-        }
-        self.post_event(id, TriggerKind::Achieve, atom, Box::new([]), None);
-        Ok(())
-    }
-
-    /// Queues intention `id`'s event for `atom` and suspends the intention (popping its plan
-    /// first for a tail call; see [`Agent::post_subgoal`]).
-    fn post_event(
-        &mut self,
-        id: u64,
-        kind: TriggerKind,
-        atom: Formula,
-        links: Box<[u32]>,
-        annots: Option<Annots>,
-    ) {
-        let intention = self.intentions.get_mut(&id).expect("live");
-        let mut event = Event {
-            op: TriggerOp::Add,
-            kind,
-            atom,
-            links,
-            intention: NonZeroU64::new(id),
-            result: None,
-            annots,
-        };
-        let frames = &mut intention.frames;
-        let bottom = frames.len() == 1;
-        let top = frames.last().expect("a posting intention has a plan");
-        let plan = &self.program.plans[top.plan as usize];
-        let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
-        let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
-        if tail && (bottom || top.result.is_some() || !shared()) {
-            let done = frames.pop().expect("checked");
-            event.result = match (done.result, frames.last_mut()) {
-                (Some(result), _) => Some(result),
-                (None, Some(caller)) => {
-                    Some(export(&plan.trigger, plan.vars, &done.links, &done.env, caller))
-                }
-                (None, None) => None,
-            };
-            self.spare.keep(done.env);
-        }
-        intention.state = State::AwaitingPlan;
-        self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom.to_term())));
-        if !self.waiters.is_empty() {
-            self.notify_waiters(event.op, event.kind, &event.atom.to_term());
-        }
-        self.events.push_back(event);
-    }
-
     /// `?b`: the belief base first, then `+?b` plans, else failure.
     fn test(&mut self, id: u64, pattern: &Term, env: &mut dyn Environment) -> Result<(), Fault> {
         let mut frame_env = std::mem::take(&mut self.top_mut(id).env);
@@ -1137,36 +777,6 @@ impl Agent {
     }
 }
 
-/// A goal of constants, variables bound to constants and integer arithmetic over those
-/// (`!count(I + 1)`, `!g_1`), instantiated in `env` as a formula held by value; `None` for
-/// anything else.
-fn flat_goal(goal: &Term, env: &Bindings) -> Option<Formula> {
-    match goal {
-        Term::Atom(functor) => Some(Formula { functor: *functor, args: Args::new() }),
-        Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
-            let args = instantiate_flat_args(s, env)?.unwrap_or_else(|| s.args.clone());
-            Some(Formula { functor: s.functor, args })
-        }
-        _ => None,
-    }
-}
-
-/// A belief's formula, instantiated in `env`; the usual flat one is built in a kept
-/// allocation.
-fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
-    match goal {
-        Term::Atom(_) => goal.clone(),
-        Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
-            match instantiate_flat_args(s, env) {
-                Some(Some(args)) => spare.formula(s.functor, args),
-                Some(None) => goal.clone(),
-                None => instantiate(goal, env),
-            }
-        }
-        _ => instantiate(goal, env),
-    }
-}
-
 /// A finished (or failed) plan's trigger with its bindings, in the caller's variable space:
 /// slots the plan inherited from the caller map back to the caller's own; variables the plan
 /// left unbound become fresh caller slots (one per variable).
@@ -1187,32 +797,4 @@ fn export(trigger: &Term, base: u32, links: &[u32], env: &Bindings, caller: &mut
             new
         }))
     })
-}
-
-/// Whether `term`, with `env`'s bindings, still has an unbound variable among `vars`.
-fn shares_unbound(vars: &[u32], term: &Term, env: &Bindings) -> bool {
-    if vars.is_empty() {
-        return false;
-    }
-    match crate::unify::deref(term, env) {
-        Term::Var(v) => vars.contains(v),
-        other => other.children().any(|child| shares_unbound(vars, child, env)),
-    }
-}
-
-/// `term` with its variables renumbered `0..n` in order of appearance, and for each new number
-/// the old one: events carry only the variables they use, whatever the poster's size.
-fn compact(term: &Term) -> (Term, Vec<u32>) {
-    if term.is_ground() {
-        return (term.clone(), Vec::new());
-    }
-    let mut links: Vec<u32> = Vec::new();
-    let atom = term.map_vars(&mut |v| {
-        let i = links.iter().position(|l| *l == v).unwrap_or_else(|| {
-            links.push(v);
-            links.len() - 1
-        });
-        Term::Var(i as u32)
-    });
-    (atom, links)
 }
