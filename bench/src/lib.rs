@@ -166,9 +166,12 @@ pub fn run_engine(source: &str, max_cycles: u64) -> Result<Run, String> {
     let mut env = Alone(Instant::now());
     for _ in 0..max_cycles {
         let more = agent.cycle(&mut env).map_err(|f| f.0)?;
-        for entry in agent.take_trace() {
-            if let profeta_engine::Trace::Print(p) = entry {
-                printed.push(p);
+        // Most cycles print nothing: the harness should not cost the engine's figures.
+        if agent.has_trace() {
+            for entry in agent.take_trace() {
+                if let profeta_engine::Trace::Print(p) = entry {
+                    printed.push(p);
+                }
             }
         }
         if !more || agent.is_stopped() {

@@ -329,11 +329,10 @@ pub fn run(
         agent.set_clock(Clock { ms, nanos: 0 });
         world.guest.start_cycle(ms, cycle);
         let result = agent.cycle(&mut world);
-        let trace = agent.take_trace();
         // Most cycles, unless traced, print and do nothing the world sees.
-        if !trace.is_empty() || !world.lines.is_empty() {
+        if agent.has_trace() || !world.lines.is_empty() {
             let happened = std::mem::take(&mut world.lines);
-            merge(trace, happened, agent, options.trace, &mut lines);
+            merge(agent.take_trace(), happened, agent, options.trace, &mut lines);
         }
         if let Err(fault) = result {
             end = End::Fault(fault.0);

@@ -289,6 +289,12 @@ impl Agent {
         std::mem::take(&mut self.trace)
     }
 
+    /// Whether anything happened since the last [`Agent::take_trace`] (most cycles of an
+    /// untraced run record nothing: a host can skip taking the empty trace).
+    pub fn has_trace(&self) -> bool {
+        !self.trace.is_empty()
+    }
+
     /// The live intentions, in id order: what each one is doing, plan by plan. Formats every
     /// frame's event: meant for keyframes and inspection, not for every cycle.
     pub fn intentions(&self) -> Vec<IntentionView> {
