@@ -3,7 +3,8 @@
 //! both must find the same first solution, after the same candidates; each such program runs
 //! twice, once as written and once with a literal the loop does not take (`not absent`), which
 //! sends the same context to the general search. A trigger of plain variables binds a ground
-//! event's arguments directly, one with annotations is unified: both must bind the same.
+//! event's arguments directly, one with annotations is unified: both must bind the same. An
+//! event holds its formula by value, so what is not a formula is refused where it comes in.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
@@ -101,4 +102,23 @@ fn a_plain_trigger_binds_what_unification_binds() {
     let expected = ["1f(a,[b,2.5])s", "x[]y"];
     assert_eq!(plain.as_deref(), Ok(&expected.map(String::from)[..]));
     assert_eq!(plain, unified);
+}
+
+#[test]
+fn an_external_goal_that_is_not_a_formula_is_refused_with_a_warning() {
+    let program = profeta_syntax::parse_agent("+!go <- .print(went).").expect("parses");
+    let mut agent = Agent::new(&program).expect("a valid program");
+    agent.post_goal(Term::Int(5));
+    let symbols = &mut agent.knowledge.symbols;
+    let go = Term::Atom(symbols.intern("go"));
+    agent.post_goal(go);
+    let mut trace = Vec::new();
+    for _ in 0..10 {
+        agent.cycle(&mut NoWorld).expect("no fault");
+        trace.extend(agent.take_trace());
+    }
+    let warned =
+        trace.iter().any(|t| matches!(t, Trace::Warning(w) if w.contains("`5` is not a goal")));
+    assert!(warned, "{trace:?}");
+    assert!(trace.contains(&Trace::Print("went".into())), "the next goal still runs: {trace:?}");
 }
