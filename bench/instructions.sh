@@ -21,6 +21,17 @@ if ! command -v valgrind >/dev/null; then
     exit 2
 fi
 
+# Sizes that keep one callgrind run to a few seconds.
+declare -A size=([count]=20000 [churn]=20000 [query]=12000 [plans]=20 [plans_same]=3 [concurrent]=2000)
+programs=("$@")
+[ ${#programs[@]} -gt 0 ] || programs=(count churn query plans plans_same concurrent)
+for program in "${programs[@]}"; do
+    if [ -z "${size[$program]:-}" ]; then
+        echo "instructions: unknown program \`$program\` (count, churn, query, plans, plans_same, concurrent)" >&2
+        exit 2
+    fi
+done
+
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 export CARGO_PROFILE_BENCH_DEBUG=line-tables-only
 binary=$(cargo bench -p profeta-bench --bench engine --no-run --message-format=json 2>/dev/null |
@@ -34,10 +45,6 @@ if [ -z "$binary" ]; then
     exit 1
 fi
 
-# Sizes that keep one callgrind run to a few seconds.
-declare -A size=([count]=20000 [churn]=20000 [query]=12000 [plans]=20 [plans_same]=3 [concurrent]=2000)
-programs=("$@")
-[ ${#programs[@]} -gt 0 ] || programs=(count churn query plans plans_same concurrent)
 
 # Instructions executed by one run, and the work it did at the given size.
 run() {
@@ -51,11 +58,7 @@ run() {
 
 printf '%-11s %12s %16s\n' program work instructions/op
 for program in "${programs[@]}"; do
-    n=${size[$program]:-}
-    if [ -z "$n" ]; then
-        echo "instructions: unknown program \`$program\` (count, churn, query, plans, plans_same, concurrent)" >&2
-        exit 2
-    fi
+    n=${size[$program]}
     read -r small work_small < <(run "$program" "$n")
     read -r large work_large < <(run "$program" $((2 * n)))
     # Each run is the program at its size plus at a tenth of it.
