@@ -153,12 +153,15 @@ impl Agent {
         let mut trail = Vec::new();
         let size = env.len();
         let goals = super::solve::Goals::of(&literals);
-        self.solve(goals, env, &mut trail, world, search, &mut |_, env| {
+        let mut found = |_: &mut Agent, env: &mut Bindings| {
             answers.push(instantiate(template, env));
             Ok(false)
-        })?;
-        crate::unify::undo(env, &mut trail, 0);
-        env.truncate(size);
+        };
+        let mut query =
+            super::solve::Query { env, trail: &mut trail, world, search, found: &mut found };
+        self.solve(goals, &mut query)?;
+        crate::unify::undo(query.env, query.trail, 0);
+        query.env.truncate(size);
         Ok(answers)
     }
 

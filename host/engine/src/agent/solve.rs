@@ -2,7 +2,8 @@
 //! contexts, `if`/`while`/`for` conditions, rule bodies, `.findall` and `.count` queries.
 //!
 //! The solver is written with continuations: [`Goals`] is what remains to be solved, and each
-//! solution is handed to a callback that says whether to stop. Bindings live in one frame's
+//! solution is handed to a callback that says whether to stop; [`Query`] carries what every
+//! level shares (bindings, trail, world, where, the callback). Bindings live in one frame's
 //! slots; a rule's variables get fresh slots above them for the time the rule is in use.
 
 use super::{Agent, Environment, Fault};
@@ -56,6 +57,16 @@ impl<'a> Search<'a> {
     }
 }
 
+/// What a search carries down every level: the frame's bindings and the trail of what it
+/// bound, the world guards are asked in, where it runs, and what to do with each solution.
+pub(super) struct Query<'q, 'a> {
+    pub env: &'q mut Bindings,
+    pub trail: &'q mut Vec<u32>,
+    pub world: &'q mut dyn Environment,
+    pub search: &'q mut Search<'a>,
+    pub found: &'q mut Found<'q>,
+}
+
 impl Agent {
     /// The first solution of `literals` in `env` (bound there); false, with `env` as it was,
     /// if there is none.
@@ -72,10 +83,14 @@ impl Agent {
         // The bindings stay; the record of them is only needed while searching.
         let mut trail = self.spare.trail();
         let mut search = Search::new(at);
-        let found =
-            self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, _| {
-                Ok(true)
-            });
+        let mut query = Query {
+            env,
+            trail: &mut trail,
+            world,
+            search: &mut search,
+            found: &mut |_, _| Ok(true),
+        };
+        let found = self.solve(Goals::of(literals), &mut query);
         self.spare.trail = trail;
         found
     }
@@ -197,103 +212,96 @@ impl Agent {
         let mut trail = Vec::new();
         let mut search = Search::new(at);
         let size = env.len();
-        self.solve(Goals::of(literals), env, &mut trail, world, &mut search, &mut |_, env| {
+        let mut found = |_: &mut Agent, env: &mut Bindings| {
             solutions.push(env.clone());
             Ok(false)
-        })?;
-        undo(env, &mut trail, 0);
-        env.truncate(size);
+        };
+        let mut query =
+            Query { env, trail: &mut trail, world, search: &mut search, found: &mut found };
+        self.solve(Goals::of(literals), &mut query)?;
+        undo(query.env, query.trail, 0);
+        query.env.truncate(size);
         Ok(solutions)
     }
 
     /// Solves `goals`, calling `found` on each solution until it says stop; true if it did.
-    pub(super) fn solve(
-        &mut self,
-        goals: Goals<'_>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        world: &mut dyn Environment,
-        search: &mut Search<'_>,
-        found: &mut Found<'_>,
-    ) -> Result<bool, Fault> {
+    pub(super) fn solve(&mut self, goals: Goals<'_>, q: &mut Query<'_, '_>) -> Result<bool, Fault> {
         let mut goals = goals;
         // Comparisons bind nothing, so they are checked in a loop, not by recursion: a
         // context like `counter(C) & C < 10` costs one level, not two.
         while let Some((Literal::Relation(expr), rest)) = goals.literals.split_first()
             && is_comparison(expr)
         {
-            if relation(expr, env, trail, &self.knowledge.symbols) != Some(true) {
+            if relation(expr, q.env, q.trail, &self.knowledge.symbols) != Some(true) {
                 return Ok(false);
             }
             goals = Goals { literals: rest, then: goals.then };
         }
         let Some((literal, rest)) = goals.literals.split_first() else {
             return match goals.then {
-                Some(then) => self.solve(*then, env, trail, world, search, found),
-                None => found(self, env),
+                Some(then) => self.solve(*then, q),
+                None => (q.found)(self, q.env),
             };
         };
         let next = Goals { literals: rest, then: goals.then };
-        let mark = trail.len();
+        let mark = q.trail.len();
         match literal {
-            Literal::Belief(pattern) => {
-                self.solve_belief(pattern, next, env, trail, world, search, found)
-            }
+            Literal::Belief(pattern) => self.solve_belief(pattern, next, q),
             Literal::NotBelief(pattern) => {
                 let held = Literal::Belief(pattern.clone());
-                if self.holds(std::slice::from_ref(&held), env, world, search)? {
+                if self.holds(std::slice::from_ref(&held), q.env, q.world, q.search)? {
                     return Ok(false);
                 }
-                self.solve(next, env, trail, world, search, found)
+                self.solve(next, q)
             }
             Literal::Not(literals) => {
-                if self.holds(literals, env, world, search)? {
+                if self.holds(literals, q.env, q.world, q.search)? {
                     return Ok(false);
                 }
-                self.solve(next, env, trail, world, search, found)
+                self.solve(next, q)
             }
             Literal::Or(alternatives) => {
                 for alternative in alternatives.iter() {
                     let goals = Goals { literals: alternative, then: Some(&next) };
-                    if self.solve(goals, env, trail, world, search, found)? {
+                    if self.solve(goals, q)? {
                         return Ok(true);
                     }
-                    undo(env, trail, mark);
+                    undo(q.env, q.trail, mark);
                 }
                 Ok(false)
             }
             Literal::Relation(expr) => {
-                if relation(expr, env, trail, &self.knowledge.symbols) == Some(true)
-                    && self.solve(next, env, trail, world, search, found)?
+                if relation(expr, q.env, q.trail, &self.knowledge.symbols) == Some(true)
+                    && self.solve(next, q)?
                 {
                     return Ok(true);
                 }
-                undo(env, trail, mark);
+                undo(q.env, q.trail, mark);
                 Ok(false)
             }
             Literal::Guard { id, args } => {
                 let values: Vec<Term> =
-                    args.iter().map(|v| instantiate(&Term::Var(*v), env)).collect();
-                let holds = world.guard(&mut self.knowledge, *id, &values)?;
+                    args.iter().map(|v| instantiate(&Term::Var(*v), q.env)).collect();
+                let holds = q.world.guard(&mut self.knowledge, *id, &values)?;
                 self.raise_belief_events();
                 let name = self.program.guards.get(*id as usize).map_or("?", |g| g.name.as_str());
                 self.check_quotas(&format!(" in guard {name}"))?;
-                Ok(holds && self.solve(next, env, trail, world, search, found)?)
+                Ok(holds && self.solve(next, q)?)
             }
             Literal::Internal { name, args } => {
-                let args: Vec<Term> = args.iter().map(|a| instantiate(a, env)).collect();
-                let solutions = match self.query_internal(name, &args, env, world, search)? {
+                let args: Vec<Term> = args.iter().map(|a| instantiate(a, q.env)).collect();
+                let solutions = match self.query_internal(name, &args, q.env, q.world, q.search)? {
                     Ok(solutions) => solutions,
                     // In a context, an internal action that cannot run is false.
                     Err(_) => return Ok(false),
                 };
                 for pairs in solutions {
-                    if pairs.iter().all(|(a, b)| unify(a, b, env, trail))
-                        && self.solve(next, env, trail, world, search, found)?
+                    if pairs.iter().all(|(a, b)| unify(a, b, q.env, q.trail))
+                        && self.solve(next, q)?
                     {
                         return Ok(true);
                     }
-                    undo(env, trail, mark);
+                    undo(q.env, q.trail, mark);
                 }
                 Ok(false)
             }
@@ -310,24 +318,20 @@ impl Agent {
         search: &mut Search<'_>,
     ) -> Result<bool, Fault> {
         let (size, mut trail) = (env.len(), Vec::new());
-        let goals = Goals::of(literals);
-        let found = self.solve(goals, env, &mut trail, world, search, &mut |_, _| Ok(true));
-        undo(env, &mut trail, 0);
-        env.truncate(size);
+        let mut query =
+            Query { env, trail: &mut trail, world, search, found: &mut |_, _| Ok(true) };
+        let found = self.solve(Goals::of(literals), &mut query);
+        undo(query.env, query.trail, 0);
+        query.env.truncate(size);
         found
     }
 
     /// A belief literal: the beliefs first (newest first), then the rules, in source order.
-    #[allow(clippy::too_many_arguments)]
     fn solve_belief(
         &mut self,
         pattern: &Term,
         next: Goals<'_>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        world: &mut dyn Environment,
-        search: &mut Search<'_>,
-        found: &mut Found<'_>,
+        q: &mut Query<'_, '_>,
     ) -> Result<bool, Fault> {
         // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it;
         // arguments that are expressions (`fact(C mod 10000, V)`) are evaluated first, as
@@ -335,7 +339,7 @@ impl Agent {
         let evaluated;
         let pattern = match pattern {
             Term::Var(_) => {
-                evaluated = deref(pattern, env).clone();
+                evaluated = deref(pattern, q.env).clone();
                 &evaluated
             }
             _ => pattern,
@@ -343,60 +347,60 @@ impl Agent {
         let arithmetic = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
         let instantiated;
         let pattern = if pattern.args().iter().any(arithmetic) {
-            instantiated = instantiate(pattern, env);
+            instantiated = instantiate(pattern, q.env);
             &instantiated
         } else {
             pattern
         };
         if let Some(formula) = formula(pattern) {
             let goals = Goals { literals: &formula, then: Some(&next) };
-            return self.solve(goals, env, trail, world, search, found);
+            return self.solve(goals, q);
         }
         let Some(sig) = signature(pattern) else { return Ok(false) };
-        let mark = trail.len();
+        let mark = q.trail.len();
         let mut after = None;
         // Each candidate is matched while the belief base is borrowed, so the belief is not
         // copied out; only the search that goes on needs the agent.
         while let Some((place, matched)) =
-            self.knowledge.beliefs.next_match(pattern, env, trail, after)
+            self.knowledge.beliefs.next_match(pattern, q.env, q.trail, after)
         {
             after = Some(place);
-            self.count_match(search.at)?;
-            if matched && self.solve(next, env, trail, world, search, found)? {
+            self.count_match(q.search.at)?;
+            if matched && self.solve(next, q)? {
                 return Ok(true);
             }
-            undo(env, trail, mark);
+            undo(q.env, q.trail, mark);
         }
         let rules = self.program.rules(sig).to_vec();
         if rules.is_empty() {
             return Ok(false);
         }
-        if search.depth >= MAX_RULE_DEPTH {
-            let (name, place) = (&self.name, self.describe(search.at));
+        if q.search.depth >= MAX_RULE_DEPTH {
+            let (name, place) = (&self.name, self.describe(q.search.at));
             return Err(Fault(format!(
                 "strategy `{name}`: rules call rules more than {MAX_RULE_DEPTH} deep in {place}"
             )));
         }
         for rule in rules {
-            self.count_match(search.at)?;
+            self.count_match(q.search.at)?;
             // The rule's variables, renamed into fresh slots above the frame's.
-            let base = env.len() as u32;
-            env.resize(env.len() + rule.vars as usize, None);
+            let base = q.env.len() as u32;
+            q.env.resize(q.env.len() + rule.vars as usize, None);
             let rename = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
             let head = rename(&rule.head);
-            if unify(pattern, &head, env, trail) {
+            if unify(pattern, &head, q.env, q.trail) {
                 let body: Vec<Literal> =
                     rule.body.iter().map(|l| rename_literal(l, base)).collect();
-                search.depth += 1;
+                q.search.depth += 1;
                 let goals = Goals { literals: &body, then: Some(&next) };
-                let stop = self.solve(goals, env, trail, world, search, found);
-                search.depth -= 1;
+                let stop = self.solve(goals, q);
+                q.search.depth -= 1;
                 if stop? {
                     return Ok(true);
                 }
             }
-            undo(env, trail, mark);
-            env.truncate(base as usize);
+            undo(q.env, q.trail, mark);
+            q.env.truncate(base as usize);
         }
         Ok(false)
     }
