@@ -126,8 +126,7 @@ impl Knowledge {
     pub fn add_with(&mut self, belief: Term, annots: Annots, last: bool) -> bool {
         let added = self.beliefs.add_annotated(belief.clone(), annots.clone(), last);
         if added {
-            self.added += 1;
-            self.changes.push(Change { op: TriggerOp::Add, belief, annots });
+            self.record_addition(belief, annots);
         }
         added
     }
@@ -172,14 +171,18 @@ impl Knowledge {
         match self.beliefs.replace_first(sig, belief.clone(), annots.clone()) {
             Ok(removed) => {
                 self.record_removal(removed);
-                self.added += 1;
-                self.changes.push(Change { op: TriggerOp::Add, belief, annots });
+                self.record_addition(belief, annots);
             }
             Err((belief, annots)) => {
                 self.remove_first(sig);
                 self.add_with(belief, annots, false);
             }
         }
+    }
+
+    fn record_addition(&mut self, belief: Term, annots: Annots) {
+        self.added += 1;
+        self.changes.push(Change { op: TriggerOp::Add, belief, annots });
     }
 
     fn record_removal(&mut self, removed: crate::belief_base::Belief) {

@@ -280,10 +280,8 @@ impl Term {
                 walk(child, level + 1, e, max_nodes, max_depth);
             }
         }
-        // A constant, or a formula of constants (the usual goal or belief), needs no walk.
-        if self.is_constant() && max_nodes >= 1 && max_depth >= 1 {
-            return Extent { nodes: 1, depth: 1, ground: true };
-        }
+        // A formula of constants, the usual goal or belief, needs no walk. (The engine's size
+        // check answers for a constant alone before it asks.)
         if let Term::Struct(s) = self {
             let nodes = 1 + s.args.len();
             if nodes <= max_nodes && max_depth >= 2 && s.args.iter().all(Term::is_constant) {

@@ -47,13 +47,13 @@ impl Agent {
                 continue;
             }
             self.detail(|me| Trace::Event(me.show_event(op, TriggerKind::Belief, &belief)));
+            let Some(atom) = Formula::of(belief) else { continue };
             let intention = if waits { None } else { focus };
             if let Some(id) = intention {
                 self.intentions.get_mut(&id).expect("live").state = State::AwaitingPlan;
                 waits = true;
             }
             let kind = TriggerKind::Belief;
-            let Some(atom) = Formula::of(belief) else { continue };
             let event = Event {
                 op,
                 kind,

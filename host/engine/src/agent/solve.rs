@@ -146,7 +146,6 @@ impl Agent {
             mark: usize,
             evaluated: Option<Term>,
         }
-        let arithmetic = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
         let mut choices: smallvec::SmallVec<[Choice; 4]> = smallvec::SmallVec::new();
         let mut i = 0;
         loop {
@@ -162,8 +161,7 @@ impl Agent {
                 }
                 Some(Literal::Belief(pattern)) => {
                     // Arguments that are expressions are evaluated when the literal is reached.
-                    let evaluated =
-                        pattern.args().iter().any(arithmetic).then(|| instantiate(pattern, env));
+                    let evaluated = evaluated_pattern(pattern, env);
                     choices.push(Choice { literal: i, after: None, mark: trail.len(), evaluated });
                     true
                 }
@@ -344,14 +342,8 @@ impl Agent {
             }
             _ => pattern,
         };
-        let arithmetic = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
-        let instantiated;
-        let pattern = if pattern.args().iter().any(arithmetic) {
-            instantiated = instantiate(pattern, q.env);
-            &instantiated
-        } else {
-            pattern
-        };
+        let instantiated = evaluated_pattern(pattern, q.env);
+        let pattern = instantiated.as_ref().unwrap_or(pattern);
         if let Some(formula) = formula(pattern) {
             let goals = Goals { literals: &formula, then: Some(&next) };
             return self.solve(goals, q);
@@ -424,6 +416,13 @@ impl Agent {
         }
         Ok(())
     }
+}
+
+/// A belief pattern with its arguments that are expressions (`fact(C mod 10000, V)`)
+/// evaluated, as Jason does before it looks the belief up; `None` when it has none.
+fn evaluated_pattern(pattern: &Term, env: &Bindings) -> Option<Term> {
+    let expression = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
+    pattern.args().iter().any(expression).then(|| instantiate(pattern, env))
 }
 
 /// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
