@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use rustc_hash::{FxHashMap as HashMap, FxHasher};
 
-use crate::symbol::{Sym, Symbols};
+use crate::symbol::{BySymbol, Sym, Symbols};
 use crate::term::{ArgKey, Term};
 use crate::unify::{Bindings, deref, undo, unify, unify_annots};
 
@@ -48,10 +48,9 @@ impl Belief {
 /// (`fact(42, V)`) looks only at the beliefs that could match.
 #[derive(Default, Debug, Clone)]
 pub struct BeliefBase {
-    /// Group numbers by signature: by the functor's symbol (symbols are dense numbers, so
-    /// this is a vector), then by arity in a short list. Looked up only; iteration goes
-    /// through `groups`, whose order is insertion order.
-    index: Vec<Vec<(u32, usize)>>,
+    /// Group numbers by functor, then arity. Looked up only; iteration goes through
+    /// `groups`, whose order is insertion order.
+    index: BySymbol<u32, usize>,
     groups: Vec<Group>,
     len: usize,
 }
@@ -404,8 +403,7 @@ impl Group {
 impl BeliefBase {
     /// The number of the group of signature `sig`, if there is one.
     fn group_of(&self, (functor, arity): Signature) -> Option<usize> {
-        let by_arity = self.index.get(functor.0 as usize)?;
-        by_arity.iter().find(|(a, _)| *a == arity).map(|(_, group)| *group)
+        self.index.get(functor, &arity).copied()
     }
 
     /// Adds a ground belief; false (and no change) if it is already held.
@@ -428,11 +426,8 @@ impl BeliefBase {
         let group = match self.group_of(sig) {
             Some(group) => group,
             None => {
-                let (functor, next) = (sig.0.0 as usize, self.groups.len());
-                if self.index.len() <= functor {
-                    self.index.resize_with(functor + 1, Vec::new);
-                }
-                self.index[functor].push((sig.1, next));
+                let next = self.groups.len();
+                self.index.insert(sig.0, sig.1, next);
                 self.groups.push(Group::new());
                 next
             }

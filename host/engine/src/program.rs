@@ -11,7 +11,7 @@ use std::sync::Arc;
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Signature, signature};
-use crate::symbol::Symbols;
+use crate::symbol::{BySymbol, Symbols};
 use crate::term::{ArgKey, Term};
 
 /// The index key of a triggering event.
@@ -234,9 +234,8 @@ impl Candidates {
 pub struct Program {
     /// Plans in source order.
     pub plans: Vec<Plan>,
-    /// The relevant plans by trigger: by the functor's symbol (symbols are dense numbers, so
-    /// this is a vector), then a short list of operation, kind and arity.
-    index: Vec<Vec<(TriggerKey, Relevant)>>,
+    /// The relevant plans by trigger: by the trigger's functor, then the whole key.
+    index: BySymbol<TriggerKey, Relevant>,
     /// Rules by head signature, each list in source order.
     rules: HashMap<Signature, Vec<Rule>>,
     /// The action table.
@@ -287,11 +286,7 @@ impl Program {
         keys.sort_unstable_by_key(|(first, _)| *first);
         for (_, key) in keys {
             let relevant = Relevant::new(&program.plans, &by_key[&key], &mut program.lists);
-            let functor = key.2.0.0 as usize;
-            if program.index.len() <= functor {
-                program.index.resize_with(functor + 1, Vec::new);
-            }
-            program.index[functor].push((key, relevant));
+            program.index.insert(key.2.0, key, relevant);
         }
         program
     }
@@ -319,8 +314,7 @@ impl Program {
     }
 
     fn relevant_of(&self, key: &TriggerKey) -> Option<&Relevant> {
-        let by_functor = self.index.get(key.2.0.0 as usize)?;
-        by_functor.iter().find(|(k, _)| k == key).map(|(_, relevant)| relevant)
+        self.index.get(key.2.0, key)
     }
 
     /// The rules whose head has signature `sig`, in source order.

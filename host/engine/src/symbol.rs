@@ -83,6 +83,38 @@ pub mod op {
     }
 }
 
+/// Values found by a symbol and a small key beside it (an arity, a trigger): symbols are
+/// dense numbers, so a vector indexed by symbol, then a short list, where a hash map would
+/// hash the key at every lookup. Looked up only, never iterated.
+#[derive(Debug, Clone)]
+pub(crate) struct BySymbol<K, V> {
+    slots: Vec<Vec<(K, V)>>,
+}
+
+impl<K, V> Default for BySymbol<K, V> {
+    fn default() -> Self {
+        BySymbol { slots: Vec::new() }
+    }
+}
+
+impl<K: PartialEq, V> BySymbol<K, V> {
+    /// The value under `symbol` and `key`, if there is one.
+    #[inline]
+    pub fn get(&self, symbol: Sym, key: &K) -> Option<&V> {
+        let slot = self.slots.get(symbol.0 as usize)?;
+        slot.iter().find(|(k, _)| k == key).map(|(_, value)| value)
+    }
+
+    /// Puts `value` under `symbol` and `key`, which hold none yet.
+    pub fn insert(&mut self, symbol: Sym, key: K, value: V) {
+        let at = symbol.0 as usize;
+        if self.slots.len() <= at {
+            self.slots.resize_with(at + 1, Vec::new);
+        }
+        self.slots[at].push((key, value));
+    }
+}
+
 /// A name table.
 #[derive(Debug, Clone)]
 pub struct Symbols {
