@@ -308,7 +308,6 @@ pub fn run(
     agent.set_detailed_trace(options.trace);
     let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started: Instant::now() };
     let mut lines = Vec::new();
-    let last_perception = scenario.perceptions.iter().map(|p| p.cycle).max();
     // The perceptions in the order they arrive (those of one cycle in file order), taken in
     // turn as the cycles pass.
     let mut arriving: Vec<&Perception> = scenario.perceptions.iter().collect();
@@ -342,8 +341,8 @@ pub fn run(
             end = End::Finished;
             break;
         }
-        let perceptions_done = last_perception.is_none_or(|last| cycle >= last);
-        if agent.is_idle() && perceptions_done {
+        // Every perception has arrived once none is left to come.
+        if agent.is_idle() && arriving.peek().is_none() {
             match agent.next_wake() {
                 // Everyone sleeps and nothing else will happen: time jumps to the first
                 // wake-up rather than cycles passing one by one.
