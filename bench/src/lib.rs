@@ -133,6 +133,15 @@ pub struct Run {
 }
 
 impl Run {
+    /// A run that printed `printed` in `cycles` reasoning cycles (its `elapsed_ns` read from
+    /// them), however it was run: the engine alone or a component in the host.
+    pub fn from_printed(printed: Vec<String>, cycles: u64) -> Run {
+        let elapsed_ns = printed
+            .iter()
+            .find_map(|l| l.strip_prefix("elapsed_ns(")?.strip_suffix(')')?.parse().ok());
+        Run { printed, elapsed_ns, cycles }
+    }
+
     /// The first `done(...)` line.
     pub fn done(&self) -> Option<&str> {
         self.printed.iter().map(String::as_str).find(|l| l.starts_with("done("))
@@ -178,9 +187,7 @@ pub fn run_engine(source: &str, max_cycles: u64) -> Result<Run, String> {
             break;
         }
     }
-    let elapsed_ns =
-        printed.iter().find_map(|l| l.strip_prefix("elapsed_ns(")?.strip_suffix(')')?.parse().ok());
-    Ok(Run { printed, elapsed_ns, cycles: agent.cycles() })
+    Ok(Run::from_printed(printed, agent.cycles()))
 }
 
 /// A bench binary's arguments: program names to run (none: all) and `--size N`. Cargo's own

@@ -8,7 +8,7 @@
 //!
 //! Timing uses the wall clock: this measures the host, it decides nothing a robot does.
 
-use profeta_bench::{ALL, run_engine};
+use profeta_bench::{ALL, Run, run_engine};
 use profeta_host::run::{self, Line, Options};
 use profeta_host::sandbox::{Limits, Runtime};
 use profeta_host::scenario::ScenarioFile;
@@ -38,14 +38,12 @@ fn main() {
             let (mut agent, scenario) =
                 run::prepare(&guest, &alone, "none", quotas).expect("prepares");
             let report = run::run(&mut agent, &mut guest, &scenario, &Options::default());
-            let printed: Vec<&str> = report
-                .lines
-                .iter()
-                .filter_map(|l| if let Line::Print(p) = l { Some(p.as_str()) } else { None })
+            let printed = (report.lines.into_iter())
+                .filter_map(|l| if let Line::Print(p) = l { Some(p) } else { None })
                 .collect();
-            let done = printed.iter().find(|l| l.starts_with("done("));
-            assert_eq!(done, Some(&bench.expected_done(size).as_str()), "{}", bench.name);
-            elapsed(printed.iter().copied())
+            let run = Run::from_printed(printed, report.cycles);
+            assert_eq!(run.done(), Some(bench.expected_done(size).as_str()), "{}", bench.name);
+            run.elapsed_ns.expect("prints elapsed_ns")
         });
         let engine = median(|| {
             let run = run_engine(&bench.source(size), u64::MAX).expect("runs");
@@ -61,13 +59,6 @@ fn main() {
             rate / base
         );
     }
-}
-
-/// The `elapsed_ns(N)` a program printed.
-fn elapsed<'a>(mut printed: impl Iterator<Item = &'a str>) -> u64 {
-    printed
-        .find_map(|l| l.strip_prefix("elapsed_ns(")?.strip_suffix(')')?.parse().ok())
-        .expect("prints elapsed_ns")
 }
 
 /// The median of [`RUNS`] measurements.
