@@ -5,9 +5,14 @@
 //! sends the same context to the general search. A trigger of plain variables binds a ground
 //! event's arguments directly, one with annotations is unified: both must bind the same. An
 //! event holds its formula by value, so what is not a formula is refused where it comes in.
+//! A plan whose body is one goal runs that goal in the cycle it is selected when its
+//! intention is the next to run, without being pushed: the reasoning, traced in detail cycle
+//! by cycle, must be the same as with Jason's selection given explicitly, which turns that
+//! shortcut off.
 
 use profeta_engine::{
-    ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Quotas, Term, Trace,
+    ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
+    Trace,
 };
 
 struct NoWorld;
@@ -121,4 +126,95 @@ fn an_external_goal_that_is_not_a_formula_is_refused_with_a_warning() {
         trace.iter().any(|t| matches!(t, Trace::Warning(w) if w.contains("`5` is not a goal")));
     assert!(warned, "{trace:?}");
     assert!(trace.contains(&Trace::Print("went".into())), "the next goal still runs: {trace:?}");
+}
+
+/// Every cycle's detailed trace of `source` (and the fault that stopped it, if any), with
+/// Jason's selection left to the engine (`explicit` false) or given to it.
+fn reasoning(source: &str, quotas: Quotas, explicit: bool) -> (Vec<Vec<Trace>>, Option<String>) {
+    let program = profeta_syntax::parse_agent(source).expect("the program parses");
+    let mut agent = Agent::with_quotas("test", &program, quotas).expect("a valid program");
+    if explicit {
+        agent.set_selection(Box::new(JasonSelection));
+    }
+    let mut cycles = vec![agent.take_trace()];
+    for _ in 0..1_000 {
+        let outcome = agent.cycle(&mut NoWorld);
+        cycles.push(agent.take_trace());
+        match outcome {
+            Err(fault) => return (cycles, Some(fault.0)),
+            Ok(_) if agent.is_finished() => break,
+            Ok(_) => {}
+        }
+    }
+    (cycles, None)
+}
+
+const LONE_GOALS: &str = r#"
+!count(0).
+!other(0).
+!fail(1).
++!count(N) : N < 5 <- !count(N + 1).
++!count(N) <- .print(counted(N)); !chain(a); !get(X); .print(got(X)); !big.
++!other(N) : N < 3 <- !other(N + 1).
++!other(N) <- .print(other(N)).
++!chain(A) <- !link(A, 1).
++!link(A, N) <- !end(f(A), N).
++!end(T, N) <- .print(end(T, N)).
++!get(X) <- !put(X).
++!put(7).
++!fail(N) <- !nowhere(N).
++!big <- !deep(0).
++!deep(N) : N < 4 <- !deep(N + 1); .print(back(N)).
++!deep(N) <- !bottom.
++!bottom <- !floor(x).
++!floor(X) <- .print(floor(X)).
+"#;
+
+#[test]
+fn a_lone_goal_run_at_once_reasons_as_the_general_cycle_does() {
+    let (fast, fault) = reasoning(LONE_GOALS, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let prints: Vec<&Trace> =
+        fast.iter().flatten().filter(|t| matches!(t, Trace::Print(_))).collect();
+    let expected = [
+        "counted(5)",
+        "other(3)",
+        "end(f(a),1)",
+        "got(7)",
+        "floor(x)",
+        "back(3)",
+        "back(2)",
+        "back(1)",
+        "back(0)",
+    ];
+    let shown: Vec<String> = prints
+        .iter()
+        .map(|t| match t {
+            Trace::Print(line) => line.clone(),
+            _ => unreachable!(),
+        })
+        .collect();
+    let mut sorted = shown.clone();
+    sorted.sort();
+    let mut wanted = expected.map(String::from).to_vec();
+    wanted.sort();
+    assert_eq!(sorted, wanted, "{shown:?}");
+    // The goal with no plan fails as it would have after a push.
+    let warned = |t: &Trace| matches!(t, Trace::Warning(w) if w.contains("+!nowhere(1)"));
+    assert!(fast.iter().flatten().any(warned), "{fast:?}");
+    let (general, fault) = reasoning(LONE_GOALS, Quotas::default(), true);
+    assert_eq!(fault, None);
+    assert_eq!(fast, general);
+}
+
+#[test]
+fn a_lone_goal_run_at_once_meets_the_stack_quota_as_a_pushed_plan_does() {
+    // `!deep` stacks a plan per level; the lone `+!deep(N) <- !bottom` is the fifth.
+    let quotas = Quotas { stack_depth: 4, ..Quotas::default() };
+    let (fast, fault) = reasoning(LONE_GOALS, quotas.clone(), false);
+    let fault = fault.expect("over the stack quota");
+    assert!(fault.contains("plans on an intention's stack (5 in intention"), "{fault}");
+    assert!(fault.contains("<- !bottom"), "{fault}");
+    let (general, general_fault) = reasoning(LONE_GOALS, quotas, true);
+    assert_eq!((fast, Some(fault)), (general, general_fault));
 }

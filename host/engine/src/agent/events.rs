@@ -9,7 +9,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, State, Trace, export};
 use crate::belief_base::{Annots, signature};
-use crate::program::TriggerKey;
+use crate::program::{Plan, TriggerKey};
 use crate::term::{Args, Formula, Term};
 use crate::unify::{Bindings, instantiate_flat_args, relation, unify, unify_annots};
 
@@ -178,7 +178,18 @@ impl Agent {
         self.solve_first(&context, bindings, env, solve::Where::Context(id))
     }
 
-    pub(super) fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
+    /// Handles `event`: selects its plan and pushes it (on the intention waiting for the
+    /// event, or on a new one), or fails the goal. `next` says that the intention the plan
+    /// goes on will be the one this cycle runs a step of (nothing else is runnable, Jason's
+    /// selection): then a plan whose whole body is one goal (`+!g(X) <- !h(X).`) runs that
+    /// step at once, without being pushed and popped, and the cycle runs no other step.
+    /// Returns whether it did.
+    pub(super) fn handle(
+        &mut self,
+        event: Event,
+        next: bool,
+        env: &mut dyn Environment,
+    ) -> Result<bool, Fault> {
         let key = (event.op, event.kind, event.atom.signature());
         if let Some(mut frame) =
             self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
@@ -201,15 +212,18 @@ impl Agent {
                 let event = me.show_event(event.op, event.kind, &event.atom.to_term());
                 Trace::PlanSelected { event, plan, intention: id }
             });
+            if next && self.program.plans[plan].body.len() == 1 {
+                return Ok(self.run_lone_goal(id, frame));
+            }
             self.push_frame(id, frame);
-            return Ok(());
+            return Ok(false);
         }
         if event.kind == TriggerKind::Belief {
             // A belief change with no applicable plan is simply not reacted to; the intention
             // that made it (if any) goes on.
             return match event.intention() {
-                Some(id) => self.advance(id, env),
-                None => Ok(()),
+                Some(id) => self.advance(id, env).map(|()| false),
+                None => Ok(false),
             };
         }
         let atom = event.atom.to_term();
@@ -223,7 +237,43 @@ impl Agent {
         // Back in the poster's variable space, where failure handling looks for it.
         let goal = atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
         let (kind, result) = (event.kind, event.result);
-        self.fail(id, reason, Some(Failed { kind, goal, result }), env)
+        self.fail(id, reason, Some(Failed { kind, goal, result }), env).map(|()| false)
+    }
+
+    /// Pushes `frame`, a plan of one step, on intention `id`, the intention to run next;
+    /// when that step is a flat goal ([`flat_goal`]) within the size quota, does what the
+    /// push and running the step would do without the push and the pop: the goal is posted
+    /// as a tail call. Returns whether it was.
+    #[inline(never)]
+    fn run_lone_goal(&mut self, id: u64, mut frame: Frame) -> bool {
+        let plan = &self.program.plans[frame.plan as usize];
+        let atom = match &plan.body[..] {
+            [crate::program::Step::Achieve(goal)] => flat_goal(goal, &frame.env),
+            _ => None,
+        };
+        let Some(atom) = atom.filter(|atom| self.within_flat_quota(atom)) else {
+            self.push_frame(id, frame);
+            return false;
+        };
+        let intention = self.intentions.get_mut(&id).expect("live");
+        // The push would have checked the stack's depth with the frame on it.
+        let depth = intention.frames.len() + 1;
+        let result = passed_back(plan, &mut frame, intention.frames.last_mut());
+        intention.state = State::AwaitingPlan;
+        self.check_depth(id, depth, frame.plan);
+        self.spare.keep(std::mem::take(&mut frame.env));
+        let event = Event {
+            op: TriggerOp::Add,
+            kind: TriggerKind::Achieve,
+            atom,
+            links: Box::new([]),
+            intention: NonZeroU64::new(id),
+            result,
+            annots: None,
+        };
+        self.announce_goal(event.kind, &event.atom);
+        self.events.push_back(event);
+        true
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.
@@ -259,13 +309,19 @@ impl Agent {
         atom: Formula,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let nodes = 1 + atom.args.len();
-        let depth = if atom.args.is_empty() { 1 } else { 2 };
-        if nodes > self.quotas.term_nodes || depth > self.quotas.term_depth {
+        if !self.within_flat_quota(&atom) {
             return self.post_subgoal(id, TriggerKind::Achieve, atom.to_term(), env);
         }
         self.post_event(id, TriggerKind::Achieve, atom, Box::new([]), None);
         Ok(())
+    }
+
+    /// Whether a flat goal is within the size quota (it is, unless the quota is tiny).
+    #[inline]
+    fn within_flat_quota(&self, atom: &Formula) -> bool {
+        let nodes = 1 + atom.args.len();
+        let depth = if atom.args.is_empty() { 1 } else { 2 };
+        nodes <= self.quotas.term_nodes && depth <= self.quotas.term_depth
     }
 
     /// Queues intention `id`'s event for `atom` and suspends the intention (popping its plan
@@ -295,22 +351,36 @@ impl Agent {
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
         if tail && (bottom || top.result.is_some() || !shared()) {
-            let done = frames.pop().expect("checked");
-            event.result = match (done.result, frames.last_mut()) {
-                (Some(result), _) => Some(result),
-                (None, Some(caller)) => {
-                    Some(export(&plan.trigger, plan.vars, &done.links, &done.env, caller))
-                }
-                (None, None) => None,
-            };
+            let mut done = frames.pop().expect("checked");
+            event.result = passed_back(plan, &mut done, frames.last_mut());
             self.spare.keep(done.env);
         }
         intention.state = State::AwaitingPlan;
-        self.detail(|me| Trace::Event(me.show_event(event.op, event.kind, &event.atom.to_term())));
-        if !self.waiters.is_empty() {
-            self.notify_waiters(event.op, event.kind, &event.atom.to_term());
-        }
+        self.announce_goal(kind, &event.atom);
         self.events.push_back(event);
+    }
+
+    /// Traces a goal an intention posts, and shows it to the intentions waiting for one
+    /// (`.wait`), before it is queued.
+    #[inline(always)]
+    fn announce_goal(&mut self, kind: TriggerKind, atom: &Formula) {
+        let op = TriggerOp::Add;
+        self.detail(|me| Trace::Event(me.show_event(op, kind, &atom.to_term())));
+        if !self.waiters.is_empty() {
+            self.notify_waiters(op, kind, &atom.to_term());
+        }
+    }
+}
+
+/// What `done`, a plan replaced by a tail call, passes back to its caller (if it has one):
+/// its own caller's result if it got one, else its trigger as it stands.
+fn passed_back(plan: &Plan, done: &mut Frame, caller: Option<&mut Frame>) -> Option<Term> {
+    match (done.result.take(), caller) {
+        (Some(result), _) => Some(result),
+        (None, Some(caller)) => {
+            Some(export(&plan.trigger, plan.vars, &done.links, &done.env, caller))
+        }
+        (None, None) => None,
     }
 }
 

@@ -252,6 +252,7 @@ impl Agent {
     }
 
     /// Records the trace entry `entry` builds, if the trace is detailed.
+    #[inline(always)]
     fn detail(&mut self, entry: impl FnOnce(&Agent) -> Trace) {
         if self.detailed {
             let entry = entry(self);
@@ -425,8 +426,14 @@ impl Agent {
             None => None,
         };
         if let Some(event) = event {
-            self.handle(event, env)?;
+            // The intention the event's plan goes on is the one to run next when nothing
+            // else is runnable (and no selection function decides).
+            let next = self.runnable.is_empty() && atomic.is_none() && self.selection.is_none();
             worked = true;
+            if self.handle(event, next, env)? {
+                // Its step is run.
+                return self.check_quotas("").map(|()| true);
+            }
         }
         let next = match atomic {
             Some(a) => self.runnable.iter().position(|r| *r == a),
@@ -563,16 +570,23 @@ impl Agent {
         let (depth, top) =
             (intention.frames.len(), intention.frames[intention.frames.len() - 1].plan);
         self.runnable.push_back(id);
+        self.check_depth(id, depth, top);
+    }
+
+    /// Records a breach if intention `id`'s stack, `depth` plans with plan `top` on top, is
+    /// deeper than the quota.
+    #[inline]
+    fn check_depth(&mut self, id: u64, depth: usize, top: u32) {
         if depth > self.quotas.stack_depth && self.breach.is_none() {
-            let place =
-                format!(" in intention {id}, at `{}`", self.program.plans[top as usize].source);
-            self.breach = Some(self.over(
-                "plans on an intention's stack",
-                depth,
-                self.quotas.stack_depth,
-                &place,
-            ));
+            self.too_deep(id, depth, top);
         }
+    }
+
+    #[cold]
+    fn too_deep(&mut self, id: u64, depth: usize, top: u32) {
+        let place = format!(" in intention {id}, at `{}`", self.program.plans[top as usize].source);
+        let limit = self.quotas.stack_depth;
+        self.breach = Some(self.over("plans on an intention's stack", depth, limit, &place));
     }
 
     /// Runs the next step of intention `id`'s top plan.
