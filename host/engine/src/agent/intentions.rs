@@ -1,6 +1,7 @@
-//! The live intentions by id. Ids only grow, so a vector kept in id order finds one by binary
-//! search (a step looks its intention up several times, and a B-tree search costs more); an
-//! ended intention leaves a gap, swept away once gaps outnumber the live ones.
+//! The live intentions by id. Ids only grow, so a vector kept in id order finds one where its
+//! id says when ids are consecutive, by binary search otherwise (a step looks its intention up
+//! several times, and a B-tree search costs more); an ended intention leaves a gap, swept away
+//! once gaps outnumber the live ones.
 
 use std::ops::Index;
 
@@ -22,6 +23,12 @@ impl Intentions {
     }
 
     fn slot(&self, id: u64) -> Option<usize> {
+        // Ids are mostly consecutive (only action tickets take ids in between) and an ended
+        // intention keeps its slot until a sweep: first look where `id` would be with no gap.
+        let guess = id.wrapping_sub(self.slots.first()?.0) as usize;
+        if self.slots.get(guess).is_some_and(|(k, _)| *k == id) {
+            return Some(guess);
+        }
         self.slots.binary_search_by_key(&id, |(k, _)| *k).ok()
     }
 
