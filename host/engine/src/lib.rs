@@ -15,6 +15,7 @@ pub mod belief_base;
 mod knowledge;
 pub mod program;
 pub mod symbol;
+pub mod template;
 pub mod term;
 pub mod unify;
 mod unsupported;

@@ -12,6 +12,7 @@ use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, Trigger
 
 use crate::belief_base::{Signature, signature};
 use crate::symbol::{BySymbol, Symbols};
+use crate::template::Template;
 use crate::term::{ArgKey, Term};
 
 /// The index key of a triggering event.
@@ -60,7 +61,7 @@ pub enum Step {
         args: Box<[Term]>,
     },
     /// `!g`.
-    Achieve(Term),
+    Achieve(Compiled),
     /// `!!g`.
     AchieveNew(Term),
     /// `?b`.
@@ -68,14 +69,14 @@ pub enum Step {
     /// `+b` (`last`: `+>b`).
     AddBelief {
         /// The belief.
-        belief: Term,
+        belief: Compiled,
         /// Whether it goes after the others.
         last: bool,
     },
     /// `-b`.
     DelBelief(Term),
     /// `-+b`.
-    ReplaceBelief(Term),
+    ReplaceBelief(Compiled),
     /// A relation that must hold.
     Check(Term),
     /// An internal action.
@@ -114,6 +115,23 @@ pub enum Step {
     },
     /// Leave a loop: the bindings go back to what they were when it was entered.
     LoopExit,
+}
+
+/// The formula a step builds (a goal, a belief) as written, and its [`Template`] if it has
+/// one.
+#[derive(Debug, Clone)]
+pub struct Compiled {
+    /// The formula.
+    pub term: Term,
+    /// Its template, for the usual formula of constants, variables and integer arithmetic.
+    pub template: Option<Template>,
+}
+
+impl Compiled {
+    fn new(term: Term) -> Compiled {
+        let template = Template::compile(&term);
+        Compiled { term, template }
+    }
 }
 
 /// A plan ready to run.
@@ -416,13 +434,17 @@ impl Compiler<'_> {
     fn step(&mut self, step: &syntax::Step, out: &mut Vec<Step>) {
         let simple = match step {
             syntax::Step::Act { action, args } => Step::Act { id: *action, args: self.terms(args) },
-            syntax::Step::Achieve(t) => Step::Achieve(self.term(t)),
+            syntax::Step::Achieve(t) => Step::Achieve(Compiled::new(self.term(t))),
             syntax::Step::AchieveNew(t) => Step::AchieveNew(self.term(t)),
             syntax::Step::Test(t) => Step::Test(self.term(t)),
-            syntax::Step::AddBelief(t) => Step::AddBelief { belief: self.term(t), last: false },
-            syntax::Step::AddBeliefLast(t) => Step::AddBelief { belief: self.term(t), last: true },
+            syntax::Step::AddBelief(t) => {
+                Step::AddBelief { belief: Compiled::new(self.term(t)), last: false }
+            }
+            syntax::Step::AddBeliefLast(t) => {
+                Step::AddBelief { belief: Compiled::new(self.term(t)), last: true }
+            }
             syntax::Step::DelBelief(t) => Step::DelBelief(self.term(t)),
-            syntax::Step::ReplaceBelief(t) => Step::ReplaceBelief(self.term(t)),
+            syntax::Step::ReplaceBelief(t) => Step::ReplaceBelief(Compiled::new(self.term(t))),
             syntax::Step::Check(t) => Step::Check(self.term(t)),
             syntax::Step::Internal(call) => {
                 Step::Internal { name: call.name.as_str().into(), args: self.terms(&call.args) }

@@ -345,7 +345,7 @@ fn arithmetic(functor: Sym, args: &[Term]) -> Option<Term> {
 
 /// Integer arithmetic; where the result is not an integer (overflow, a negative power, an
 /// inexact or by-zero `/`) it is computed in floating point, as Jason (all doubles) would.
-fn int_arithmetic(functor: Sym, x: i64, y: i64) -> Option<Term> {
+pub(crate) fn int_arithmetic(functor: Sym, x: i64, y: i64) -> Option<Term> {
     let exact = match functor {
         op::ADD => x.checked_add(y),
         op::SUB => x.checked_sub(y),

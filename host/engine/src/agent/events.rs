@@ -9,7 +9,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, State, Trace, export};
 use crate::belief_base::{Annots, signature};
-use crate::program::{Plan, TriggerKey};
+use crate::program::{Compiled, Plan, TriggerKey};
 use crate::term::{Args, Formula, Term};
 use crate::unify::{Bindings, instantiate_flat_args, relation, unify, unify_annots};
 
@@ -385,10 +385,14 @@ fn passed_back(plan: &Plan, done: &mut Frame, caller: Option<&mut Frame>) -> Opt
 }
 
 /// A goal of constants, variables bound to constants and integer arithmetic over those
-/// (`!count(I + 1)`, `!g_1`), instantiated in `env` as a formula held by value; `None` for
-/// anything else.
-pub(super) fn flat_goal(goal: &Term, env: &Bindings) -> Option<Formula> {
-    match goal {
+/// (`!count(I + 1)`, `!g_1`), instantiated in `env` as a formula held by value (by its
+/// template when it has one); `None` for anything else.
+#[inline]
+pub(super) fn flat_goal(goal: &Compiled, env: &Bindings) -> Option<Formula> {
+    if let Some(template) = &goal.template {
+        return Some(Formula { functor: template.functor(), args: template.args(env)? });
+    }
+    match &goal.term {
         Term::Atom(functor) => Some(Formula { functor: *functor, args: Args::new() }),
         Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {
             let args = instantiate_flat_args(s, env)?.unwrap_or_else(|| s.args.clone());

@@ -603,7 +603,7 @@ impl Agent {
                 if let Some(atom) = flat_goal(goal, &frame.env) {
                     return self.post_flat(id, atom, env);
                 }
-                let atom = instantiate(goal, &frame.env);
+                let atom = instantiate(&goal.term, &frame.env);
                 return self.post_subgoal(id, TriggerKind::Achieve, atom, env);
             }
             Some(Step::AddBelief { belief, last }) => {
@@ -776,7 +776,8 @@ impl Agent {
             };
             self.spare.keep(done.env);
             let posted = match &self.program.plans[caller.plan as usize].body[caller.pc] {
-                Step::Achieve(t) | Step::Test(t) => instantiate(t, &caller.env),
+                Step::Achieve(goal) => instantiate(&goal.term, &caller.env),
+                Step::Test(t) => instantiate(t, &caller.env),
                 // A `+b` / `-b` plan run in the intention that changed the belief: nothing
                 // flows back.
                 Step::AddBelief { .. }

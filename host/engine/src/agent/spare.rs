@@ -3,6 +3,7 @@
 
 use std::sync::Arc;
 
+use crate::program::Compiled;
 use crate::symbol::Sym;
 use crate::term::{Args, Struct, Term};
 use crate::unify::{Bindings, instantiate, instantiate_flat_args};
@@ -73,8 +74,15 @@ impl Spare {
 }
 
 /// A belief's formula, instantiated in `env`; the usual flat one is built in a kept
-/// allocation.
-pub(super) fn goal_formula(goal: &Term, env: &Bindings, spare: &mut Spare) -> Term {
+/// allocation (from its template when it has one).
+pub(super) fn goal_formula(goal: &Compiled, env: &Bindings, spare: &mut Spare) -> Term {
+    if let Some(template) = &goal.template {
+        return match template.args(env) {
+            Some(args) => spare.formula(template.functor(), args),
+            None => instantiate(&goal.term, env),
+        };
+    }
+    let goal = &goal.term;
     match goal {
         Term::Atom(_) => goal.clone(),
         Term::Struct(s) if !crate::symbol::op::is_arithmetic(s.functor) => {

@@ -1,0 +1,174 @@
+//! A plan body's usual formulas compiled once, at load, for the instantiation every step does:
+//! `!count(I + 1)`, `!cnt(I, K + 1)`, `-+counter(C + 1)`. Each argument is a constant, a
+//! variable, or integer arithmetic over a variable and a constant, so building the formula is
+//! one pass over its parts, with no walk over the term's shape.
+
+use crate::symbol::{Sym, op};
+use crate::term::{Args, Term};
+use crate::unify::{Bindings, deref, int_arithmetic};
+
+/// A formula `functor(parts...)` with at least one part to fill in from the bindings (a
+/// formula of constants is used as it is, shared, and has no template).
+#[derive(Debug, Clone)]
+pub struct Template {
+    functor: Sym,
+    parts: Box<[Part]>,
+}
+
+#[derive(Debug, Clone)]
+enum Part {
+    Constant(Term),
+    Slot(u32),
+    Arithmetic { functor: Sym, lhs: Operand, rhs: Operand },
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Operand {
+    Slot(u32),
+    Int(i64),
+}
+
+impl Template {
+    /// `term`'s template, if it is a formula (not an expression) whose arguments are all
+    /// simple and one at least is not a constant.
+    pub fn compile(term: &Term) -> Option<Template> {
+        let Term::Struct(s) = term else { return None };
+        if op::is_arithmetic(s.functor) {
+            return None;
+        }
+        let parts: Box<[Part]> = s.args.iter().map(Part::compile).collect::<Option<_>>()?;
+        let fills = parts.iter().any(|p| !matches!(p, Part::Constant(_)));
+        fills.then_some(Template { functor: s.functor, parts })
+    }
+
+    /// The functor.
+    pub fn functor(&self) -> Sym {
+        self.functor
+    }
+
+    /// The arguments instantiated in `env`, each a constant: what
+    /// [`crate::unify::instantiate_flat_args`] builds for the formula. `None` where it gives
+    /// up too: a variable bound to a compound term or unbound, arithmetic over anything but
+    /// integers, or with no integer value.
+    #[inline]
+    pub fn args(&self, env: &Bindings) -> Option<Args> {
+        let mut args = Args::new();
+        for part in &self.parts {
+            args.push(match part {
+                Part::Constant(c) => c.clone(),
+                Part::Slot(slot) => match value(*slot, env) {
+                    Some(c) if c.is_constant() => c.clone(),
+                    _ => return None,
+                },
+                Part::Arithmetic { functor, lhs, rhs } => {
+                    int_arithmetic(*functor, lhs.int(env)?, rhs.int(env)?)?
+                }
+            });
+        }
+        Some(args)
+    }
+}
+
+impl Part {
+    fn compile(arg: &Term) -> Option<Part> {
+        Some(match arg {
+            Term::Var(v) => Part::Slot(*v),
+            Term::Struct(e) if e.args.len() == 2 && op::is_arithmetic(e.functor) => {
+                let (lhs, rhs) = (Operand::compile(&e.args[0])?, Operand::compile(&e.args[1])?);
+                Part::Arithmetic { functor: e.functor, lhs, rhs }
+            }
+            c if c.is_constant() => Part::Constant(c.clone()),
+            _ => return None,
+        })
+    }
+}
+
+impl Operand {
+    fn compile(arg: &Term) -> Option<Operand> {
+        match arg {
+            Term::Var(v) => Some(Operand::Slot(*v)),
+            Term::Int(i) => Some(Operand::Int(*i)),
+            _ => None,
+        }
+    }
+
+    #[inline]
+    fn int(self, env: &Bindings) -> Option<i64> {
+        match self {
+            Operand::Int(i) => Some(i),
+            Operand::Slot(slot) => match value(slot, env) {
+                Some(Term::Int(i)) => Some(*i),
+                _ => None,
+            },
+        }
+    }
+}
+
+/// What slot `slot` is bound to, to the end of its chain of bindings; `None` if unbound.
+#[inline]
+fn value(slot: u32, env: &Bindings) -> Option<&Term> {
+    match env.get(slot as usize) {
+        Some(Some(bound)) => Some(deref(bound, env)),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbol::Symbols;
+    use crate::unify::instantiate_flat_args;
+
+    /// Every template's arguments against the general flat instantiation, in bindings that
+    /// make each part simple or not.
+    #[test]
+    fn a_template_builds_what_flat_instantiation_builds() {
+        let mut symbols = Symbols::default();
+        let f = symbols.intern("f");
+        let a = Term::Atom(symbols.intern("a"));
+        let var = Term::Var;
+        let plus = |x: Term, y: Term| Term::structure(op::ADD, vec![x, y]);
+        let modulo = |x: Term, y: Term| Term::structure(op::MOD, vec![x, y]);
+        let formulas = [
+            Term::structure(f, vec![plus(var(0), Term::Int(1))]),
+            Term::structure(f, vec![var(0), plus(var(1), Term::Int(1)), a.clone()]),
+            Term::structure(f, vec![modulo(var(1), var(0)), var(2)]),
+            Term::structure(f, vec![plus(Term::Int(i64::MAX), var(1))]),
+        ];
+        let bindings: [Bindings; 6] = [
+            vec![Some(Term::Int(3)), Some(Term::Int(4)), Some(a.clone())],
+            vec![Some(Term::Int(0)), Some(Term::Int(7)), Some(Term::Float(2.5))],
+            vec![Some(var(1)), Some(Term::Int(9)), Some(Term::string("s"))],
+            vec![None, Some(Term::Int(1)), Some(a.clone())],
+            vec![Some(Term::Float(1.5)), Some(Term::Int(1)), None],
+            vec![Some(Term::structure(f, vec![a.clone()])), Some(Term::Int(2)), Some(a)],
+        ];
+        let mut compared = 0;
+        for formula in &formulas {
+            let template = Template::compile(formula).expect("simple formulas");
+            let Term::Struct(s) = formula else { unreachable!() };
+            for env in &bindings {
+                let general = instantiate_flat_args(s, env).map(|args| args.expect("fills"));
+                assert_eq!(template.args(env), general, "{formula:?} in {env:?}");
+                compared += usize::from(general.is_some());
+            }
+        }
+        assert!(compared >= 10, "most cases instantiate: {compared}");
+    }
+
+    #[test]
+    fn only_simple_formulas_with_something_to_fill_have_a_template() {
+        let mut symbols = Symbols::default();
+        let f = symbols.intern("f");
+        let nested = Term::structure(f, vec![Term::structure(f, vec![Term::Var(0)])]);
+        let constants = Term::structure(f, vec![Term::Int(1)]);
+        let float_sum = Term::structure(
+            f,
+            vec![Term::structure(op::ADD, vec![Term::Var(0), Term::Float(1.0)])],
+        );
+        let expression = Term::structure(op::ADD, vec![Term::Var(0), Term::Int(1)]);
+        for term in [nested, constants, float_sum, expression, Term::Atom(f)] {
+            assert!(Template::compile(&term).is_none(), "{term:?}");
+        }
+    }
+}
