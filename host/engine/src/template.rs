@@ -61,7 +61,12 @@ impl Template {
                     _ => return None,
                 },
                 Part::Arithmetic { functor, lhs, rhs } => {
-                    int_arithmetic(*functor, lhs.int(env)?, rhs.int(env)?)?
+                    let (x, y) = (lhs.int(env)?, rhs.int(env)?);
+                    // The usual `I + 1` without the general dispatch (same result).
+                    match (*functor, x.checked_add(y)) {
+                        (op::ADD, Some(sum)) => Term::Int(sum),
+                        _ => int_arithmetic(*functor, x, y)?,
+                    }
                 }
             });
         }
