@@ -12,7 +12,7 @@ use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, Trigger
 
 use crate::belief_base::{Signature, signature};
 use crate::symbol::{BySymbol, Symbols};
-use crate::template::Template;
+use crate::template::{Comparison, Template};
 use crate::term::{ArgKey, Term};
 
 /// The index key of a triggering event.
@@ -162,6 +162,9 @@ pub struct Plan {
     /// Whether the context is only comparisons (`I < 10 & J != I`, no belief, no rule, no
     /// `=`): it binds nothing, so it is checked in place, without the solver.
     pub plain_context: bool,
+    /// For a plain context, each comparison compiled ([`Comparison`]) where its operands are
+    /// variables and integers; empty for any other context.
+    pub comparisons: Box<[Option<Comparison>]>,
 }
 
 /// A rule ready to use.
@@ -409,9 +412,19 @@ impl Compiler<'_> {
         let (trigger, trigger_annots): (Term, Box<[Term]>) =
             (trigger.clone(), trigger_annots.into());
         let context = self.conjunction(&plan.context);
+        let plain_context = context.iter().all(is_comparison);
+        let compiled = |literal: &Literal| match literal {
+            Literal::Relation(e) => Comparison::compile(e),
+            _ => None,
+        };
+        let comparisons = match plain_context {
+            true => context.iter().map(compiled).collect(),
+            false => Box::default(),
+        };
         Plan {
             open_trigger: open_slots(&trigger).filter(|_| trigger_annots.is_empty()),
-            plain_context: context.iter().all(is_comparison),
+            plain_context,
+            comparisons,
             op: plan.trigger.op,
             kind: plan.trigger.kind,
             trigger,

@@ -1,7 +1,8 @@
 //! A plan body's usual formulas compiled once, at load, for the instantiation every step does:
 //! `!count(I + 1)`, `!cnt(I, K + 1)`, `-+counter(C + 1)`. Each argument is a constant, a
 //! variable, or integer arithmetic over a variable and a constant, so building the formula is
-//! one pass over its parts, with no walk over the term's shape.
+//! one pass over its parts, with no walk over the term's shape. A context's comparisons of
+//! variables and integers (`I < 100000`) are compiled the same way.
 
 use crate::symbol::{Sym, op};
 use crate::term::{Args, Term};
@@ -71,6 +72,45 @@ impl Template {
             });
         }
         Some(args)
+    }
+}
+
+/// A comparison of a context (`I < 10`, `K >= N`) between variables and integers, compiled
+/// so that two integers are compared without looking at the expression's shape.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    functor: Sym,
+    lhs: Operand,
+    rhs: Operand,
+}
+
+impl Comparison {
+    /// `expr`'s comparison, if it is one (`<`, `=<`, `>`, `>=`, `==`, `\==`) of two operands
+    /// that are each a variable or an integer.
+    pub fn compile(expr: &Term) -> Option<Comparison> {
+        let Term::Struct(s) = expr else { return None };
+        let [lhs, rhs] = &s.args[..] else { return None };
+        if !op::is_comparison(s.functor) {
+            return None;
+        }
+        let (lhs, rhs) = (Operand::compile(lhs)?, Operand::compile(rhs)?);
+        Some(Comparison { functor: s.functor, lhs, rhs })
+    }
+
+    /// Whether it holds, when both operands are integers in `env` (`None` otherwise: the
+    /// general evaluation decides).
+    #[inline]
+    pub fn holds(&self, env: &Bindings) -> Option<bool> {
+        let (x, y) = (self.lhs.int(env)?, self.rhs.int(env)?);
+        Some(match self.functor {
+            op::LT => x < y,
+            op::LE => x <= y,
+            op::GT => x > y,
+            op::GE => x >= y,
+            op::EQ => x == y,
+            op::NE => x != y,
+            _ => return None,
+        })
     }
 }
 
@@ -159,6 +199,46 @@ mod tests {
             }
         }
         assert!(compared >= 10, "most cases instantiate: {compared}");
+    }
+
+    /// Every compiled comparison against the general evaluation, wherever it answers.
+    #[test]
+    fn a_comparison_decides_what_the_general_evaluation_decides() {
+        let symbols = Symbols::default();
+        let (x, y) = (Term::Var(0), Term::Var(1));
+        let functors = [op::LT, op::LE, op::GT, op::GE, op::EQ, op::NE];
+        let operands = [(x.clone(), y.clone()), (x.clone(), Term::Int(3)), (Term::Int(3), y)];
+        let bindings: [Bindings; 4] = [
+            vec![Some(Term::Int(2)), Some(Term::Int(3))],
+            vec![Some(Term::Int(3)), Some(Term::Int(3))],
+            vec![Some(Term::Var(1)), Some(Term::Int(-7))],
+            vec![Some(Term::Float(3.0)), None],
+        ];
+        let mut decided = 0;
+        for functor in functors {
+            for (lhs, rhs) in &operands {
+                let expr = Term::structure(functor, vec![lhs.clone(), rhs.clone()]);
+                let comparison = Comparison::compile(&expr).expect("a comparison");
+                for env in &bindings {
+                    let general =
+                        crate::unify::relation(&expr, &mut env.clone(), &mut Vec::new(), &symbols);
+                    match comparison.holds(env) {
+                        Some(holds) => {
+                            assert_eq!(Some(holds), general, "{expr:?} in {env:?}");
+                            decided += 1;
+                        }
+                        // Only when an operand is not an integer.
+                        None => {
+                            let int = |t: &Term| matches!(deref(t, env), Term::Int(_));
+                            assert!(!(int(lhs) && int(rhs)), "{expr:?} in {env:?}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(decided >= 40, "most cases are two integers: {decided}");
+        let unify = Term::structure(op::UNIFY, vec![Term::Var(0), Term::Int(1)]);
+        assert!(Comparison::compile(&unify).is_none(), "`=` binds: not a comparison");
     }
 
     #[test]

@@ -164,15 +164,21 @@ impl Agent {
     ) -> Result<bool, Fault> {
         let plan = &self.program.plans[id as usize];
         if plan.plain_context {
-            // Comparisons bind nothing: no search, no trail.
+            // Comparisons bind nothing: no search, no trail; two integers compare directly.
             let symbols = &self.knowledge.symbols;
-            let holds = |literal: &crate::program::Literal| match literal {
-                crate::program::Literal::Relation(e) => {
-                    relation(e, bindings, &mut Vec::new(), symbols) == Some(true)
+            let holds = |(literal, compiled): (&crate::program::Literal, &Option<_>)| {
+                let compiled: &Option<crate::template::Comparison> = compiled;
+                if let Some(holds) = compiled.as_ref().and_then(|c| c.holds(bindings)) {
+                    return holds;
                 }
-                _ => unreachable!("a plain context has comparisons only"),
+                match literal {
+                    crate::program::Literal::Relation(e) => {
+                        relation(e, bindings, &mut Vec::new(), symbols) == Some(true)
+                    }
+                    _ => unreachable!("a plain context has comparisons only"),
+                }
             };
-            return Ok(plan.context.iter().all(holds));
+            return Ok(plan.context.iter().zip(&plan.comparisons).all(holds));
         }
         let context = plan.context.clone();
         self.solve_first(&context, bindings, env, solve::Where::Context(id))
