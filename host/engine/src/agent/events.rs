@@ -251,7 +251,7 @@ impl Agent {
     /// push and running the step would do without the push and the pop: the goal is posted
     /// as a tail call. Returns whether it was.
     #[inline(never)]
-    fn run_lone_goal(&mut self, id: u64, mut frame: Frame) -> bool {
+    fn run_lone_goal(&mut self, id: u64, frame: Frame) -> bool {
         let plan = &self.program.plans[frame.plan as usize];
         let atom = match &plan.body[..] {
             [crate::program::Step::Achieve(goal)] => flat_goal(goal, &frame.env),
@@ -261,18 +261,23 @@ impl Agent {
             self.push_frame(id, frame);
             return false;
         };
+        // Taken apart, so that what a fresh frame does not hold costs nothing to drop.
+        let Frame { plan: plan_id, env: bindings, links, result, loops, .. } = frame;
+        if let Some(loops) = loops {
+            drop(loops);
+        }
         let intention = self.intentions.get_mut(&id).expect("live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        let result = passed_back(plan, &mut frame, intention.frames.last_mut());
+        let result = passed_back(plan, result, &links, &bindings, intention.frames.last_mut());
         intention.state = State::AwaitingPlan;
-        self.check_depth(id, depth, frame.plan);
-        self.spare.keep(std::mem::take(&mut frame.env));
+        self.check_depth(id, depth, plan_id);
+        self.spare.keep(bindings);
         let event = Event {
             op: TriggerOp::Add,
             kind: TriggerKind::Achieve,
             atom,
-            links: Box::new([]),
+            links,
             intention: NonZeroU64::new(id),
             result,
             annots: None,
@@ -357,8 +362,9 @@ impl Agent {
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
         if tail && (bottom || top.result.is_some() || !shared()) {
-            let mut done = frames.pop().expect("checked");
-            event.result = passed_back(plan, &mut done, frames.last_mut());
+            let done = frames.pop().expect("checked");
+            let caller = frames.last_mut();
+            event.result = passed_back(plan, done.result, &done.links, &done.env, caller);
             self.spare.keep(done.env);
         }
         intention.state = State::AwaitingPlan;
@@ -378,14 +384,19 @@ impl Agent {
     }
 }
 
-/// What `done`, a plan replaced by a tail call, passes back to its caller (if it has one):
-/// its own caller's result if it got one, else its trigger as it stands.
-fn passed_back(plan: &Plan, done: &mut Frame, caller: Option<&mut Frame>) -> Option<Term> {
-    match (done.result.take(), caller) {
+/// What a plan replaced by a tail call (its `result`, `links` and `env`) passes back to its
+/// caller, if it has one: its own caller's result if it got one, else its trigger as it
+/// stands.
+fn passed_back(
+    plan: &Plan,
+    result: Option<Term>,
+    links: &[u32],
+    env: &Bindings,
+    caller: Option<&mut Frame>,
+) -> Option<Term> {
+    match (result, caller) {
         (Some(result), _) => Some(result),
-        (None, Some(caller)) => {
-            Some(export(&plan.trigger, plan.vars, &done.links, &done.env, caller))
-        }
+        (None, Some(caller)) => Some(export(&plan.trigger, plan.vars, links, env, caller)),
         (None, None) => None,
     }
 }

@@ -66,7 +66,12 @@ impl Spare {
     /// Keeps `env`'s buffer for later (a few are enough: one per plan instance in flight).
     #[inline]
     pub(super) fn keep(&mut self, mut env: Bindings) {
-        if env.capacity() > 0 && self.envs.len() < 16 {
+        if env.capacity() == 0 {
+            // Nothing allocated, nothing to free (a plan with no variables).
+            std::mem::forget(env);
+            return;
+        }
+        if self.envs.len() < 16 {
             env.clear();
             self.envs.push(env);
         }
