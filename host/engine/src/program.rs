@@ -162,8 +162,12 @@ pub struct Plan {
     /// Whether the context is only comparisons (`I < 10 & J != I`, no belief, no rule, no
     /// `=`): it binds nothing, so it is checked in place, without the solver.
     pub plain_context: bool,
-    /// For a plain context, each comparison compiled ([`Comparison`]) where its operands are
-    /// variables and integers; empty for any other context.
+    /// Whether the context is beliefs no rule defines and comparisons only (`counter(C) &
+    /// C < 10`), which the solver's own loop solves without the general search; set when the
+    /// agent is made, since it depends on the rules.
+    pub loop_context: bool,
+    /// The context's comparisons compiled ([`Comparison`]), one entry per literal: `None` for
+    /// a literal that is not a comparison of variables and integers.
     pub comparisons: Box<[Option<Comparison>]>,
 }
 
@@ -417,13 +421,11 @@ impl Compiler<'_> {
             Literal::Relation(e) => Comparison::compile(e),
             _ => None,
         };
-        let comparisons = match plain_context {
-            true => context.iter().map(compiled).collect(),
-            false => Box::default(),
-        };
+        let comparisons = context.iter().map(compiled).collect();
         Plan {
             open_trigger: open_slots(&trigger).filter(|_| trigger_annots.is_empty()),
             plain_context,
+            loop_context: false,
             comparisons,
             op: plan.trigger.op,
             kind: plan.trigger.kind,

@@ -181,6 +181,9 @@ impl Agent {
             return Ok(plan.context.iter().zip(&plan.comparisons).all(holds));
         }
         let context = plan.context.clone();
+        if plan.loop_context {
+            return self.solve_by_loop(&context, Some(id), bindings, solve::Where::Context(id));
+        }
         self.solve_first(&context, bindings, env, solve::Where::Context(id))
     }
 

@@ -196,7 +196,8 @@ impl Agent {
         }
         let mut knowledge = Knowledge::default();
         knowledge.added_limit = quotas.beliefs_per_cycle;
-        let program = Program::compile(agent, &mut knowledge.symbols);
+        let mut program = Program::compile(agent, &mut knowledge.symbols);
+        solve::mark_loop_contexts(&mut program);
         let mut me = Agent {
             knowledge,
             name: name.to_string(),

@@ -8,8 +8,9 @@
 
 use super::{Agent, Environment, Fault};
 use crate::belief_base::{Place, signature};
-use crate::program::{Conjunction, Literal};
+use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
+use crate::template::Comparison;
 use crate::term::Term;
 use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
 
@@ -106,34 +107,36 @@ impl Agent {
         env: &mut Bindings,
         at: Where<'_>,
     ) -> Option<Result<bool, Fault>> {
-        if !literals.iter().all(|l| self.plain_literal(l)) {
+        if !literals.iter().all(|l| loop_literal(&self.program, l)) {
             return None;
         }
+        Some(self.solve_by_loop(literals, None, env, at))
+    }
+
+    /// [`Agent::solve_beliefs_and_comparisons`] for literals known to be of its shape (a
+    /// plan's context marked by [`mark_loop_contexts`]); when they are plan `compiled`'s
+    /// context, its comparisons are the compiled ones (`Plan::comparisons`).
+    pub(super) fn solve_by_loop(
+        &mut self,
+        literals: &[Literal],
+        compiled: Option<u32>,
+        env: &mut Bindings,
+        at: Where<'_>,
+    ) -> Result<bool, Fault> {
         let mut trail = self.spare.trail();
-        let found = self.backtrack(literals, env, &mut trail, at);
+        let found = self.backtrack(literals, compiled, env, &mut trail, at);
         if found.as_ref().is_ok_and(|found| !found) {
             undo(env, &mut trail, 0);
         }
         self.spare.trail = trail;
-        Some(found)
-    }
-
-    /// Whether [`Agent::solve_beliefs_and_comparisons`] can solve `literal`.
-    fn plain_literal(&self, literal: &Literal) -> bool {
-        match literal {
-            Literal::Relation(e) => is_comparison(e),
-            Literal::Belief(pattern @ (Term::Struct(_) | Term::Atom(_))) => {
-                !is_formula(pattern)
-                    && signature(pattern).is_some_and(|sig| self.program.rules(sig).is_empty())
-            }
-            _ => false,
-        }
+        found
     }
 
     /// The loop of [`Agent::solve_beliefs_and_comparisons`].
     fn backtrack(
         &mut self,
         literals: &[Literal],
+        compiled: Option<u32>,
         env: &mut Bindings,
         trail: &mut Vec<u32>,
         at: Where<'_>,
@@ -153,7 +156,12 @@ impl Agent {
             let retry = match literals.get(i) {
                 None => return Ok(true),
                 Some(Literal::Relation(e)) => {
-                    if relation(e, env, trail, &self.knowledge.symbols) == Some(true) {
+                    let comparison = |plan: u32| -> Option<&Comparison> {
+                        self.program.plans[plan as usize].comparisons.get(i)?.as_ref()
+                    };
+                    let quick = compiled.and_then(comparison).and_then(|c| c.holds(env));
+                    let holds = || relation(e, env, trail, &self.knowledge.symbols) == Some(true);
+                    if quick.unwrap_or_else(holds) {
                         i += 1;
                         continue;
                     }
@@ -165,7 +173,7 @@ impl Agent {
                     choices.push(Choice { literal: i, after: None, mark: trail.len(), evaluated });
                     true
                 }
-                Some(_) => unreachable!("checked by plain_literal"),
+                Some(_) => unreachable!("checked by loop_literal"),
             };
             if !retry && choices.is_empty() {
                 return Ok(false);
@@ -426,6 +434,28 @@ fn evaluated_pattern(pattern: &Term, env: &Bindings) -> Option<Term> {
 }
 
 /// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
+/// Marks each plan whose context [`Agent::solve_by_loop`] can solve (`Plan::loop_context`).
+pub(super) fn mark_loop_contexts(program: &mut Program) {
+    let marks: Vec<bool> = (program.plans.iter())
+        .map(|plan| plan.context.iter().all(|l| loop_literal(program, l)))
+        .collect();
+    for (plan, mark) in program.plans.iter_mut().zip(marks) {
+        plan.loop_context = mark;
+    }
+}
+
+/// Whether the solver's loop can solve `literal`: a comparison, or a belief no rule defines.
+fn loop_literal(program: &Program, literal: &Literal) -> bool {
+    match literal {
+        Literal::Relation(e) => is_comparison(e),
+        Literal::Belief(pattern @ (Term::Struct(_) | Term::Atom(_))) => {
+            !is_formula(pattern)
+                && signature(pattern).is_some_and(|sig| program.rules(sig).is_empty())
+        }
+        _ => false,
+    }
+}
+
 fn is_comparison(expr: &Term) -> bool {
     matches!(expr, Term::Struct(s) if s.args.len() == 2 && op::is_comparison(s.functor))
 }
