@@ -13,8 +13,10 @@ use profeta_host::sandbox::{ComponentCache, Limits, Runtime};
 use profeta_host::serve::{Output, serve};
 use profeta_tests::{component, profeta, root, scenario};
 
-/// How long any one expected answer may take before the test fails.
-const TIMEOUT: Duration = Duration::from_secs(5);
+/// How long any one expected answer may take before the test fails. Generous: a `load`
+/// compiles a component with Cranelift, which on a cold cache and a loaded 2-core machine has
+/// taken more than 5 s in a debug build (a passing test never waits this long).
+const TIMEOUT: Duration = Duration::from_secs(60);
 /// How often the output is polled.
 const POLL: Duration = Duration::from_millis(2);
 
