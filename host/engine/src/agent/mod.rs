@@ -494,7 +494,7 @@ impl Agent {
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
-    #[inline]
+    #[inline(always)]
     fn check_quotas(&mut self, place: &str) -> Result<(), Fault> {
         let q = &self.quotas;
         // The usual case, every count well within its limit, without building the list.
@@ -510,6 +510,8 @@ impl Agent {
     }
 
     /// The fault [`Agent::check_quotas`] found.
+    #[cold]
+    #[inline(never)]
     fn quota_exceeded(&mut self, place: &str) -> Result<(), Fault> {
         if let Some(fault) = self.breach.take() {
             return Err(fault);
