@@ -5,10 +5,10 @@
 //! sends the same context to the general search. A trigger of plain variables binds a ground
 //! event's arguments directly, one with annotations is unified: both must bind the same. An
 //! event holds its formula by value, so what is not a formula is refused where it comes in.
-//! A plan whose body is one goal runs that goal in the cycle it is selected when its
-//! intention is the next to run, without being pushed: the reasoning, traced in detail cycle
-//! by cycle, must be the same as with Jason's selection given explicitly, which turns that
-//! shortcut off.
+//! When the intention an event's plan goes on is the next to run, it is not queued only to
+//! be taken off the queue, and a plan whose body is one goal runs that goal at once, without
+//! being pushed: the reasoning, traced in detail cycle by cycle, must be the same as with
+//! Jason's selection given explicitly, which turns both shortcuts off.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,

@@ -7,7 +7,7 @@ use std::num::NonZeroU64;
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
 use super::solve;
-use super::{Agent, Environment, Event, Failed, Fault, Frame, State, Trace, export};
+use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Trace, export};
 use crate::belief_base::{Annots, signature};
 use crate::program::{Compiled, Plan, TriggerKey};
 use crate::term::{Args, Formula, Term};
@@ -190,15 +190,15 @@ impl Agent {
     /// Handles `event`: selects its plan and pushes it (on the intention waiting for the
     /// event, or on a new one), or fails the goal. `next` says that the intention the plan
     /// goes on will be the one this cycle runs a step of (nothing else is runnable, Jason's
-    /// selection): then a plan whose whole body is one goal (`+!g(X) <- !h(X).`) runs that
-    /// step at once, without being pushed and popped, and the cycle runs no other step.
-    /// Returns whether it did.
+    /// selection): then it is not queued, only to be taken off the queue again ([`Handled`]),
+    /// and a plan whose whole body is one goal (`+!g(X) <- !h(X).`) runs that step at once,
+    /// without being pushed and popped.
     pub(super) fn handle(
         &mut self,
         event: Event,
         next: bool,
         env: &mut dyn Environment,
-    ) -> Result<bool, Fault> {
+    ) -> Result<Handled, Fault> {
         let key = (event.op, event.kind, event.atom.signature());
         if let Some(mut frame) =
             self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
@@ -221,18 +221,26 @@ impl Agent {
                 let event = me.show_event(event.op, event.kind, &event.atom.to_term());
                 Trace::PlanSelected { event, plan, intention: id }
             });
-            if next && self.program.plans[plan].body.len() == 1 {
-                return Ok(self.run_lone_goal(id, frame));
+            // (Nothing made another intention runnable meanwhile: checked all the same.)
+            if !(next && self.runnable.is_empty()) {
+                self.push_frame(id, frame, true);
+                return Ok(Handled::Queued);
             }
-            self.push_frame(id, frame);
-            return Ok(false);
+            if self.program.plans[plan].body.len() == 1 {
+                match self.run_lone_goal(id, frame) {
+                    None => return Ok(Handled::Stepped),
+                    Some(back) => frame = back,
+                }
+            }
+            self.push_frame(id, frame, false);
+            return Ok(Handled::Next(id));
         }
         if event.kind == TriggerKind::Belief {
             // A belief change with no applicable plan is simply not reacted to; the intention
             // that made it (if any) goes on.
             return match event.intention() {
-                Some(id) => self.advance(id, env).map(|()| false),
-                None => Ok(false),
+                Some(id) => self.advance(id, env).map(|()| Handled::Queued),
+                None => Ok(Handled::Queued),
             };
         }
         let atom = event.atom.to_term();
@@ -246,23 +254,22 @@ impl Agent {
         // Back in the poster's variable space, where failure handling looks for it.
         let goal = atom.map_vars(&mut |v| Term::Var(event.links[v as usize]));
         let (kind, result) = (event.kind, event.result);
-        self.fail(id, reason, Some(Failed { kind, goal, result }), env).map(|()| false)
+        self.fail(id, reason, Some(Failed { kind, goal, result }), env).map(|()| Handled::Queued)
     }
 
-    /// Pushes `frame`, a plan of one step, on intention `id`, the intention to run next;
-    /// when that step is a flat goal ([`flat_goal`]) within the size quota, does what the
-    /// push and running the step would do without the push and the pop: the goal is posted
-    /// as a tail call. Returns whether it was.
+    /// What pushing `frame`, a plan of one step, on intention `id`, the intention to run
+    /// next, and running that step would do, done without the push and the pop when the step
+    /// is a flat goal ([`flat_goal`]) within the size quota: the goal is posted as a tail call.
+    /// Gives the frame back, to be pushed, if not.
     #[inline(never)]
-    fn run_lone_goal(&mut self, id: u64, frame: Frame) -> bool {
+    fn run_lone_goal(&mut self, id: u64, frame: Frame) -> Option<Frame> {
         let plan = &self.program.plans[frame.plan as usize];
         let atom = match &plan.body[..] {
             [crate::program::Step::Achieve(goal)] => flat_goal(goal, &frame.env),
             _ => None,
         };
         let Some(atom) = atom.filter(|atom| self.within_flat_quota(atom)) else {
-            self.push_frame(id, frame);
-            return false;
+            return Some(frame);
         };
         // Taken apart, so that what a fresh frame does not hold costs nothing to drop.
         let Frame { plan: plan_id, env: bindings, links, result, loops, .. } = frame;
@@ -287,7 +294,7 @@ impl Agent {
         };
         self.announce_goal(event.kind, &event.atom);
         self.events.push_back(event);
-        true
+        None
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.

@@ -52,7 +52,7 @@ impl Agent {
                     self.trace.push(Trace::Event(event.clone()));
                     let plan = frame.plan as usize;
                     self.trace.push(Trace::PlanSelected { event, plan, intention: id });
-                    self.push_frame(id, frame);
+                    self.push_frame(id, frame, true);
                     return Ok(());
                 }
                 if relevant {

@@ -59,6 +59,17 @@ impl Event {
     }
 }
 
+/// What handling an event leaves to the rest of the cycle.
+enum Handled {
+    /// Whatever became runnable is queued: the cycle chooses an intention to step.
+    Queued,
+    /// The step of the intention the event's plan went on was run already (a lone goal).
+    Stepped,
+    /// The plan went on intention `id`, the one to run next, which is not queued: the cycle
+    /// runs its step now.
+    Next(u64),
+}
+
 /// A goal that failed: what to look for a failure plan for.
 struct Failed {
     kind: TriggerKind,
@@ -431,9 +442,13 @@ impl Agent {
             // else is runnable (and no selection function decides).
             let next = self.runnable.is_empty() && atomic.is_none() && self.selection.is_none();
             worked = true;
-            if self.handle(event, next, env)? {
-                // Its step is run.
-                return self.check_quotas("").map(|()| true);
+            match self.handle(event, next, env)? {
+                Handled::Queued => {}
+                Handled::Stepped => return self.check_quotas("").map(|()| true),
+                Handled::Next(id) => {
+                    self.execute(id, env)?;
+                    return self.check_quotas("").map(|()| true);
+                }
             }
         }
         let next = match atomic {
@@ -566,13 +581,17 @@ impl Agent {
         id
     }
 
-    fn push_frame(&mut self, id: u64, frame: Frame) {
+    /// Pushes `frame` on intention `id`, which becomes runnable: queued to run, unless the
+    /// caller runs its step at once (`queue` false).
+    fn push_frame(&mut self, id: u64, frame: Frame, queue: bool) {
         let intention = self.intentions.get_mut(&id).expect("live intention");
         intention.frames.push(frame);
         intention.state = State::Runnable;
         let (depth, top) =
             (intention.frames.len(), intention.frames[intention.frames.len() - 1].plan);
-        self.runnable.push_back(id);
+        if queue {
+            self.runnable.push_back(id);
+        }
         self.check_depth(id, depth, top);
     }
 
