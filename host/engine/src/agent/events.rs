@@ -75,7 +75,8 @@ impl Agent {
     }
 
     /// Finds the first applicable plan for an event: relevant plans in source order, the
-    /// trigger unified with the event, then the context solved. Returns the new frame.
+    /// trigger unified with the event, then the context solved. Returns the plan and its
+    /// bindings, what the new frame starts from.
     pub(super) fn select(
         &mut self,
         key: TriggerKey,
@@ -83,7 +84,7 @@ impl Agent {
         links: &[u32],
         annots: Option<&[Term]>,
         env: &mut dyn Environment,
-    ) -> Result<Option<Frame>, Fault> {
+    ) -> Result<Option<(u32, Bindings)>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
         let mut options = Vec::new();
         // The first argument, as far as the event binds it.
@@ -94,13 +95,10 @@ impl Agent {
                 continue;
             };
             if self.context_holds(id, &mut bindings, env)? {
-                let links = links.into();
-                let frame =
-                    Frame { plan: id, pc: 0, env: bindings, links, result: None, loops: None };
                 if !every {
-                    return Ok(Some(frame));
+                    return Ok(Some((id, bindings)));
                 }
-                options.push(frame);
+                options.push((id, bindings));
                 continue;
             }
             self.spare.keep(bindings);
@@ -108,7 +106,7 @@ impl Agent {
         let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
             return Ok(options.pop());
         };
-        let plans: Vec<usize> = options.iter().map(|f| f.plan as usize).collect();
+        let plans: Vec<usize> = options.iter().map(|(plan, _)| *plan as usize).collect();
         let chosen = selection.option(&plans).min(options.len() - 1);
         Ok(Some(options.swap_remove(chosen)))
     }
@@ -200,12 +198,11 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<Handled, Fault> {
         let key = (event.op, event.kind, event.atom.signature());
-        if let Some(mut frame) =
+        if let Some((plan_id, bindings)) =
             self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
         {
             let waiting = event.intention();
-            frame.result = event.result;
-            let plan = frame.plan as usize;
+            let plan = plan_id as usize;
             let id = match waiting {
                 Some(id) => id,
                 None => {
@@ -221,19 +218,21 @@ impl Agent {
                 let event = me.show_event(event.op, event.kind, &event.atom.to_term());
                 Trace::PlanSelected { event, plan, intention: id }
             });
+            let (links, result) = (event.links, event.result);
             // (Nothing made another intention runnable meanwhile: checked all the same.)
-            if !(next && self.runnable.is_empty()) {
-                self.push_frame(id, frame, true);
-                return Ok(Handled::Queued);
+            let next = next && self.runnable.is_empty();
+            if next && self.program.plans[plan].body.len() == 1 {
+                return Ok(match self.run_lone_goal(id, plan_id, bindings, links, result) {
+                    Ok(()) => Handled::Stepped,
+                    Err(frame) => {
+                        self.push_frame(id, frame, false);
+                        Handled::Next(id)
+                    }
+                });
             }
-            if self.program.plans[plan].body.len() == 1 {
-                match self.run_lone_goal(id, frame) {
-                    None => return Ok(Handled::Stepped),
-                    Some(back) => frame = back,
-                }
-            }
-            self.push_frame(id, frame, false);
-            return Ok(Handled::Next(id));
+            let frame = Frame { plan: plan_id, pc: 0, env: bindings, links, result, loops: None };
+            self.push_frame(id, frame, !next);
+            return Ok(if next { Handled::Next(id) } else { Handled::Queued });
         }
         if event.kind == TriggerKind::Belief {
             // A belief change with no applicable plan is simply not reacted to; the intention
@@ -257,25 +256,27 @@ impl Agent {
         self.fail(id, reason, Some(Failed { kind, goal, result }), env).map(|()| Handled::Queued)
     }
 
-    /// What pushing `frame`, a plan of one step, on intention `id`, the intention to run
-    /// next, and running that step would do, done without the push and the pop when the step
-    /// is a flat goal ([`flat_goal`]) within the size quota: the goal is posted as a tail call.
-    /// Gives the frame back, to be pushed, if not.
+    /// What pushing a frame for plan `plan_id`, a plan of one step, on intention `id`, the
+    /// intention to run next, and running that step would do, done without the push and the
+    /// pop when the step is a flat goal ([`flat_goal`]) within the size quota: the goal is
+    /// posted as a tail call. Gives back the frame to push if not.
     #[inline(never)]
-    fn run_lone_goal(&mut self, id: u64, frame: Frame) -> Option<Frame> {
-        let plan = &self.program.plans[frame.plan as usize];
+    fn run_lone_goal(
+        &mut self,
+        id: u64,
+        plan_id: u32,
+        bindings: Bindings,
+        links: Box<[u32]>,
+        result: Option<Term>,
+    ) -> Result<(), Frame> {
+        let plan = &self.program.plans[plan_id as usize];
         let atom = match &plan.body[..] {
-            [crate::program::Step::Achieve(goal)] => flat_goal(goal, &frame.env),
+            [crate::program::Step::Achieve(goal)] => flat_goal(goal, &bindings),
             _ => None,
         };
         let Some(atom) = atom.filter(|atom| self.within_flat_quota(atom)) else {
-            return Some(frame);
+            return Err(Frame { plan: plan_id, pc: 0, env: bindings, links, result, loops: None });
         };
-        // Taken apart, so that what a fresh frame does not hold costs nothing to drop.
-        let Frame { plan: plan_id, env: bindings, links, result, loops, .. } = frame;
-        if let Some(loops) = loops {
-            drop(loops);
-        }
         let intention = self.intentions.get_mut(&id).expect("live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
@@ -294,7 +295,7 @@ impl Agent {
         };
         self.announce_goal(event.kind, &event.atom);
         self.events.push_back(event);
-        None
+        Ok(())
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.

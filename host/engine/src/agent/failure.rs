@@ -42,10 +42,12 @@ impl Agent {
                 let (atom, links) = compact(&f.goal);
                 let annots = self.failure_annots(&reason);
                 if relevant
-                    && let Some(mut frame) =
+                    && let Some((plan, bindings)) =
                         self.select(key, atom.args(), &links, Some(&annots), env)?
                 {
-                    frame.result = f.result;
+                    let links = links.into();
+                    let (env, result) = (bindings, f.result);
+                    let frame = super::Frame { plan, pc: 0, env, links, result, loops: None };
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
                     self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
                     let event = self.show_event(TriggerOp::Del, f.kind, &f.goal);
