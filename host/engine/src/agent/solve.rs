@@ -124,12 +124,66 @@ impl Agent {
         at: Where<'_>,
     ) -> Result<bool, Fault> {
         let mut trail = self.spare.trail();
-        let found = self.backtrack(literals, compiled, env, &mut trail, at);
+        let found = match literals {
+            [Literal::Belief(pattern), rest @ ..]
+                if evaluated_pattern(pattern, env).is_none()
+                    && rest.iter().all(|l| matches!(l, Literal::Relation(_))) =>
+            {
+                self.one_belief(pattern, literals, compiled, env, &mut trail, at)
+            }
+            _ => self.backtrack(literals, compiled, env, &mut trail, at),
+        };
         if found.as_ref().is_ok_and(|found| !found) {
             undo(env, &mut trail, 0);
         }
         self.spare.trail = trail;
         found
+    }
+
+    /// [`Agent::backtrack`] for the usual context of one belief, then comparisons
+    /// (`counter(C) & C < 10`): one choice, so no stack of them. The same candidates in the
+    /// same order, each counted.
+    fn one_belief(
+        &mut self,
+        pattern: &Term,
+        literals: &[Literal],
+        compiled: Option<u32>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        at: Where<'_>,
+    ) -> Result<bool, Fault> {
+        let mark = trail.len();
+        let mut after = None;
+        loop {
+            let found = self.knowledge.beliefs.next_match(pattern, env, trail, after);
+            let Some((place, matched)) = found else { return Ok(false) };
+            after = Some(place);
+            self.count_match(at)?;
+            let holds = |i: usize| self.comparison_holds(&literals[i], i, compiled, env, trail);
+            if matched && (1..literals.len()).all(holds) {
+                return Ok(true);
+            }
+            undo(env, trail, mark);
+        }
+    }
+
+    /// Whether comparison `literal`, the `i`th of plan `compiled`'s context (if it is one),
+    /// holds: two integers by the compiled comparison, anything else by [`relation`].
+    #[inline]
+    fn comparison_holds(
+        &self,
+        literal: &Literal,
+        i: usize,
+        compiled: Option<u32>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+    ) -> bool {
+        let Literal::Relation(e) = literal else { unreachable!("a comparison") };
+        let comparison = |plan: u32| -> Option<&Comparison> {
+            self.program.plans[plan as usize].comparisons.get(i)?.as_ref()
+        };
+        let quick = compiled.and_then(comparison).and_then(|c| c.holds(env));
+        quick.unwrap_or_else(|| relation(e, env, trail, &self.knowledge.symbols) == Some(true))
     }
 
     /// The loop of [`Agent::solve_beliefs_and_comparisons`].
@@ -155,13 +209,8 @@ impl Agent {
             // Forward: comparisons are checked, a belief literal opens a choice.
             let retry = match literals.get(i) {
                 None => return Ok(true),
-                Some(Literal::Relation(e)) => {
-                    let comparison = |plan: u32| -> Option<&Comparison> {
-                        self.program.plans[plan as usize].comparisons.get(i)?.as_ref()
-                    };
-                    let quick = compiled.and_then(comparison).and_then(|c| c.holds(env));
-                    let holds = || relation(e, env, trail, &self.knowledge.symbols) == Some(true);
-                    if quick.unwrap_or_else(holds) {
+                Some(literal @ Literal::Relation(_)) => {
+                    if self.comparison_holds(literal, i, compiled, env, trail) {
                         i += 1;
                         continue;
                     }
@@ -415,14 +464,20 @@ impl Agent {
         }
     }
 
+    #[inline]
     fn count_match(&mut self, at: Where<'_>) -> Result<(), Fault> {
         self.matches += 1;
         if self.matches > self.quotas.matches_per_cycle {
-            let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
-            let place = format!(" in {}", self.describe(at));
-            return Err(self.over("beliefs tried in contexts in one cycle", n, limit, &place));
+            return Err(self.too_many_matches(at));
         }
         Ok(())
+    }
+
+    #[cold]
+    fn too_many_matches(&self, at: Where<'_>) -> Fault {
+        let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
+        let place = format!(" in {}", self.describe(at));
+        self.over("beliefs tried in contexts in one cycle", n, limit, &place)
     }
 }
 
