@@ -488,7 +488,6 @@ fn evaluated_pattern(pattern: &Term, env: &Bindings) -> Option<Term> {
     pattern.args().iter().any(expression).then(|| instantiate(pattern, env))
 }
 
-/// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
 /// Marks each plan whose context [`Agent::solve_by_loop`] can solve (`Plan::loop_context`).
 pub(super) fn mark_loop_contexts(program: &mut Program) {
     let marks: Vec<bool> = (program.plans.iter())
@@ -511,6 +510,7 @@ fn loop_literal(program: &Program, literal: &Literal) -> bool {
     }
 }
 
+/// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
 fn is_comparison(expr: &Term) -> bool {
     matches!(expr, Term::Struct(s) if s.args.len() == 2 && op::is_comparison(s.functor))
 }
