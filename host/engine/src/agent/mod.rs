@@ -432,11 +432,14 @@ impl Agent {
             Some(a) => self.events.iter().position(|e| e.intention() == Some(a)),
             None => self.choose_event(),
         };
-        let event = match event {
-            Some(0) => self.events.pop_front(),
-            Some(i) => self.events.remove(i),
-            None => None,
-        };
+        // The chosen event is taken from the front: an event is large, and taken out by two
+        // ways it would be copied twice (a selection function choosing another moves it
+        // to the front first).
+        if let Some(i @ 1..) = event {
+            let chosen = self.events.remove(i).expect("a pending event");
+            self.events.push_front(chosen);
+        }
+        let event = event.and_then(|_| self.events.pop_front());
         if let Some(event) = event {
             // The intention the event's plan goes on is the one to run next when nothing
             // else is runnable (and no selection function decides).
