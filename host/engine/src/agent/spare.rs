@@ -27,7 +27,11 @@ impl Spare {
             return Bindings::new();
         }
         let mut env = self.envs.pop().unwrap_or_default();
-        env.resize(slots, None);
+        // (Kept bindings are empty: pushing the slots inlines, `resize` does not.)
+        env.reserve(slots);
+        for _ in 0..slots {
+            env.push(None);
+        }
         env
     }
 
