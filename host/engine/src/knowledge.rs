@@ -180,6 +180,21 @@ impl Knowledge {
         }
     }
 
+    /// [`Knowledge::replace_first`] in place, for changes nothing would see (no plan reacts
+    /// to them, no intention waits for one, no detailed trace): neither is recorded, and the
+    /// addition still counts towards the cycle's quota. The removed belief, whose formula can
+    /// be reused; what was given back, with nothing changed, when it cannot be done in place.
+    pub(crate) fn replace_first_unheard(
+        &mut self,
+        sig: crate::belief_base::Signature,
+        belief: Term,
+        annots: Annots,
+    ) -> Result<crate::belief_base::Belief, (Term, Annots)> {
+        let removed = self.beliefs.replace_first(sig, belief, annots)?;
+        self.added += 1;
+        Ok(removed)
+    }
+
     fn record_addition(&mut self, belief: Term, annots: Annots) {
         self.added += 1;
         self.changes.push(Change { op: TriggerOp::Add, belief, annots });

@@ -321,6 +321,12 @@ impl Program {
         self.relevant_of(key).map_or(&[], |r| &self.lists[r.all.clone()])
     }
 
+    /// Whether any plan reacts to a belief of signature `sig` being added or removed.
+    pub fn reacts_to_belief(&self, sig: Signature) -> bool {
+        let relevant = |op| !self.relevant(&(op, TriggerKind::Belief, sig)).is_empty();
+        relevant(TriggerOp::Add) || relevant(TriggerOp::Del)
+    }
+
     /// The relevant plans that could unify with an event whose atom has `first` as its first
     /// argument (in source order): all of them unless it is a constant.
     pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {

@@ -8,7 +8,9 @@
 //! When the intention an event's plan goes on is the next to run, it is not queued only to
 //! be taken off the queue, and a plan whose body is one goal runs that goal at once, without
 //! being pushed: the reasoning, traced in detail cycle by cycle, must be the same as with
-//! Jason's selection given explicitly, which turns both shortcuts off.
+//! Jason's selection given explicitly, which turns both shortcuts off. A `-+b` that nothing
+//! would see (no plan reacts, nobody waits, no detailed trace) is made without recording its
+//! changes: the beliefs and the quota count must be as with them recorded.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
@@ -217,4 +219,61 @@ fn a_lone_goal_run_at_once_meets_the_stack_quota_as_a_pushed_plan_does() {
     assert!(fault.contains("<- !bottom"), "{fault}");
     let (general, general_fault) = reasoning(LONE_GOALS, quotas, true);
     assert_eq!((fast, Some(fault)), (general, general_fault));
+}
+
+/// What `source` prints and its beliefs at the end (or the fault), traced in detail or not.
+fn printed_and_believed(source: &str, quotas: Quotas, detailed: bool) -> (Vec<String>, String) {
+    let program = profeta_syntax::parse_agent(source).expect("the program parses");
+    let mut agent = Agent::with_quotas("test", &program, quotas).expect("a valid program");
+    agent.set_detailed_trace(detailed);
+    let mut printed = Vec::new();
+    for _ in 0..1_000 {
+        let outcome = agent.cycle(&mut NoWorld);
+        for entry in agent.take_trace() {
+            if let Trace::Print(line) = entry {
+                printed.push(line);
+            }
+        }
+        if let Err(fault) = outcome {
+            printed.push(fault.0);
+            break;
+        }
+        if agent.is_finished() {
+            break;
+        }
+    }
+    let beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols).join(" ");
+    (printed, beliefs)
+}
+
+const REPLACED: &str = r#"
+counter(0).
+!count.
++!count : counter(C) & C < 5 <- -+counter(C + 1); !count.
++!count : counter(C) <- .print(counted(C)).
+"#;
+
+#[test]
+fn a_replacement_nothing_sees_changes_the_beliefs_as_a_recorded_one() {
+    // With a detailed trace every change is recorded (and traced); without, one that no plan
+    // reacts to and nobody waits for is made in place, unrecorded.
+    let quiet = printed_and_believed(REPLACED, Quotas::default(), false);
+    assert_eq!(quiet.0, ["counted(5)"]);
+    assert!(quiet.1.contains("counter(5)") && !quiet.1.contains("counter(4)"), "{}", quiet.1);
+    assert_eq!(quiet, printed_and_believed(REPLACED, Quotas::default(), true));
+    // The addition still counts towards the quota of beliefs added in a cycle.
+    let none = Quotas { beliefs_per_cycle: 0, ..Quotas::default() };
+    let (quiet, _) = printed_and_believed(REPLACED, none.clone(), false);
+    assert!(quiet.last().is_some_and(|f| f.contains("beliefs added in one cycle")), "{quiet:?}");
+    assert_eq!(quiet, printed_and_believed(REPLACED, none, true).0);
+}
+
+#[test]
+fn a_replacement_is_heard_by_a_plan_or_a_waiting_intention() {
+    let reacting = format!("{REPLACED}+counter(3) <- .print(three).");
+    let (printed, _) = printed_and_believed(&reacting, Quotas::default(), false);
+    assert_eq!(printed, ["three", "counted(5)"]);
+    let waiting = format!("{REPLACED}!watch.\n+!watch <- .wait({{+counter(4)}}); .print(four).");
+    let (printed, _) = printed_and_believed(&waiting, Quotas::default(), false);
+    assert!(printed.contains(&"four".to_string()), "{printed:?}");
 }

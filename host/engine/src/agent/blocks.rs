@@ -127,7 +127,18 @@ impl Agent {
             );
         }
         let (belief, annots) = self.knowledge.sourced(belief, crate::Source::Agent);
-        self.knowledge.replace_first(sig, belief, annots);
+        // A change nothing would see (`-+counter(C + 1)` in a loop) is not recorded only to
+        // be dropped when events are raised.
+        let unheard =
+            !self.detailed && self.waiters.is_empty() && !self.program.reacts_to_belief(sig);
+        let replaced = match unheard {
+            true => self.knowledge.replace_first_unheard(sig, belief, annots),
+            false => Err((belief, annots)),
+        };
+        match replaced {
+            Ok(removed) => self.spare.recycle(removed.term),
+            Err((belief, annots)) => self.knowledge.replace_first(sig, belief, annots),
+        }
         if !self.raise_belief_events_in(Some(id)) {
             self.advance(id, env)?;
         }
