@@ -104,6 +104,18 @@ pub type Children<'a> =
 /// pointer.
 pub type Args = smallvec::SmallVec<[Term; 3]>;
 
+/// Drops `args` without running the drop glue over them when there is nothing to free: kept
+/// inline, every one a scalar (an atom, a number, a variable), which owns nothing. (An event's
+/// arguments, once its plan has copied them, are dropped at every step.)
+#[inline]
+pub(crate) fn discard(args: Args) {
+    let scalar =
+        |a: &Term| matches!(a, Term::Atom(_) | Term::Int(_) | Term::Float(_) | Term::Var(_));
+    if !args.spilled() && args.iter().all(scalar) {
+        std::mem::forget(args);
+    }
+}
+
 /// An atomic formula held by value, its arguments inline: what an event carries, so that
 /// posting `!count(I + 1)` builds no shared term (and touches no reference count).
 #[derive(Debug, Clone, PartialEq)]
@@ -436,5 +448,18 @@ mod tests {
     fn a_term_is_two_words() {
         assert_eq!(std::mem::size_of::<Term>(), 16);
         assert_eq!(std::mem::size_of::<Option<Term>>(), 16);
+    }
+
+    /// Discarded arguments free what they hold: only scalars skip the drop.
+    #[test]
+    fn discarded_arguments_free_what_they_hold() {
+        let text = Arc::new(Box::<str>::from("held"));
+        let args = |extra: Term| Args::from_vec(vec![Term::Int(1), extra, Term::Var(0)]);
+        discard(args(Term::Str(text.clone())));
+        assert_eq!(Arc::strong_count(&text), 1, "a string among scalars is freed");
+        let spilled: Args = (0..5).map(|_| Term::Str(text.clone())).collect();
+        discard(spilled);
+        assert_eq!(Arc::strong_count(&text), 1, "arguments on the heap are freed");
+        discard(args(Term::Atom(Sym(3))));
     }
 }

@@ -219,6 +219,7 @@ impl Agent {
                 Trace::PlanSelected { event, plan, intention: id }
             });
             let (links, result) = (event.links, event.result);
+            crate::term::discard(event.atom.args);
             // (Nothing made another intention runnable meanwhile: checked all the same.)
             let next = next && self.runnable.is_empty();
             if next && self.program.plans[plan].body.len() == 1 {
@@ -373,10 +374,14 @@ impl Agent {
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
         let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
         if tail && (bottom || top.result.is_some() || !shared()) {
-            let done = frames.pop().expect("checked");
-            let caller = frames.last_mut();
-            event.result = passed_back(plan, done.result, &done.links, &done.env, caller);
-            self.spare.keep(done.env);
+            // Taken apart, so that what a plan without loops does not hold costs nothing to
+            // drop.
+            let Frame { env: done, links, result, loops, .. } = frames.pop().expect("checked");
+            if let Some(loops) = loops {
+                drop(loops);
+            }
+            event.result = passed_back(plan, result, &links, &done, frames.last_mut());
+            self.spare.keep(done);
         }
         intention.state = State::AwaitingPlan;
         self.announce_goal(kind, &event.atom);
