@@ -11,11 +11,33 @@ use crate::symbol::{Sym, Symbols};
 
 /// A constant first argument, as the index sees it. Numbers are keyed by value (`1` and
 /// `1.0` unify); keys may collide, candidates are unified anyway.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) enum ArgKey {
     Atom(Sym),
     Number(u64),
     Str(u64),
+}
+
+impl Hash for ArgKey {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        match *self {
+            ArgKey::Atom(a) => {
+                state.write_u8(0);
+                a.hash(state);
+            }
+            // A number's key is its `f64` bits, whose low bits are zero for every small
+            // integer: folded in, or a multiplicative hash (FxHash) puts `+!h(0)` ..
+            // `+!h(99)` all in one bucket.
+            ArgKey::Number(bits) => {
+                state.write_u8(1);
+                state.write_u64(bits ^ (bits >> 32));
+            }
+            ArgKey::Str(h) => {
+                state.write_u8(2);
+                state.write_u64(h);
+            }
+        }
+    }
 }
 
 impl ArgKey {
@@ -448,6 +470,20 @@ mod tests {
     fn a_term_is_two_words() {
         assert_eq!(std::mem::size_of::<Term>(), 16);
         assert_eq!(std::mem::size_of::<Option<Term>>(), 16);
+    }
+
+    /// Small integers as first arguments (`+!h(0)` .. `+!h(99)`) spread over a hash table's
+    /// buckets, as the plan index needs: their `f64` bits alone would all share the low bits.
+    #[test]
+    fn numeric_keys_spread_over_buckets() {
+        let bucket = |i: i64| {
+            let mut h = rustc_hash::FxHasher::default();
+            ArgKey::of(&Term::Int(i)).expect("a constant").hash(&mut h);
+            h.finish() & 127
+        };
+        let buckets: std::collections::BTreeSet<u64> = (0..100).map(bucket).collect();
+        assert!(buckets.len() >= 50, "100 keys in {} of 128 buckets", buckets.len());
+        assert_eq!(ArgKey::of(&Term::Int(3)), ArgKey::of(&Term::Float(3.0)), "1 and 1.0 unify");
     }
 
     /// Discarded arguments free what they hold: only scalars skip the drop.
