@@ -232,6 +232,7 @@ pub struct Candidates {
 
 impl Candidates {
     /// The next plan to try.
+    #[inline]
     pub fn next(&mut self, program: &Program) -> Option<u32> {
         let lists = &program.lists;
         let a = self.keyed.clone().next().map(|i| lists[i]);
@@ -329,6 +330,7 @@ impl Program {
 
     /// The relevant plans that could unify with an event whose atom has `first` as its first
     /// argument (in source order): all of them unless it is a constant.
+    #[inline]
     pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {
         let Some(relevant) = self.relevant_of(key) else {
             return Candidates { keyed: 0..0, open: 0..0 };
