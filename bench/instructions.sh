@@ -8,17 +8,54 @@
 # tenth of its size, as its baseline: 1.1 times the work per run, counted in.)
 #
 #   bench/instructions.sh [PROGRAM...]    default: all six
+#   bench/instructions.sh --scaling       the scaling series instead (instructions per
+#                                         loop iteration at each size, and the ratio to
+#                                         the smallest): flat costs, without the drift
 set -euo pipefail
 
 case "${1:-}" in
 -h | --help)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     exit 0
     ;;
 esac
 if ! command -v valgrind >/dev/null; then
     echo "instructions: valgrind is required (apt install valgrind)" >&2
     exit 2
+fi
+
+# The scaling series (bench/benches/scaling.rs, `--one`): each point at two loop counts.
+if [ "${1:-}" = "--scaling" ]; then
+    if ! command -v valgrind >/dev/null; then
+        echo "instructions: valgrind is required (apt install valgrind)" >&2
+        exit 2
+    fi
+    cd "$(dirname "${BASH_SOURCE[0]}")/.."
+    scaling=$(cargo bench -p profeta-bench --bench scaling --no-run --message-format=json 2>/dev/null |
+        python3 -c 'import json, sys
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "scaling" and m.get("executable"):
+        print(m["executable"])')
+    [ -n "$scaling" ] || { echo "instructions: could not build the scaling bench" >&2; exit 1; }
+    refs() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$scaling" --one "$@" 2>&1 |
+        sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,; }
+    for series in distinct functor same any; do
+        case $series in
+        distinct | functor) sizes="10 100 1000 10000" ;;
+        *) sizes="10 100 1000 10000 100000" ;;
+        esac
+        printf '\n%-9s %8s %22s %8s\n' "$series" size instructions/iteration "vs $(echo $sizes | cut -d' ' -f1)"
+        first=""
+        for n in $sizes; do
+            a=$(refs "$series" "$n" 20000)
+            b=$(refs "$series" "$n" 40000)
+            per=$(( (b - a) / 20000 ))
+            first=${first:-$per}
+            printf '%-9s %8s %22s %7sx\n' "" "$n" "$per" "$(python3 -c "print(f'{$per / $first:.2f}')")"
+        done
+    done
+    exit 0
 fi
 
 # Sizes that keep one callgrind run to a few seconds.
