@@ -439,8 +439,9 @@ impl Agent {
             let chosen = self.events.remove(i).expect("a pending event");
             self.events.push_front(chosen);
         }
-        let event = event.and_then(|_| self.events.pop_front());
-        if let Some(event) = event {
+        if event.is_some()
+            && let Some(event) = self.events.pop_front()
+        {
             // The intention the event's plan goes on is the one to run next when nothing
             // else is runnable (and no selection function decides).
             let next = self.runnable.is_empty() && atomic.is_none() && self.selection.is_none();
