@@ -774,7 +774,15 @@ impl Agent {
 
     /// Moves past the current step, then pops every plan that has finished.
     fn advance(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        self.top_mut(id).pc += 1;
+        let intention = self.intentions.get_mut(&id).expect("live intention");
+        let top = intention.frames.last_mut().expect("intention has a frame");
+        top.pc += 1;
+        // The usual case, a step with another after it, without a second lookup.
+        if top.pc < self.program.plans[top.plan as usize].body.len() {
+            intention.state = State::Runnable;
+            self.runnable.push_back(id);
+            return Ok(());
+        }
         self.advance_finished(id, env)
     }
 
