@@ -224,6 +224,11 @@ impl Knowledge {
         self.changes.push(change);
     }
 
+    /// Whether any change is recorded and not yet taken.
+    pub(crate) fn has_changes(&self) -> bool {
+        !self.changes.is_empty()
+    }
+
     /// Takes the changes recorded since the last call.
     pub(crate) fn take_changes(&mut self) -> Vec<Change> {
         std::mem::take(&mut self.changes)

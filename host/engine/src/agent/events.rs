@@ -22,6 +22,9 @@ impl Agent {
     /// its intention) is handled in that intention, as Jason does by default (`sameFocus`):
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     pub(super) fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
+        if !self.knowledge.has_changes() {
+            return false;
+        }
         let mut waits = false;
         let mut changes = self.knowledge.take_changes();
         for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {
