@@ -9,7 +9,7 @@ use std::sync::Arc;
 use rustc_hash::{FxHashMap as HashMap, FxHasher};
 
 use crate::symbol::{BySymbol, Sym, Symbols};
-use crate::term::{ArgKey, Term};
+use crate::term::{ArgKey, Args, Term};
 use crate::unify::{Bindings, deref, undo, unify, unify_annots};
 
 /// Functor and arity: the index key of beliefs and plans.
@@ -533,6 +533,32 @@ impl BeliefBase {
         let group = &mut self.groups[group];
         self.len -= 1;
         Some(group.remove(place))
+    }
+
+    /// [`BeliefBase::replace_first`] for a belief of the first one's functor with `args`:
+    /// written into the first belief's own formula, with `annots`, when that is the same as
+    /// replacing it and nothing else holds the formula. The old arguments and annotations, or
+    /// what was given back, with nothing changed, when it cannot be done so.
+    pub fn replace_first_args(
+        &mut self,
+        sig: Signature,
+        args: Args,
+        annots: Annots,
+    ) -> Result<(Args, Annots), (Args, Annots)> {
+        let Some(group) = self.group_of(sig) else { return Err((args, annots)) };
+        let group = &mut self.groups[group];
+        let ByPlace::Few(few) = &mut group.beliefs else { return Err((args, annots)) };
+        if group.indexed || few.iter().skip(1).any(|(_, b)| b.term.args() == &args[..]) {
+            return Err((args, annots));
+        }
+        let held = few.first_mut().and_then(|(_, b)| Arc::get_mut(b));
+        let Some(held) = held.filter(|held| matches!(held.term, Term::Struct(_))) else {
+            return Err((args, annots));
+        };
+        let Term::Struct(formula) = &mut held.term else { unreachable!("checked") };
+        let Some(inside) = Arc::get_mut(formula) else { return Err((args, annots)) };
+        let old = std::mem::replace(&mut inside.args, args);
+        Ok((old, std::mem::replace(&mut held.annots, annots)))
     }
 
     /// `-+b` in place: the first belief of signature `sig` gives its slot to `belief`, when

@@ -195,6 +195,21 @@ impl Knowledge {
         Ok(removed)
     }
 
+    /// [`Knowledge::replace_first_unheard`] for the first belief's functor with `args`,
+    /// written into its formula ([`BeliefBase::replace_first_args`]), annotated
+    /// `[source(self)]`. The arguments given back when it cannot be done in place.
+    pub(crate) fn replace_first_args_unheard(
+        &mut self,
+        sig: crate::belief_base::Signature,
+        args: crate::term::Args,
+    ) -> Result<(), crate::term::Args> {
+        let annots = self.self_annots.clone();
+        let (old, _) = self.beliefs.replace_first_args(sig, args, annots).map_err(|(a, _)| a)?;
+        crate::term::discard(old);
+        self.added += 1;
+        Ok(())
+    }
+
     fn record_addition(&mut self, belief: Term, annots: Annots) {
         self.added += 1;
         self.changes.push(Change { op: TriggerOp::Add, belief, annots });
@@ -247,4 +262,48 @@ impl Knowledge {
 /// `source(of)`.
 pub(crate) fn source_annot(of: crate::Sym) -> Term {
     Term::structure(op::SOURCE, vec![Term::Atom(of)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::term::Args;
+
+    /// `-+counter(1)` in place: the formula takes the new arguments, the addition is counted,
+    /// and a formula something else still holds is left alone.
+    #[test]
+    fn a_replacement_in_place_counts_and_leaves_shared_formulas_alone() {
+        let mut knowledge = Knowledge::default();
+        let counter = knowledge.symbols.intern("counter");
+        let fresh = |i| Term::structure(counter, vec![Term::Int(i)]);
+        knowledge.add_from(fresh(0), Source::Agent);
+        // Raised: the change record no longer holds the formula.
+        drop(knowledge.take_changes());
+        knowledge.added = 0;
+        let sig = (counter, 1);
+        let one = Args::from_vec(vec![Term::Int(1)]);
+        assert!(knowledge.replace_first_args_unheard(sig, one).is_ok());
+        assert_eq!(knowledge.added, 1, "the addition counts towards the cycle's quota");
+        let held = knowledge.beliefs.to_strings(&knowledge.symbols);
+        assert_eq!(held, ["counter(1)"]);
+        // Something else holds the formula now: it is not changed under it.
+        let shared = knowledge.beliefs.beliefs(sig).next().expect("one belief").term.clone();
+        let two = Args::from_vec(vec![Term::Int(2)]);
+        assert!(knowledge.replace_first_args_unheard(sig, two).is_err());
+        assert_eq!(shared, fresh(1));
+        assert_eq!(knowledge.beliefs.to_strings(&knowledge.symbols), ["counter(1)"]);
+        assert_eq!(knowledge.added, 1);
+        drop(shared);
+        // A belief the group holds further on: replacing the first with it would hold it
+        // twice, so it is not done in place.
+        knowledge.add_from(fresh(5), Source::Agent);
+        drop(knowledge.take_changes());
+        let before = knowledge.beliefs.to_strings(&knowledge.symbols);
+        let first = knowledge.beliefs.beliefs(sig).next().expect("two beliefs").term.clone();
+        let later = if first == fresh(5) { 1 } else { 5 };
+        drop(first);
+        let again = Args::from_vec(vec![Term::Int(later)]);
+        assert!(knowledge.replace_first_args_unheard(sig, again).is_err());
+        assert_eq!(knowledge.beliefs.to_strings(&knowledge.symbols), before);
+    }
 }

@@ -108,6 +108,38 @@ impl Agent {
     }
 
     /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes (`belief` instantiated).
+    /// `-+functor(args)`, its arguments constants (from a template): when nothing would see
+    /// the change and it is small enough for the size quota, the first belief's formula takes
+    /// the new arguments in place; anything else is [`Agent::replace_belief`].
+    pub(super) fn replace_belief_args(
+        &mut self,
+        id: u64,
+        functor: crate::Sym,
+        args: crate::term::Args,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let sig = (functor, args.len() as u32);
+        let small = args.len() < self.quotas.term_nodes && self.quotas.term_depth >= 2;
+        let unheard = small
+            && !self.detailed
+            && self.waiters.is_empty()
+            && !self.program.reacts_to_belief(sig);
+        let args = match unheard {
+            true => match self.knowledge.replace_first_args_unheard(sig, args) {
+                Ok(()) => {
+                    if !self.raise_belief_events_in(Some(id)) {
+                        self.advance(id, env)?;
+                    }
+                    return Ok(());
+                }
+                Err(args) => args,
+            },
+            false => args,
+        };
+        let belief = self.spare.formula(functor, args);
+        self.replace_belief(id, belief, env)
+    }
+
     pub(super) fn replace_belief(
         &mut self,
         id: u64,

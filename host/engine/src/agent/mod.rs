@@ -638,6 +638,11 @@ impl Agent {
                 return self.add_belief(id, belief, last, env);
             }
             Some(Step::ReplaceBelief(belief)) => {
+                if let Some(template) = &belief.template
+                    && let Some(args) = template.args(&frame.env)
+                {
+                    return self.replace_belief_args(id, template.functor(), args, env);
+                }
                 let belief = goal_formula(belief, &frame.env, &mut self.spare);
                 return self.replace_belief(id, belief, env);
             }
