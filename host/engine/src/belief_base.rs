@@ -514,10 +514,27 @@ impl BeliefBase {
         trail: &mut Vec<u32>,
         after: Option<Place>,
     ) -> Option<(Place, bool)> {
+        let matches = |belief: &Belief, env: &mut Bindings, trail: &mut Vec<u32>| {
+            belief.matches(pattern, env, trail)
+        };
+        self.next_match_by(pattern, env, trail, after, matches)
+    }
+
+    /// [`BeliefBase::next_match`], the candidate matched by `matches` (a compiled pattern
+    /// that decides as [`Belief::matches`] would).
+    #[inline]
+    pub fn next_match_by(
+        &self,
+        pattern: &Term,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        after: Option<Place>,
+        matches: impl FnOnce(&Belief, &mut Bindings, &mut Vec<u32>) -> bool,
+    ) -> Option<(Place, bool)> {
         let group = &self.groups[self.group_of(signature(pattern)?)?];
         let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
         let (place, belief) = group.next(first, after)?;
-        Some((place, belief.matches(pattern, env, trail)))
+        Some((place, matches(belief, env, trail)))
     }
 
     /// Removes the first belief matching `pattern`, binding its variables in `env`.

@@ -12,7 +12,7 @@ use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, Trigger
 
 use crate::belief_base::{Signature, signature};
 use crate::symbol::{BySymbol, Symbols};
-use crate::template::{Comparison, Template};
+use crate::template::{Comparison, Pattern, Template};
 use crate::term::{ArgKey, Term};
 
 /// The index key of a triggering event.
@@ -169,6 +169,9 @@ pub struct Plan {
     /// The context's comparisons compiled ([`Comparison`]), one entry per literal: `None` for
     /// a literal that is not a comparison of variables and integers.
     pub comparisons: Box<[Option<Comparison>]>,
+    /// The context's belief literals compiled ([`Pattern`]), one entry per literal: `None`
+    /// for a literal that is not a belief of variables and constants.
+    pub patterns: Box<[Option<Pattern>]>,
 }
 
 /// A rule ready to use.
@@ -430,11 +433,17 @@ impl Compiler<'_> {
             _ => None,
         };
         let comparisons = context.iter().map(compiled).collect();
+        let pattern = |literal: &Literal| match literal {
+            Literal::Belief(t) => Pattern::compile(t),
+            _ => None,
+        };
+        let patterns = context.iter().map(pattern).collect();
         Plan {
             open_trigger: open_slots(&trigger).filter(|_| trigger_annots.is_empty()),
             plain_context,
             loop_context: false,
             comparisons,
+            patterns,
             op: plan.trigger.op,
             kind: plan.trigger.kind,
             trigger,

@@ -2,11 +2,12 @@
 //! `!count(I + 1)`, `!cnt(I, K + 1)`, `-+counter(C + 1)`. Each argument is a constant, a
 //! variable, or integer arithmetic over a variable and a constant, so building the formula is
 //! one pass over its parts, with no walk over the term's shape. A context's comparisons of
-//! variables and integers (`I < 100000`) are compiled the same way.
+//! variables and integers (`I < 100000`) and its beliefs of variables and constants
+//! (`counter(C)`) are compiled the same way.
 
 use crate::symbol::{Sym, op};
 use crate::term::{Args, Term};
-use crate::unify::{Bindings, deref, int_arithmetic};
+use crate::unify::{Bindings, deref, int_arithmetic, undo, unify};
 
 /// A formula `functor(parts...)` with at least one part to fill in from the bindings (a
 /// formula of constants is used as it is, shared, and has no template).
@@ -111,6 +112,64 @@ impl Comparison {
             op::NE => x != y,
             _ => return None,
         })
+    }
+}
+
+/// A context's belief literal (`counter(C)`, `fact(K, V)`) compiled: each argument a slot or
+/// a constant, so that a candidate belief is matched argument by argument, an unbound slot
+/// bound directly, without general unification's walk over the pattern's shape.
+#[derive(Debug, Clone)]
+pub struct Pattern {
+    parts: Box<[PatternArg]>,
+}
+
+#[derive(Debug, Clone)]
+enum PatternArg {
+    Slot(u32),
+    Constant(Term),
+}
+
+impl Pattern {
+    /// `literal`'s pattern, if it is a formula (no annotations, not an expression) whose
+    /// arguments are variables and constants, one at least a variable.
+    pub fn compile(literal: &Term) -> Option<Pattern> {
+        let Term::Struct(s) = literal else { return None };
+        if op::is_arithmetic(s.functor) || op::is_relation(s.functor) {
+            return None;
+        }
+        let part = |arg: &Term| match arg {
+            Term::Var(v) => Some(PatternArg::Slot(*v)),
+            c if c.is_constant() => Some(PatternArg::Constant(c.clone())),
+            _ => None,
+        };
+        let parts: Box<[PatternArg]> = s.args.iter().map(part).collect::<Option<_>>()?;
+        parts.iter().any(|p| matches!(p, PatternArg::Slot(_))).then_some(Pattern { parts })
+    }
+
+    /// Whether a belief of the pattern's functor and arity, with arguments `args`, matches it,
+    /// binding its variables in `env` (recorded in `trail`) as unification would; `env` is left
+    /// as it was if not.
+    #[inline]
+    pub fn matches(&self, args: &[Term], env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
+        let mark = trail.len();
+        for (part, arg) in self.parts.iter().zip(args) {
+            let matched = match part {
+                // An unbound slot takes the belief's (ground) argument: what binding it in
+                // unification does, without its occurs check, which a ground term passes.
+                PatternArg::Slot(slot) if matches!(env.get(*slot as usize), Some(None)) => {
+                    env[*slot as usize] = Some(arg.clone());
+                    trail.push(*slot);
+                    true
+                }
+                PatternArg::Slot(slot) => unify(&Term::Var(*slot), arg, env, trail),
+                PatternArg::Constant(c) => unify(c, arg, env, trail),
+            };
+            if !matched {
+                undo(env, trail, mark);
+                return false;
+            }
+        }
+        true
     }
 }
 
@@ -239,6 +298,57 @@ mod tests {
         assert!(decided >= 40, "most cases are two integers: {decided}");
         let unify = Term::structure(op::UNIFY, vec![Term::Var(0), Term::Int(1)]);
         assert!(Comparison::compile(&unify).is_none(), "`=` binds: not a comparison");
+    }
+
+    /// Every compiled pattern against unification with the belief, in bindings where its
+    /// variables are unbound, bound, or bound to another variable: the same answer and the
+    /// same bindings.
+    #[test]
+    fn a_pattern_matches_as_unification_does() {
+        let mut symbols = Symbols::default();
+        let (p, a, f) = (symbols.intern("p"), symbols.intern("a"), symbols.intern("f"));
+        let (x, y) = (Term::Var(0), Term::Var(1));
+        let atom = Term::Atom(a);
+        let compound = Term::structure(f, vec![Term::Int(1)]);
+        let p_of = |args: Vec<Term>| Term::structure(p, args);
+        let patterns = [
+            p_of(vec![x.clone(), atom.clone()]),
+            p_of(vec![x.clone(), x.clone()]),
+            p_of(vec![x.clone(), y.clone()]),
+            p_of(vec![Term::Int(1), y.clone()]),
+        ];
+        let beliefs = [
+            p_of(vec![Term::Int(1), atom.clone()]),
+            p_of(vec![Term::Int(2), Term::Int(2)]),
+            p_of(vec![compound.clone(), compound.clone()]),
+            p_of(vec![Term::Float(1.0), Term::string("s")]),
+        ];
+        let bindings: [Bindings; 4] = [
+            vec![None, None],
+            vec![Some(Term::Int(2)), None],
+            vec![Some(Term::Var(1)), None],
+            vec![None, Some(compound.clone())],
+        ];
+        let mut matched = 0;
+        for pattern in &patterns {
+            let compiled = Pattern::compile(pattern).expect("variables and constants");
+            for belief in &beliefs {
+                let held = crate::belief_base::Belief { term: belief.clone(), annots: [].into() };
+                for env in &bindings {
+                    let (mut general, mut trail) = (env.clone(), Vec::new());
+                    let expected = held.matches(pattern, &mut general, &mut trail);
+                    let (mut fast, mut fast_trail) = (env.clone(), Vec::new());
+                    let got = compiled.matches(belief.args(), &mut fast, &mut fast_trail);
+                    let (fast, general) = ((got, &fast, &fast_trail), (expected, &general, &trail));
+                    assert_eq!(fast, general, "{pattern:?} {belief:?} {env:?}");
+                    matched += usize::from(got);
+                }
+            }
+        }
+        assert!(matched >= 10, "enough cases match: {matched}");
+        let ground = p_of(vec![Term::Int(1), atom]);
+        assert!(Pattern::compile(&ground).is_none(), "a ground formula is matched as it is");
+        assert!(Pattern::compile(&p_of(vec![compound])).is_none());
     }
 
     #[test]

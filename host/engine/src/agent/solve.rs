@@ -7,7 +7,7 @@
 //! slots; a rule's variables get fresh slots above them for the time the rule is in use.
 
 use super::{Agent, Environment, Fault};
-use crate::belief_base::{Place, signature};
+use crate::belief_base::{Belief, Place, signature};
 use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
 use crate::template::Comparison;
@@ -155,7 +155,7 @@ impl Agent {
         let mark = trail.len();
         let mut after = None;
         loop {
-            let found = self.knowledge.beliefs.next_match(pattern, env, trail, after);
+            let found = self.next_belief(pattern, 0, compiled, env, trail, after);
             let Some((place, matched)) = found else { return Ok(false) };
             after = Some(place);
             self.count_match(at)?;
@@ -164,6 +164,32 @@ impl Agent {
                 return Ok(true);
             }
             undo(env, trail, mark);
+        }
+    }
+
+    /// The next candidate for belief literal `pattern` after `after`, and whether it matched:
+    /// by the compiled pattern when `pattern` is the `i`th literal of plan `compiled`'s context
+    /// and it has one, else by unification.
+    #[inline]
+    fn next_belief(
+        &self,
+        pattern: &Term,
+        i: usize,
+        compiled: Option<u32>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+        after: Option<Place>,
+    ) -> Option<(Place, bool)> {
+        let beliefs = &self.knowledge.beliefs;
+        let plan = |plan: u32| self.program.plans[plan as usize].patterns.get(i)?.as_ref();
+        match compiled.and_then(plan) {
+            Some(compiled) => {
+                let matches = |belief: &Belief, env: &mut Bindings, trail: &mut Vec<u32>| {
+                    compiled.matches(belief.term.args(), env, trail)
+                };
+                beliefs.next_match_by(pattern, env, trail, after, matches)
+            }
+            None => beliefs.next_match(pattern, env, trail, after),
         }
     }
 
@@ -235,9 +261,12 @@ impl Agent {
                 let Literal::Belief(pattern) = &literals[choice.literal] else {
                     unreachable!("choices are belief literals")
                 };
-                let pattern = choice.evaluated.as_ref().unwrap_or(pattern);
-                let beliefs = &self.knowledge.beliefs;
-                match beliefs.next_match(pattern, env, trail, choice.after) {
+                // An evaluated pattern is not the compiled one.
+                let (found, literal, after) = match &choice.evaluated {
+                    Some(evaluated) => (evaluated, usize::MAX, choice.after),
+                    None => (pattern, choice.literal, choice.after),
+                };
+                match self.next_belief(found, literal, compiled, env, trail, after) {
                     None => {
                         choices.pop();
                     }
