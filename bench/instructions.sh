@@ -24,20 +24,28 @@ if ! command -v valgrind >/dev/null; then
     exit 2
 fi
 
-# The scaling series (bench/benches/scaling.rs, `--one`): each point at two loop counts.
-if [ "${1:-}" = "--scaling" ]; then
-    if ! command -v valgrind >/dev/null; then
-        echo "instructions: valgrind is required (apt install valgrind)" >&2
-        exit 2
-    fi
-    cd "$(dirname "${BASH_SOURCE[0]}")/.."
-    scaling=$(cargo bench -p profeta-bench --bench scaling --no-run --message-format=json 2>/dev/null |
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export CARGO_PROFILE_BENCH_DEBUG=line-tables-only
+
+# Builds bench NAME of profeta-bench and prints the path of its executable.
+bench_binary() {
+    local built
+    built=$(cargo bench -p profeta-bench --bench "$1" --no-run --message-format=json 2>/dev/null |
         python3 -c 'import json, sys
 for line in sys.stdin:
     m = json.loads(line)
-    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "scaling" and m.get("executable"):
-        print(m["executable"])')
-    [ -n "$scaling" ] || { echo "instructions: could not build the scaling bench" >&2; exit 1; }
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == sys.argv[1] and m.get("executable"):
+        print(m["executable"])' "$1")
+    if [ -z "$built" ]; then
+        echo "instructions: could not build the $1 bench (cargo bench -p profeta-bench --bench $1)" >&2
+        exit 1
+    fi
+    echo "$built"
+}
+
+# The scaling series (bench/benches/scaling.rs, `--one`): each point at two loop counts.
+if [ "${1:-}" = "--scaling" ]; then
+    scaling=$(bench_binary scaling)
     refs() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$scaling" --one "$@" 2>&1 |
         sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,; }
     for series in distinct functor same any; do
@@ -69,18 +77,7 @@ for program in "${programs[@]}"; do
     fi
 done
 
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-export CARGO_PROFILE_BENCH_DEBUG=line-tables-only
-binary=$(cargo bench -p profeta-bench --bench engine --no-run --message-format=json 2>/dev/null |
-    python3 -c 'import json, sys
-for line in sys.stdin:
-    m = json.loads(line)
-    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "engine" and m.get("executable"):
-        print(m["executable"])')
-if [ -z "$binary" ]; then
-    echo "instructions: could not build the engine bench (cargo bench -p profeta-bench --bench engine)" >&2
-    exit 1
-fi
+binary=$(bench_binary engine)
 
 
 # Instructions executed by one run, and the work it did at the given size.
