@@ -58,6 +58,17 @@ impl<'a> Search<'a> {
     }
 }
 
+/// What the solver's loop carries: the literals (beliefs and comparisons), the plan whose
+/// context they are (for its compiled literals), the frame's bindings and the trail of what
+/// the loop bound, and where it runs.
+struct Loop<'q, 'a> {
+    literals: &'q [Literal],
+    compiled: Option<u32>,
+    env: &'q mut Bindings,
+    trail: &'q mut Vec<u32>,
+    at: Where<'a>,
+}
+
 /// What a search carries down every level: the frame's bindings and the trail of what it
 /// bound, the world guards are asked in, where it runs, and what to do with each solution.
 pub(super) struct Query<'q, 'a> {
@@ -124,15 +135,15 @@ impl Agent {
         at: Where<'_>,
     ) -> Result<bool, Fault> {
         let mut trail = self.spare.trail();
-        let found = match literals {
-            [Literal::Belief(pattern), rest @ ..]
-                if evaluated_pattern(pattern, env).is_none()
-                    && rest.iter().all(|l| matches!(l, Literal::Relation(_))) =>
-            {
-                self.one_belief(pattern, literals, compiled, env, &mut trail, at)
+        let one = match literals {
+            [Literal::Belief(pattern), rest @ ..] => {
+                evaluated_pattern(pattern, env).is_none()
+                    && rest.iter().all(|l| matches!(l, Literal::Relation(_)))
             }
-            _ => self.backtrack(literals, compiled, env, &mut trail, at),
+            _ => false,
         };
+        let search = Loop { literals, compiled, env: &mut *env, trail: &mut trail, at };
+        let found = if one { self.one_belief(search) } else { self.backtrack(search) };
         if found.as_ref().is_ok_and(|found| !found) {
             undo(env, &mut trail, 0);
         }
@@ -143,15 +154,9 @@ impl Agent {
     /// [`Agent::backtrack`] for the usual context of one belief, then comparisons
     /// (`counter(C) & C < 10`): one choice, so no stack of them. The same candidates in the
     /// same order, each counted.
-    fn one_belief(
-        &mut self,
-        pattern: &Term,
-        literals: &[Literal],
-        compiled: Option<u32>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        at: Where<'_>,
-    ) -> Result<bool, Fault> {
+    fn one_belief(&mut self, q: Loop<'_, '_>) -> Result<bool, Fault> {
+        let Loop { literals, compiled, env, trail, at } = q;
+        let Literal::Belief(pattern) = &literals[0] else { unreachable!("one belief first") };
         let mark = trail.len();
         let mut after = None;
         loop {
@@ -213,14 +218,8 @@ impl Agent {
     }
 
     /// The loop of [`Agent::solve_beliefs_and_comparisons`].
-    fn backtrack(
-        &mut self,
-        literals: &[Literal],
-        compiled: Option<u32>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        at: Where<'_>,
-    ) -> Result<bool, Fault> {
+    fn backtrack(&mut self, q: Loop<'_, '_>) -> Result<bool, Fault> {
+        let Loop { literals, compiled, env, trail, at } = q;
         /// A belief literal being tried: which one, the last candidate tried, the trail before
         /// it, and its pattern if arguments had to be evaluated first.
         struct Choice {
