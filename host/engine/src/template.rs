@@ -48,10 +48,10 @@ impl Template {
         self.functor
     }
 
-    /// The arguments instantiated in `env`, each a constant: what
-    /// [`crate::unify::instantiate_flat_args`] builds for the formula. `None` where it gives
-    /// up too: a variable bound to a compound term or unbound, arithmetic over anything but
-    /// integers, or with no integer value.
+    /// The arguments instantiated in `env`, each a constant: what the engine's general flat
+    /// instantiation (`unify::instantiate_flat_args`) builds for the formula. `None` where it
+    /// gives up too: a variable bound to a compound term or unbound, arithmetic over anything
+    /// but integers, or with no integer value.
     #[inline]
     pub fn args(&self, env: &Bindings) -> Option<Args> {
         let mut args = Args::new();
