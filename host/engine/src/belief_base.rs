@@ -562,20 +562,31 @@ impl BeliefBase {
         args: Args,
         annots: Annots,
     ) -> Result<(Args, Annots), (Args, Annots)> {
-        let Some(group) = self.group_of(sig) else { return Err((args, annots)) };
-        let group = &mut self.groups[group];
-        let ByPlace::Few(few) = &mut group.beliefs else { return Err((args, annots)) };
-        if group.indexed || few.iter().skip(1).any(|(_, b)| b.term.args() == &args[..]) {
-            return Err((args, annots));
-        }
-        let held = few.first_mut().and_then(|(_, b)| Arc::get_mut(b));
-        let Some(held) = held.filter(|held| matches!(held.term, Term::Struct(_))) else {
+        let Some(held) = self.first_to_replace(sig, |b| b.term.args() == &args[..]) else {
             return Err((args, annots));
         };
-        let Term::Struct(formula) = &mut held.term else { unreachable!("checked") };
+        let Term::Struct(formula) = &mut held.term else { return Err((args, annots)) };
         let Some(inside) = Arc::get_mut(formula) else { return Err((args, annots)) };
         let old = std::mem::replace(&mut inside.args, args);
         Ok((old, std::mem::replace(&mut held.annots, annots)))
+    }
+
+    /// The first belief of signature `sig`, to be replaced in place, when that is the same as
+    /// removing it and adding the new one first: a small group, where nothing else holds the
+    /// slot (no index, no other holder of the belief), and the new one (`is_new`) not held
+    /// further on.
+    fn first_to_replace(
+        &mut self,
+        sig: Signature,
+        is_new: impl Fn(&Belief) -> bool,
+    ) -> Option<&mut Belief> {
+        let group = self.group_of(sig)?;
+        let group = &mut self.groups[group];
+        let ByPlace::Few(few) = &mut group.beliefs else { return None };
+        if group.indexed || few.iter().skip(1).any(|(_, b)| is_new(b)) {
+            return None;
+        }
+        few.first_mut().and_then(|(_, b)| Arc::get_mut(b))
     }
 
     /// `-+b` in place: the first belief of signature `sig` gives its slot to `belief`, when
@@ -588,13 +599,7 @@ impl BeliefBase {
         belief: Term,
         annots: Annots,
     ) -> Result<Belief, (Term, Annots)> {
-        let Some(group) = self.group_of(sig) else { return Err((belief, annots)) };
-        let group = &mut self.groups[group];
-        let ByPlace::Few(few) = &mut group.beliefs else { return Err((belief, annots)) };
-        if group.indexed || few.iter().skip(1).any(|(_, b)| b.term == belief) {
-            return Err((belief, annots));
-        }
-        let Some(held) = few.first_mut().and_then(|(_, b)| Arc::get_mut(b)) else {
+        let Some(held) = self.first_to_replace(sig, |b| b.term == belief) else {
             return Err((belief, annots));
         };
         let term = std::mem::replace(&mut held.term, belief);
