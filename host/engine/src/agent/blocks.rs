@@ -107,7 +107,6 @@ impl Agent {
         Where::Body(self.top(id).plan, what)
     }
 
-    /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes (`belief` instantiated).
     /// `-+functor(args)`, its arguments constants (from a template): when nothing would see
     /// the change and it is small enough for the size quota, the first belief's formula takes
     /// the new arguments in place; anything else is [`Agent::replace_belief`].
@@ -119,12 +118,7 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let sig = (functor, args.len() as u32);
-        let small = args.len() < self.quotas.term_nodes && self.quotas.term_depth >= 2;
-        let unheard = small
-            && !self.detailed
-            && self.waiters.is_empty()
-            && !self.program.reacts_to_belief(sig);
-        let args = match unheard {
+        let args = match self.flat_fits(args.len()) && self.unheard(sig) {
             true => match self.knowledge.replace_first_args_unheard(sig, args) {
                 Ok(()) => {
                     if !self.raise_belief_events_in(Some(id)) {
@@ -140,6 +134,7 @@ impl Agent {
         self.replace_belief(id, belief, env)
     }
 
+    /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes (`belief` instantiated).
     pub(super) fn replace_belief(
         &mut self,
         id: u64,
@@ -161,9 +156,7 @@ impl Agent {
         let (belief, annots) = self.knowledge.sourced(belief, crate::Source::Agent);
         // A change nothing would see (`-+counter(C + 1)` in a loop) is not recorded only to
         // be dropped when events are raised.
-        let unheard =
-            !self.detailed && self.waiters.is_empty() && !self.program.reacts_to_belief(sig);
-        let replaced = match unheard {
+        let replaced = match self.unheard(sig) {
             true => self.knowledge.replace_first_unheard(sig, belief, annots),
             false => Err((belief, annots)),
         };

@@ -11,7 +11,7 @@ use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Tra
 use crate::belief_base::{Annots, signature};
 use crate::program::{Compiled, Plan, TriggerKey};
 use crate::term::{Args, Formula, Term};
-use crate::unify::{Bindings, instantiate_flat_args, relation, unify, unify_annots};
+use crate::unify::{Bindings, instantiate_flat_args, unify, unify_annots};
 
 impl Agent {
     pub(super) fn raise_belief_events(&mut self) {
@@ -165,19 +165,9 @@ impl Agent {
     ) -> Result<bool, Fault> {
         let plan = &self.program.plans[id as usize];
         if plan.plain_context {
-            // Comparisons bind nothing: no search, no trail; two integers compare directly.
-            let symbols = &self.knowledge.symbols;
-            let holds = |(literal, compiled): (&crate::program::Literal, &Option<_>)| {
-                let compiled: &Option<crate::template::Comparison> = compiled;
-                if let Some(holds) = compiled.as_ref().and_then(|c| c.holds(bindings)) {
-                    return holds;
-                }
-                match literal {
-                    crate::program::Literal::Relation(e) => {
-                        relation(e, bindings, &mut Vec::new(), symbols) == Some(true)
-                    }
-                    _ => unreachable!("a plain context has comparisons only"),
-                }
+            // Comparisons bind nothing: no search, no trail.
+            let holds = |(literal, compiled): (_, &Option<_>)| {
+                self.compared(literal, compiled.as_ref(), bindings, &mut Vec::new())
             };
             return Ok(plan.context.iter().zip(&plan.comparisons).all(holds));
         }
@@ -234,8 +224,7 @@ impl Agent {
                     }
                 });
             }
-            let frame = Frame { plan: plan_id, pc: 0, env: bindings, links, result, loops: None };
-            self.push_frame(id, frame, !next);
+            self.push_frame(id, Frame::fresh(plan_id, bindings, links, result), !next);
             return Ok(if next { Handled::Next(id) } else { Handled::Queued });
         }
         if event.kind == TriggerKind::Belief {
@@ -279,7 +268,7 @@ impl Agent {
             _ => None,
         };
         let Some(atom) = atom.filter(|atom| self.within_flat_quota(atom)) else {
-            return Err(Frame { plan: plan_id, pc: 0, env: bindings, links, result, loops: None });
+            return Err(Frame::fresh(plan_id, bindings, links, result));
         };
         let intention = self.intentions.get_mut(&id).expect("live");
         // The push would have checked the stack's depth with the frame on it.
@@ -345,9 +334,22 @@ impl Agent {
     /// Whether a flat goal is within the size quota (it is, unless the quota is tiny).
     #[inline]
     fn within_flat_quota(&self, atom: &Formula) -> bool {
-        let nodes = 1 + atom.args.len();
-        let depth = if atom.args.is_empty() { 1 } else { 2 };
-        nodes <= self.quotas.term_nodes && depth <= self.quotas.term_depth
+        self.flat_fits(atom.args.len())
+    }
+
+    /// Whether a formula of `arity` constants (1 + `arity` nodes, one level more when it has
+    /// arguments) is within the size quota.
+    #[inline]
+    pub(super) fn flat_fits(&self, arity: usize) -> bool {
+        let depth = if arity == 0 { 1 } else { 2 };
+        arity < self.quotas.term_nodes && depth <= self.quotas.term_depth
+    }
+
+    /// Whether a change to a belief of signature `sig` would go unseen: no plan reacts to it,
+    /// no intention waits for one, and the trace is not detailed.
+    #[inline]
+    pub(super) fn unheard(&self, sig: crate::belief_base::Signature) -> bool {
+        !self.detailed && self.waiters.is_empty() && !self.program.reacts_to_belief(sig)
     }
 
     /// Queues intention `id`'s event for `atom` and suspends the intention (popping its plan

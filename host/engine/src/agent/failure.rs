@@ -45,9 +45,7 @@ impl Agent {
                     && let Some((plan, bindings)) =
                         self.select(key, atom.args(), &links, Some(&annots), env)?
                 {
-                    let links = links.into();
-                    let (env, result) = (bindings, f.result);
-                    let frame = super::Frame { plan, pc: 0, env, links, result, loops: None };
+                    let frame = super::Frame::fresh(plan, bindings, links.into(), f.result);
                     let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
                     self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
                     let event = self.show_event(TriggerOp::Del, f.kind, &f.goal);

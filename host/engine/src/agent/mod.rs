@@ -97,6 +97,12 @@ struct Frame {
 }
 
 impl Frame {
+    /// Plan `plan` about to run its first step, its bindings `env`, with the event's `links`
+    /// and what flows back instead of its trigger (`result`, for a tail call).
+    fn fresh(plan: u32, env: Bindings, links: Box<[u32]>, result: Option<Term>) -> Frame {
+        Frame { plan, pc: 0, env, links, result, loops: None }
+    }
+
     /// The loops under way, for entering or leaving one.
     fn loops(&mut self) -> &mut Vec<Loop> {
         self.loops.get_or_insert_with(Default::default)

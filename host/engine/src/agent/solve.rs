@@ -199,7 +199,7 @@ impl Agent {
     }
 
     /// Whether comparison `literal`, the `i`th of plan `compiled`'s context (if it is one),
-    /// holds: two integers by the compiled comparison, anything else by [`relation`].
+    /// holds: see [`Agent::compared`].
     #[inline]
     fn comparison_holds(
         &self,
@@ -209,12 +209,27 @@ impl Agent {
         env: &mut Bindings,
         trail: &mut Vec<u32>,
     ) -> bool {
-        let Literal::Relation(e) = literal else { unreachable!("a comparison") };
         let comparison = |plan: u32| -> Option<&Comparison> {
             self.program.plans[plan as usize].comparisons.get(i)?.as_ref()
         };
-        let quick = compiled.and_then(comparison).and_then(|c| c.holds(env));
-        quick.unwrap_or_else(|| relation(e, env, trail, &self.knowledge.symbols) == Some(true))
+        self.compared(literal, compiled.and_then(comparison), env, trail)
+    }
+
+    /// Whether comparison `literal` holds: two integers by its compiled `comparison`, if it
+    /// has one, anything else by [`relation`].
+    #[inline(always)]
+    pub(super) fn compared(
+        &self,
+        literal: &Literal,
+        comparison: Option<&Comparison>,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+    ) -> bool {
+        if let Some(holds) = comparison.and_then(|c| c.holds(env)) {
+            return holds;
+        }
+        let Literal::Relation(e) = literal else { unreachable!("a comparison") };
+        relation(e, env, trail, &self.knowledge.symbols) == Some(true)
     }
 
     /// The loop of [`Agent::solve_beliefs_and_comparisons`].
