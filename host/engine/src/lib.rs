@@ -14,6 +14,7 @@ mod agent;
 pub mod belief_base;
 mod knowledge;
 pub mod program;
+mod shortcut;
 pub mod symbol;
 pub mod template;
 pub mod term;

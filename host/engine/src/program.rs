@@ -11,6 +11,7 @@ use std::sync::Arc;
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Signature, signature};
+use crate::shortcut::Shortcut;
 use crate::symbol::{BySymbol, Symbols};
 use crate::template::{Comparison, Pattern, Template};
 use crate::term::{ArgKey, Term};
@@ -172,6 +173,9 @@ pub struct Plan {
     /// The context's belief literals compiled ([`Pattern`]), one entry per literal: `None`
     /// for a literal that is not a belief of variables and constants.
     pub patterns: Box<[Option<Pattern>]>,
+    /// The plan compiled to run straight from its event, if it has the shape
+    /// (`crate::shortcut`).
+    pub(crate) shortcut: Option<Shortcut>,
 }
 
 /// A rule ready to use.
@@ -277,6 +281,8 @@ pub struct Program {
     pub goals: Vec<Term>,
     /// Whether any plan is atomic (when none is, no cycle looks for one running).
     pub has_atomic: bool,
+    /// Whether any plan has a shortcut (when none has, no cycle tries one).
+    pub(crate) has_shortcuts: bool,
     /// Every list of relevant plans (see `Relevant`), one after the other.
     lists: Vec<u32>,
 }
@@ -306,6 +312,7 @@ impl Program {
                 (compiled.op, compiled.kind, signature(&compiled.trigger).expect("validated"));
             by_key.entry(key).or_default().push(program.plans.len() as u32);
             program.has_atomic |= compiled.atomic;
+            program.has_shortcuts |= compiled.shortcut.is_some();
             program.plans.push(compiled);
         }
         // Keys in the order their first plan appears, so `lists` is laid out the same way
@@ -333,7 +340,7 @@ impl Program {
 
     /// The relevant plans that could unify with an event whose atom has `first` as its first
     /// argument (in source order): all of them unless it is a constant.
-    #[inline]
+    #[inline(always)]
     pub fn candidates(&self, key: &TriggerKey, first: Option<&Term>) -> Candidates {
         let Some(relevant) = self.relevant_of(key) else {
             return Candidates { keyed: 0..0, open: 0..0 };
@@ -438,7 +445,7 @@ impl Compiler<'_> {
             _ => None,
         };
         let patterns = context.iter().map(pattern).collect();
-        Plan {
+        let mut compiled = Plan {
             open_trigger: open_slots(&trigger).filter(|_| trigger_annots.is_empty()),
             plain_context,
             loop_context: false,
@@ -453,7 +460,10 @@ impl Compiler<'_> {
             vars: plan.var_names.len() as u32,
             atomic,
             source: plan.to_source(agent),
-        }
+            shortcut: None,
+        };
+        compiled.shortcut = Shortcut::compile(&compiled);
+        compiled
     }
 
     /// Appends `steps` to `out`, blocks as jumps.

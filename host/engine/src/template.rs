@@ -53,12 +53,12 @@ impl Template {
     /// gives up too: a variable bound to a compound term or unbound, arithmetic over anything
     /// but integers, or with no integer value.
     #[inline]
-    pub fn args(&self, env: &Bindings) -> Option<Args> {
+    pub fn args<V: Values + ?Sized>(&self, env: &V) -> Option<Args> {
         let mut args = Args::new();
         for part in &self.parts {
             args.push(match part {
                 Part::Constant(c) => c.clone(),
-                Part::Slot(slot) => match value(*slot, env) {
+                Part::Slot(slot) => match env.value(*slot) {
                     Some(c) if c.is_constant() => c.clone(),
                     _ => return None,
                 },
@@ -101,7 +101,7 @@ impl Comparison {
     /// Whether it holds, when both operands are integers in `env` (`None` otherwise: the
     /// general evaluation decides).
     #[inline]
-    pub fn holds(&self, env: &Bindings) -> Option<bool> {
+    pub fn holds<V: Values + ?Sized>(&self, env: &V) -> Option<bool> {
         let (x, y) = (self.lhs.int(env)?, self.rhs.int(env)?);
         Some(match self.functor {
             op::LT => x < y,
@@ -197,10 +197,10 @@ impl Operand {
     }
 
     #[inline]
-    fn int(self, env: &Bindings) -> Option<i64> {
+    fn int<V: Values + ?Sized>(self, env: &V) -> Option<i64> {
         match self {
             Operand::Int(i) => Some(i),
-            Operand::Slot(slot) => match value(slot, env) {
+            Operand::Slot(slot) => match env.value(slot) {
                 Some(Term::Int(i)) => Some(*i),
                 _ => None,
             },
@@ -208,12 +208,30 @@ impl Operand {
     }
 }
 
-/// What slot `slot` is bound to, to the end of its chain of bindings; `None` if unbound.
-#[inline]
-fn value(slot: u32, env: &Bindings) -> Option<&Term> {
-    match env.get(slot as usize) {
-        Some(Some(bound)) => Some(deref(bound, env)),
-        _ => None,
+/// Where a compiled formula or comparison reads its slots: a frame's [`Bindings`], or, for a
+/// plan run straight from its event (`crate::shortcut`), the event's arguments, slot `i`
+/// being argument `i`.
+pub trait Values {
+    /// What slot `slot` holds, if it holds anything but an unbound variable.
+    fn value(&self, slot: u32) -> Option<&Term>;
+}
+
+impl Values for Bindings {
+    /// What the slot is bound to, to the end of its chain of bindings.
+    #[inline]
+    fn value(&self, slot: u32) -> Option<&Term> {
+        match self.get(slot as usize) {
+            Some(Some(bound)) => Some(deref(bound, self)),
+            _ => None,
+        }
+    }
+}
+
+impl Values for [Term] {
+    /// The argument, unless it is a variable (a ground event has none).
+    #[inline]
+    fn value(&self, slot: u32) -> Option<&Term> {
+        self.get(slot as usize).filter(|arg| !matches!(arg, Term::Var(_)))
     }
 }
 

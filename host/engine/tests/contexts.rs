@@ -10,7 +10,9 @@
 //! being pushed: the reasoning, traced in detail cycle by cycle, must be the same as with
 //! Jason's selection given explicitly, which turns both shortcuts off. A `-+b` that nothing
 //! would see (no plan reacts, nobody waits, no detailed trace) is made without recording its
-//! changes: the beliefs and the quota count must be as with them recorded.
+//! changes: the beliefs and the quota count must be as with them recorded. A plan of one goal
+//! over its trigger's variables, run straight from its event when nothing is traced, must
+//! leave every cycle's output and intentions as the general cycle does.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
@@ -276,4 +278,95 @@ fn a_replacement_is_heard_by_a_plan_or_a_waiting_intention() {
     let waiting = format!("{REPLACED}!watch.\n+!watch <- .wait({{+counter(4)}}); .print(four).");
     let (printed, _) = printed_and_believed(&waiting, Quotas::default(), false);
     assert!(printed.contains(&"four".to_string()), "{printed:?}");
+}
+
+/// Each cycle's trace and intentions after it, and the fault that stopped the run.
+type Untraced = (Vec<(Vec<Trace>, Vec<profeta_engine::IntentionView>)>, Option<String>);
+
+/// Every cycle of `source` run without a detailed trace: what it printed or warned, and its
+/// intentions after the cycle; and the fault that stopped it, if any. With Jason's selection
+/// left to the engine (`explicit` false), or given to it, which turns the shortcuts off.
+fn untraced(source: &str, quotas: Quotas, explicit: bool) -> Untraced {
+    let program = profeta_syntax::parse_agent(source).expect("the program parses");
+    let mut agent = Agent::with_quotas("test", &program, quotas).expect("a valid program");
+    agent.set_detailed_trace(false);
+    if explicit {
+        agent.set_selection(Box::new(JasonSelection));
+    }
+    let mut cycles = Vec::new();
+    for _ in 0..1_000 {
+        let outcome = agent.cycle(&mut NoWorld);
+        cycles.push((agent.take_trace(), agent.intentions()));
+        match outcome {
+            Err(fault) => return (cycles, Some(fault.0)),
+            Ok(_) if agent.is_finished() => break,
+            Ok(_) => {}
+        }
+    }
+    (cycles, None)
+}
+
+const SHORTCUTS: &str = r#"
+!count(0).
+!chain.
+!caller.
+!fl(0.5).
+!kk.
+!look.
+!m(0).
++!count(N) : N < 5 & N >= 0 <- !count(N + 1).
++!count(N) <- .print(counted(N)).
++!chain <- !hop(1, a).
++!hop(1, X) <- !hop(2, X).
++!hop(2, X) : X == a <- !hop(3, X).
++!hop(3, X) <- .print(hopped(X)).
++!caller <- !inner(0); .print(back).
++!inner(N) : N < 3 <- !inner(N + 1).
++!inner(3).
++!fl(N) : N < 2 <- !fl(N + 1).
++!fl(N) <- .print(fl(N)).
++!kk <- !k(1).
++!k(1.0) <- !k(2).
++!k(X) <- !kp(X).
++!kp(X) <- .print(k(X)).
++!look <- +seen(4).
++seen(X) <- !saw(X).
++!saw(X) <- .print(saw(X)).
++!m(N) : N < 1 <- !m(1 mod N).
++!m(X) <- .print(m(X)).
+"#;
+
+#[test]
+fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
+    // Loops of one goal (shortcuts), a constant in the trigger, a caller waiting for the
+    // result, a comparison of atoms, a float where an integer is compared, a number of the
+    // other kind against a trigger's constant, a belief event, a next goal with no value
+    // (`1 mod 0`): each cycle prints, warns and leaves the intentions as with the shortcuts
+    // off.
+    let (fast, fault) = untraced(SHORTCUTS, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let printed: Vec<&str> = (fast.iter().flat_map(|(trace, _)| trace))
+        .filter_map(|t| match t {
+            Trace::Print(line) => Some(line.as_str()),
+            _ => None,
+        })
+        .collect();
+    for line in ["counted(5)", "hopped(a)", "back", "fl(2.5)", "k(2)", "saw(4)"] {
+        assert!(printed.contains(&line), "{line} in {printed:?}");
+    }
+    assert!(printed.iter().any(|line| line.starts_with("m(1 mod 0")), "{printed:?}");
+    let (general, fault) = untraced(SHORTCUTS, Quotas::default(), true);
+    assert_eq!(fault, None);
+    assert_eq!(fast, general);
+}
+
+#[test]
+fn a_plan_run_straight_from_its_event_meets_the_stack_quota_as_a_pushed_plan_does() {
+    // `+!inner` runs on `+!caller`'s intention: two plans on its stack.
+    let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
+    let (fast, fault) = untraced(SHORTCUTS, quotas.clone(), false);
+    let fault = fault.expect("over the stack quota");
+    assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
+    assert!(fault.contains("+!inner(N) : N < 3"), "{fault}");
+    assert_eq!((fast, Some(fault)), untraced(SHORTCUTS, quotas, true));
 }

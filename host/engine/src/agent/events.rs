@@ -291,6 +291,56 @@ impl Agent {
         Ok(())
     }
 
+    /// Handles the event at the front of the queue as [`Agent::handle`] would, when its plan
+    /// is the first applicable one, that plan has a [`Shortcut`](crate::shortcut), and the
+    /// cycle is one where `handle` would run the plan's lone goal at once
+    /// ([`Agent::run_lone_goal`]): the event itself becomes the goal's, at the back of the
+    /// queue. Returns whether it did; when not, nothing has changed. The caller checks what
+    /// `handle` would have been given: the intention will run next, nothing is traced in
+    /// detail and nobody waits for an event.
+    pub(super) fn handle_by_shortcut(&mut self) -> bool {
+        let Some(event) = self.events.front() else { return false };
+        let Some(id) = event.intention() else { return false };
+        if !event.links.is_empty() {
+            // (An event with links may have variables among its arguments.)
+            return false;
+        }
+        let args = &event.atom.args[..];
+        let key = (event.op, event.kind, event.atom.signature());
+        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
+        let mut candidates = self.program.candidates(&key, first);
+        let (plan_id, goal) = loop {
+            let Some(plan_id) = candidates.next(&self.program) else { return false };
+            let Some(shortcut) = &self.program.plans[plan_id as usize].shortcut else {
+                return false;
+            };
+            match shortcut.applies(args) {
+                Some(true) => match shortcut.goal(args) {
+                    Some(goal) if self.within_flat_quota(&goal) => break (plan_id, goal),
+                    _ => return false,
+                },
+                Some(false) => continue,
+                None => return false,
+            }
+        };
+        let intention = self.intentions.get_mut(&id).expect("the poster is live");
+        // The push would have checked the stack's depth with the frame on it.
+        let depth = intention.frames.len() + 1;
+        let has_caller = !intention.frames.is_empty();
+        intention.state = State::AwaitingPlan;
+        let event = self.events.front_mut().expect("checked");
+        // What `passed_back` gives: the trigger as it stands is the event's own formula.
+        if event.result.is_none() && has_caller {
+            event.result = Some(event.atom.to_term());
+        }
+        crate::term::discard(std::mem::replace(&mut event.atom.args, goal.args));
+        event.atom.functor = goal.functor;
+        (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
+        self.events.rotate_left(1);
+        self.check_depth(id, depth, plan_id);
+        true
+    }
+
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.
     ///
     /// A `!g` that is the last step of its plan is a tail call: the finished plan is popped

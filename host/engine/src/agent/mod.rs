@@ -434,6 +434,13 @@ impl Agent {
         // While an `@l[atomic]` plan runs, its intention is the only one to advance, and only
         // its own events are handled.
         let atomic = self.atomic_intention();
+        // The usual loop step, a plan of one goal run straight from its event, when the
+        // cycle would run it at once and nothing is traced or waited for.
+        let plain = atomic.is_none() && self.selection.is_none() && !self.detailed;
+        let quiet = self.runnable.is_empty() && self.waiters.is_empty();
+        if plain && quiet && self.program.has_shortcuts && self.handle_by_shortcut() {
+            return self.check_quotas("").map(|()| true);
+        }
         let event = match atomic {
             Some(a) => self.events.iter().position(|e| e.intention() == Some(a)),
             None => self.choose_event(),

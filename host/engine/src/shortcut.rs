@@ -1,0 +1,166 @@
+//! Plans that can run straight from their event: a trigger of distinct variables and
+//! constants, a context of integer comparisons over the trigger's variables, and a body of one
+//! goal built from them (`+!count(I) : I < N <- !count(I + 1).`, `+!g_7 <- !g_8.`). Selecting
+//! such a plan and running its one step binds nothing that outlives the step, so the cycle
+//! can check the context and build the next goal from the event's own arguments: no
+//! bindings, no frame, no new event (`Agent::handle_by_shortcut`).
+//!
+//! Everything here is compiled with the plan's variables renumbered to the positions of the
+//! trigger's arguments, and read from the event's arguments through [`Values`] for `[Term]`.
+
+use crate::program::{Literal, Plan, Step};
+use crate::symbol::{Sym, op};
+use crate::template::{Comparison, Template};
+use crate::term::{Args, Formula, Term};
+
+/// A plan's shortcut; see the module documentation.
+#[derive(Debug, Clone)]
+pub(crate) struct Shortcut {
+    /// One per trigger argument.
+    args: Box<[TriggerArg]>,
+    /// The context, every literal a comparison.
+    comparisons: Box<[Comparison]>,
+    goal: Goal,
+}
+
+#[derive(Debug, Clone)]
+enum TriggerArg {
+    /// A variable seen nowhere else in the trigger: any argument matches.
+    Open,
+    /// A constant: the argument must be the same.
+    Constant(Term),
+}
+
+#[derive(Debug, Clone)]
+enum Goal {
+    /// A formula with arguments to fill in.
+    Template(Template),
+    /// A formula of constants.
+    Constant { functor: Sym, args: Args },
+}
+
+impl Shortcut {
+    /// `plan`'s shortcut, if it has the shape.
+    pub(crate) fn compile(plan: &Plan) -> Option<Shortcut> {
+        if plan.atomic || !plan.trigger_annots.is_empty() || !plan.plain_context {
+            return None;
+        }
+        // Where each of the plan's variables is among the trigger's arguments.
+        let mut position: Vec<Option<u32>> = vec![None; plan.vars as usize];
+        let mut args = Vec::new();
+        for (i, arg) in plan.trigger.args().iter().enumerate() {
+            args.push(match arg {
+                Term::Var(v) if position.get(*v as usize) == Some(&None) => {
+                    position[*v as usize] = Some(i as u32);
+                    TriggerArg::Open
+                }
+                c if c.is_constant() => TriggerArg::Constant(c.clone()),
+                _ => return None,
+            });
+        }
+        let comparisons = (plan.context.iter())
+            .map(|literal| match literal {
+                Literal::Relation(expr) => Comparison::compile(&renamed(expr, &position)?),
+                _ => None,
+            })
+            .collect::<Option<_>>()?;
+        let [Step::Achieve(goal)] = &plan.body[..] else { return None };
+        let goal = renamed(&goal.term, &position)?;
+        let goal = match &goal {
+            Term::Atom(functor) => Goal::Constant { functor: *functor, args: Args::new() },
+            Term::Struct(s) if !op::is_arithmetic(s.functor) => match Template::compile(&goal) {
+                Some(template) => Goal::Template(template),
+                None if s.args.iter().all(Term::is_constant) => {
+                    Goal::Constant { functor: s.functor, args: s.args.clone() }
+                }
+                None => return None,
+            },
+            _ => return None,
+        };
+        Some(Shortcut { args: args.into(), comparisons, goal })
+    }
+
+    /// Whether the plan applies to an event with arguments `args` (its functor and arity are
+    /// the trigger's): `None` when that takes more than comparing constants and integers
+    /// (an argument that is a variable, a number of the other kind, a comparison of
+    /// anything but integers), which the general selection decides.
+    #[inline]
+    pub(crate) fn applies(&self, args: &[Term]) -> Option<bool> {
+        for (wanted, arg) in self.args.iter().zip(args) {
+            let TriggerArg::Constant(c) = wanted else { continue };
+            if c == arg {
+                continue;
+            }
+            return match (c, arg) {
+                (Term::Int(_), Term::Int(_)) | (Term::Atom(_), Term::Atom(_)) => Some(false),
+                _ => None,
+            };
+        }
+        for comparison in &self.comparisons {
+            if !comparison.holds(args)? {
+                return Some(false);
+            }
+        }
+        Some(true)
+    }
+
+    /// The goal the plan's step posts, built from the event's arguments; `None` where the
+    /// general instantiation would not give a formula of constants either.
+    #[inline]
+    pub(crate) fn goal(&self, args: &[Term]) -> Option<Formula> {
+        match &self.goal {
+            Goal::Template(template) => {
+                Some(Formula { functor: template.functor(), args: template.args(args)? })
+            }
+            Goal::Constant { functor, args } => {
+                Some(Formula { functor: *functor, args: args.clone() })
+            }
+        }
+    }
+}
+
+/// `term` with each variable `v` renamed `position[v]`, if every one of them has a position.
+fn renamed(term: &Term, position: &[Option<u32>]) -> Option<Term> {
+    let mut all = true;
+    let term = term.map_vars(&mut |v| match position.get(v as usize) {
+        Some(Some(i)) => Term::Var(*i),
+        _ => {
+            all = false;
+            Term::Var(v)
+        }
+    });
+    all.then_some(term)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::program::Program;
+    use crate::symbol::Symbols;
+
+    /// Which plans of `source` have a shortcut, in source order.
+    fn shortcuts(source: &str) -> Vec<bool> {
+        let agent = profeta_syntax::parse_agent(source).expect("parses");
+        let program = Program::compile(&agent, &mut Symbols::default());
+        program.plans.iter().map(|plan| plan.shortcut.is_some()).collect()
+    }
+
+    #[test]
+    fn only_a_plan_of_one_goal_over_its_triggers_variables_has_a_shortcut() {
+        let source = r#"
+            +!count(I) : I < 10 <- !count(I + 1).
+            +!g(1, X) <- !g(2, X).
+            +!g_1 <- !g_2.
+            +!h(X, Y) : X >= Y <- !h(Y, X).
+            +!count(I) : t0(T) <- !count(I).
+            +!same(X, X) <- !g(X).
+            +!free(X) <- !g(Y).
+            +!two(X) <- !g(X); !g(X).
+            +!act(X) <- .print(X).
+            +!annotated(X)[source(self)] <- !g(X).
+            @a[atomic] +!atomic(X) <- !g(X).
+            +!nested(X) <- !g(f(X)).
+        "#;
+        let (yes, no) = (true, false);
+        assert_eq!(shortcuts(source), [yes, yes, yes, yes, no, no, no, no, no, no, no, no]);
+    }
+}
