@@ -554,21 +554,24 @@ impl BeliefBase {
 
     /// [`BeliefBase::replace_first`] for a belief of the first one's functor with `args`:
     /// written into the first belief's own formula, with `annots`, when that is the same as
-    /// replacing it and nothing else holds the formula. The old arguments and annotations, or
-    /// what was given back, with nothing changed, when it cannot be done so.
+    /// replacing it and nothing else holds the formula. The old arguments, or the new ones
+    /// given back, with nothing changed, when it cannot be done so.
     pub fn replace_first_args(
         &mut self,
         sig: Signature,
         args: Args,
-        annots: Annots,
-    ) -> Result<(Args, Annots), (Args, Annots)> {
+        annots: &Annots,
+    ) -> Result<Args, Args> {
         let Some(held) = self.first_to_replace(sig, |b| b.term.args() == &args[..]) else {
-            return Err((args, annots));
+            return Err(args);
         };
-        let Term::Struct(formula) = &mut held.term else { return Err((args, annots)) };
-        let Some(inside) = Arc::get_mut(formula) else { return Err((args, annots)) };
-        let old = std::mem::replace(&mut inside.args, args);
-        Ok((old, std::mem::replace(&mut held.annots, annots)))
+        let Term::Struct(formula) = &mut held.term else { return Err(args) };
+        let Some(inside) = Arc::get_mut(formula) else { return Err(args) };
+        // The usual loop rewrites a belief with the annotations it has: no count to touch.
+        if !Arc::ptr_eq(&held.annots, annots) {
+            held.annots = annots.clone();
+        }
+        Ok(std::mem::replace(&mut inside.args, args))
     }
 
     /// The first belief of signature `sig`, to be replaced in place, when that is the same as

@@ -203,8 +203,7 @@ impl Knowledge {
         sig: crate::belief_base::Signature,
         args: crate::term::Args,
     ) -> Result<(), crate::term::Args> {
-        let annots = self.self_annots.clone();
-        let (old, _) = self.beliefs.replace_first_args(sig, args, annots).map_err(|(a, _)| a)?;
+        let old = self.beliefs.replace_first_args(sig, args, &self.self_annots)?;
         crate::term::discard(old);
         self.added += 1;
         Ok(())

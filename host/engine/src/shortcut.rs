@@ -12,6 +12,7 @@ use crate::program::{Literal, Plan, Step};
 use crate::symbol::{Sym, op};
 use crate::template::{Comparison, Template};
 use crate::term::{Args, Formula, Term};
+use crate::unify::Bindings;
 
 /// A plan's shortcut; see the module documentation.
 #[derive(Debug, Clone)]
@@ -25,8 +26,9 @@ pub(crate) struct Shortcut {
 
 #[derive(Debug, Clone)]
 enum TriggerArg {
-    /// A variable seen nowhere else in the trigger: any argument matches.
-    Open,
+    /// A variable seen nowhere else in the trigger, the plan's slot given: any argument
+    /// matches.
+    Open(u32),
     /// A constant: the argument must be the same.
     Constant(Term),
 }
@@ -52,7 +54,7 @@ impl Shortcut {
             args.push(match arg {
                 Term::Var(v) if position.get(*v as usize) == Some(&None) => {
                     position[*v as usize] = Some(i as u32);
-                    TriggerArg::Open
+                    TriggerArg::Open(*v)
                 }
                 c if c.is_constant() => TriggerArg::Constant(c.clone()),
                 _ => return None,
@@ -84,7 +86,7 @@ impl Shortcut {
     /// the trigger's): `None` when that takes more than comparing constants and integers
     /// (an argument that is a variable, a number of the other kind, a comparison of
     /// anything but integers), which the general selection decides.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn applies(&self, args: &[Term]) -> Option<bool> {
         for (wanted, arg) in self.args.iter().zip(args) {
             let TriggerArg::Constant(c) = wanted else { continue };
@@ -102,6 +104,17 @@ impl Shortcut {
             }
         }
         Some(true)
+    }
+
+    /// Binds the trigger's variables to the event's arguments `args` in `env` (the plan's
+    /// bindings, all unbound): what unifying the trigger with a ground event binds.
+    #[inline]
+    pub(crate) fn bind(&self, args: &[Term], env: &mut Bindings) {
+        for (wanted, arg) in self.args.iter().zip(args) {
+            if let TriggerArg::Open(slot) = wanted {
+                env[*slot as usize] = Some(arg.clone());
+            }
+        }
     }
 
     /// The goal the plan's step posts, built from the event's arguments; `None` where the

@@ -191,9 +191,13 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<Handled, Fault> {
         let key = (event.op, event.kind, event.atom.signature());
-        if let Some((plan_id, bindings)) =
-            self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
-        {
+        let selected = match self.select_by_shortcut(&event) {
+            Some(selected) => Some(selected),
+            None => {
+                self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
+            }
+        };
+        if let Some((plan_id, bindings)) = selected {
             let waiting = event.intention();
             let plan = plan_id as usize;
             let id = match waiting {
@@ -289,6 +293,30 @@ impl Agent {
         self.announce_goal(event.kind, &event.atom);
         self.events.push_back(event);
         Ok(())
+    }
+
+    /// What [`Agent::select`] finds for `event`, found by the candidates' shortcuts alone
+    /// (`crate::shortcut`), the plan's bindings taking the event's arguments; `None`, with
+    /// nothing changed, when a candidate before the first applicable one has no shortcut or
+    /// its shortcut cannot decide.
+    fn select_by_shortcut(&mut self, event: &Event) -> Option<(u32, Bindings)> {
+        if !self.program.has_shortcuts || self.selection.is_some() || !event.links.is_empty() {
+            return None;
+        }
+        let args = &event.atom.args[..];
+        let key = (event.op, event.kind, event.atom.signature());
+        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
+        let mut candidates = self.program.candidates(&key, first);
+        loop {
+            let plan_id = candidates.next(&self.program)?;
+            let plan = &self.program.plans[plan_id as usize];
+            if !plan.shortcut.as_ref()?.applies(args)? {
+                continue;
+            }
+            let mut bindings = self.spare.bindings(plan.vars as usize);
+            plan.shortcut.as_ref().expect("checked").bind(args, &mut bindings);
+            return Some((plan_id, bindings));
+        }
     }
 
     /// Handles the event at the front of the queue as [`Agent::handle`] would, when its plan
