@@ -171,10 +171,15 @@ impl Agent {
             };
             return Ok(plan.context.iter().zip(&plan.comparisons).all(holds));
         }
-        let context = plan.context.clone();
         if plan.loop_context {
-            return self.solve_by_loop(&context, Some(id), bindings, solve::Where::Context(id));
+            let mut trail = self.spare.trail();
+            let plan = &self.program.plans[id as usize];
+            let at = solve::Where::Context(id);
+            let found = self.solve_by_loop(&plan.context, Some(id), bindings, &mut trail, at);
+            self.spare.trail = trail;
+            return found;
         }
+        let context = plan.context.clone();
         self.solve_first(&context, bindings, env, solve::Where::Context(id))
     }
 

@@ -159,8 +159,9 @@ pub struct Agent {
     quotas: Quotas,
     /// A quota exceeded mid-cycle, reported when the cycle ends.
     breach: Option<Fault>,
-    /// Beliefs tried against context literals in this cycle.
-    matches: usize,
+    /// Beliefs tried against context literals in this cycle (counted where the agent is only
+    /// read: the solver's loop).
+    matches: std::cell::Cell<usize>,
     program: Program,
     events: VecDeque<Event>,
     intentions: intentions::Intentions,
@@ -220,7 +221,7 @@ impl Agent {
             name: name.to_string(),
             quotas,
             breach: None,
-            matches: 0,
+            matches: Default::default(),
             program,
             events: VecDeque::new(),
             intentions: Default::default(),
@@ -428,7 +429,7 @@ impl Agent {
         }
         self.cycles += 1;
         self.knowledge.added = 0;
-        self.matches = 0;
+        self.matches.set(0);
         self.wake_sleepers(env)?;
         let mut worked = false;
         // While an `@l[atomic]` plan runs, its intention is the only one to advance, and only

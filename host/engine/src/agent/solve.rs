@@ -121,20 +121,25 @@ impl Agent {
         if !literals.iter().all(|l| loop_literal(&self.program, l)) {
             return None;
         }
-        Some(self.solve_by_loop(literals, None, env, at))
+        let mut trail = self.spare.trail();
+        let found = self.solve_by_loop(literals, None, env, &mut trail, at);
+        self.spare.trail = trail;
+        Some(found)
     }
 
     /// [`Agent::solve_beliefs_and_comparisons`] for literals known to be of its shape (a
     /// plan's context marked by [`mark_loop_contexts`]); when they are plan `compiled`'s
-    /// context, its comparisons are the compiled ones (`Plan::comparisons`).
+    /// context, its comparisons are the compiled ones (`Plan::comparisons`). `trail` comes
+    /// empty. The agent is only read (so the context can be the program's own, not a copy),
+    /// but for the count of beliefs tried.
     pub(super) fn solve_by_loop(
-        &mut self,
+        &self,
         literals: &[Literal],
         compiled: Option<u32>,
         env: &mut Bindings,
+        trail: &mut Vec<u32>,
         at: Where<'_>,
     ) -> Result<bool, Fault> {
-        let mut trail = self.spare.trail();
         let one = match literals {
             [Literal::Belief(pattern), rest @ ..] => {
                 evaluated_pattern(pattern, env).is_none()
@@ -142,19 +147,18 @@ impl Agent {
             }
             _ => false,
         };
-        let search = Loop { literals, compiled, env: &mut *env, trail: &mut trail, at };
+        let search = Loop { literals, compiled, env: &mut *env, trail: &mut *trail, at };
         let found = if one { self.one_belief(search) } else { self.backtrack(search) };
         if found.as_ref().is_ok_and(|found| !found) {
-            undo(env, &mut trail, 0);
+            undo(env, trail, 0);
         }
-        self.spare.trail = trail;
         found
     }
 
     /// [`Agent::backtrack`] for the usual context of one belief, then comparisons
     /// (`counter(C) & C < 10`): one choice, so no stack of them. The same candidates in the
     /// same order, each counted.
-    fn one_belief(&mut self, q: Loop<'_, '_>) -> Result<bool, Fault> {
+    fn one_belief(&self, q: Loop<'_, '_>) -> Result<bool, Fault> {
         let Loop { literals, compiled, env, trail, at } = q;
         let Literal::Belief(pattern) = &literals[0] else { unreachable!("one belief first") };
         let mark = trail.len();
@@ -233,7 +237,7 @@ impl Agent {
     }
 
     /// The loop of [`Agent::solve_beliefs_and_comparisons`].
-    fn backtrack(&mut self, q: Loop<'_, '_>) -> Result<bool, Fault> {
+    fn backtrack(&self, q: Loop<'_, '_>) -> Result<bool, Fault> {
         let Loop { literals, compiled, env, trail, at } = q;
         /// A belief literal being tried: which one, the last candidate tried, the trail before
         /// it, and its pattern if arguments had to be evaluated first.
@@ -508,9 +512,9 @@ impl Agent {
     }
 
     #[inline]
-    fn count_match(&mut self, at: Where<'_>) -> Result<(), Fault> {
-        self.matches += 1;
-        if self.matches > self.quotas.matches_per_cycle {
+    fn count_match(&self, at: Where<'_>) -> Result<(), Fault> {
+        self.matches.set(self.matches.get() + 1);
+        if self.matches.get() > self.quotas.matches_per_cycle {
             return Err(self.too_many_matches(at));
         }
         Ok(())
@@ -518,7 +522,7 @@ impl Agent {
 
     #[cold]
     fn too_many_matches(&self, at: Where<'_>) -> Fault {
-        let (n, limit) = (self.matches, self.quotas.matches_per_cycle);
+        let (n, limit) = (self.matches.get(), self.quotas.matches_per_cycle);
         let place = format!(" in {}", self.describe(at));
         self.over("beliefs tried in contexts in one cycle", n, limit, &place)
     }
