@@ -58,6 +58,24 @@ pub struct BeliefBase {
 /// Where a belief sits in its group: smaller comes first.
 pub type Place = i64;
 
+/// The beliefs [`BeliefBase::candidates_for`] gives.
+pub(crate) struct CandidatesFor<'a> {
+    group: Option<&'a Group>,
+    first: Option<ArgKey>,
+    after: Option<Place>,
+}
+
+impl<'a> Iterator for CandidatesFor<'a> {
+    type Item = &'a Belief;
+
+    #[inline]
+    fn next(&mut self) -> Option<&'a Belief> {
+        let (place, belief) = self.group?.next(self.first, self.after)?;
+        self.after = Some(place);
+        Some(belief)
+    }
+}
+
 /// A group's beliefs by place, in order: a short sorted vector while the group is small (a
 /// counter churned by `-+` holds one belief, and a B-tree would allocate and rebalance a node
 /// for it at every change), a B-tree once it has grown past [`INDEX_FROM`].
@@ -518,6 +536,15 @@ impl BeliefBase {
             belief.matches(pattern, env, trail)
         };
         self.next_match_by(pattern, env, trail, after, matches)
+    }
+
+    /// The candidates for a pattern of signature `sig` whose first argument is `first` (as
+    /// far as it is bound), in belief-base order: what [`BeliefBase::next_match`] tries one
+    /// after the other, the group found once.
+    #[inline]
+    pub(crate) fn candidates_for(&self, sig: Signature, first: Option<ArgKey>) -> CandidatesFor<'_> {
+        let group = self.group_of(sig).map(|g| &self.groups[g]);
+        CandidatesFor { group, first, after: None }
     }
 
     /// [`BeliefBase::next_match`], the candidate matched by `matches` (a compiled pattern

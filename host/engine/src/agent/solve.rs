@@ -11,7 +11,7 @@ use crate::belief_base::{Belief, Place, signature};
 use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
 use crate::template::Comparison;
-use crate::term::Term;
+use crate::term::{ArgKey, Term};
 use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
 
 /// How deeply rules may call rules: the solver recurses, and the host's stack is finite.
@@ -161,19 +161,27 @@ impl Agent {
     fn one_belief(&self, q: Loop<'_, '_>) -> Result<bool, Fault> {
         let Loop { literals, compiled, env, trail, at } = q;
         let Literal::Belief(pattern) = &literals[0] else { unreachable!("one belief first") };
+        let Some(sig) = signature(pattern) else { return Ok(false) };
+        let plan = compiled.map(|id| &self.program.plans[id as usize]);
+        let matcher = plan.and_then(|plan| plan.patterns.first()?.as_ref());
+        let comparison = |i: usize| plan.and_then(|plan| plan.comparisons.get(i)?.as_ref());
+        // (Bound or not, the first argument is the same for every candidate: a failed one's
+        // bindings are undone.)
+        let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
         let mark = trail.len();
-        let mut after = None;
-        loop {
-            let found = self.next_belief(pattern, 0, compiled, env, trail, after);
-            let Some((place, matched)) = found else { return Ok(false) };
-            after = Some(place);
+        for belief in self.knowledge.beliefs.candidates_for(sig, first) {
+            let matched = match matcher {
+                Some(compiled) => compiled.matches(belief.term.args(), env, trail),
+                None => belief.matches(pattern, env, trail),
+            };
             self.count_match(at)?;
-            let holds = |i: usize| self.comparison_holds(&literals[i], i, compiled, env, trail);
+            let holds = |i: usize| self.compared(&literals[i], comparison(i), env, trail);
             if matched && (1..literals.len()).all(holds) {
                 return Ok(true);
             }
             undo(env, trail, mark);
         }
+        Ok(false)
     }
 
     /// The next candidate for belief literal `pattern` after `after`, and whether it matched:
