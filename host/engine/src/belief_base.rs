@@ -542,7 +542,11 @@ impl BeliefBase {
     /// far as it is bound), in belief-base order: what [`BeliefBase::next_match`] tries one
     /// after the other, the group found once.
     #[inline]
-    pub(crate) fn candidates_for(&self, sig: Signature, first: Option<ArgKey>) -> CandidatesFor<'_> {
+    pub(crate) fn candidates_for(
+        &self,
+        sig: Signature,
+        first: Option<ArgKey>,
+    ) -> CandidatesFor<'_> {
         let group = self.group_of(sig).map(|g| &self.groups[g]);
         CandidatesFor { group, first, after: None }
     }

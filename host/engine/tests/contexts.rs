@@ -11,8 +11,10 @@
 //! Jason's selection given explicitly, which turns both shortcuts off. A `-+b` that nothing
 //! would see (no plan reacts, nobody waits, no detailed trace) is made without recording its
 //! changes: the beliefs and the quota count must be as with them recorded. A plan of one goal
-//! over its trigger's variables, run straight from its event when nothing is traced, must
-//! leave every cycle's output and intentions as the general cycle does.
+//! over its trigger's variables, run straight from its event when nothing is traced, or kept
+//! on an intention that waits its turn in place of its frame, must leave every cycle's output
+//! and intentions as the general cycle does, also when other intentions look for its goal or
+//! end, fail or drop it.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
@@ -369,4 +371,64 @@ fn a_plan_run_straight_from_its_event_meets_the_stack_quota_as_a_pushed_plan_doe
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
     assert!(fault.contains("+!inner(N) : N < 3"), "{fault}");
     assert_eq!((fast, Some(fault)), untraced(SHORTCUTS, quotas, true));
+}
+
+const TAKING_TURNS: &str = r#"
+!a(0).
+!b(0).
+!c(0).
+!watch(0).
+!caller(1).
+!caller(2).
+!busy(1, 0).
+!busy(2, 0).
++!caller(I) <- !inner(I, 0); .print(back(I)).
++!inner(I, N) : N < 9 <- !inner(I, N + 1).
++!inner(I, 9).
++!busy(K, N) : N < 30 <- X = N; !busy(K, X + 1).
++!a(N) : N < 40 <- !a(N + 1).
++!a(N) <- .print(a_done(N)).
++!b(N) : N < 40 <- !b(N + 1).
++!b(N) <- .print(b_done(N)).
+-!b(N) <- .print(b_failed(N)).
++!c(N) : N < 40 <- !c(N + 1).
++!c(N) <- .print(c_done(N)).
++!watch(K) : K == 4 & .intend(a(N)) <- .print(intends(a)); .succeed_goal(a(_)); !watch(K + 1).
++!watch(K) : K == 6 & .intend(b(N)) & .desire(b(N)) <- .print(desires(b)); .fail_goal(b(_)); !watch(K + 1).
++!watch(K) : K == 8 & .intend(c(N)) <- .drop_intention(c(_)); .print(dropped(c)); !watch(K + 1).
++!watch(K) : K == 4 | K == 6 | K == 8 <- X = K; !watch(X).
++!watch(K) : K < 10 <- !watch(K + 1).
++!watch(K) <- .print(watched(K)).
+"#;
+
+#[test]
+fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
+    // Four intentions take turns, so each loop's plan waits for its intention's turn (kept,
+    // not pushed); the watcher finds those goals (`.intend`, `.desire`) and ends, fails and
+    // drops them while they wait: the same output and intentions, cycle by cycle, as with the
+    // shortcuts off.
+    let (fast, fault) = untraced(TAKING_TURNS, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let printed: Vec<&str> = (fast.iter().flat_map(|(trace, _)| trace))
+        .filter_map(|t| match t {
+            Trace::Print(line) => Some(line.as_str()),
+            _ => None,
+        })
+        .collect();
+    for line in ["intends(a)", "desires(b)", "dropped(c)", "watched(10)", "back(1)", "back(2)"] {
+        assert!(printed.contains(&line), "{line} in {printed:?}");
+    }
+    assert!(printed.iter().any(|l| l.starts_with("b_failed(")), "{printed:?}");
+    assert!(!printed.iter().any(|l| l.ends_with("_done(40)")), "{printed:?}");
+    let waiting = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
+        views.iter().any(|v| v.stack.iter().any(|f| f.event.starts_with("+!a(")))
+    };
+    assert!(fast.iter().any(waiting), "the loops' plans show while they wait");
+    assert_eq!(fast, untraced(TAKING_TURNS, Quotas::default(), true).0);
+    // A kept plan counts on its intention's stack: `+!inner` above `+!caller` is two.
+    let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
+    let (fast, fault) = untraced(TAKING_TURNS, quotas.clone(), false);
+    let fault = fault.expect("over the stack quota");
+    assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
+    assert_eq!((fast, Some(fault)), untraced(TAKING_TURNS, quotas, true));
 }

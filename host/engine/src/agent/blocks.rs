@@ -287,6 +287,7 @@ impl Agent {
         goal: &Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
+        self.settle_deferred();
         let mut targets = Vec::new();
         for (&i, intention) in self.intentions.iter() {
             let position = intention.frames.iter().position(|frame| {

@@ -195,14 +195,17 @@ impl Agent {
         next: bool,
         env: &mut dyn Environment,
     ) -> Result<Handled, Fault> {
-        let key = (event.op, event.kind, event.atom.signature());
-        let selected = match self.select_by_shortcut(&event) {
-            Some(selected) => Some(selected),
-            None => {
-                self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
-            }
+        let event = match next {
+            true => event,
+            false => match self.defer_by_shortcut(event) {
+                Ok(handled) => return Ok(handled),
+                Err(event) => event,
+            },
         };
-        if let Some((plan_id, bindings)) = selected {
+        let key = (event.op, event.kind, event.atom.signature());
+        if let Some((plan_id, bindings)) =
+            self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
+        {
             let waiting = event.intention();
             let plan = plan_id as usize;
             let id = match waiting {
@@ -300,30 +303,6 @@ impl Agent {
         Ok(())
     }
 
-    /// What [`Agent::select`] finds for `event`, found by the candidates' shortcuts alone
-    /// (`crate::shortcut`), the plan's bindings taking the event's arguments; `None`, with
-    /// nothing changed, when a candidate before the first applicable one has no shortcut or
-    /// its shortcut cannot decide.
-    fn select_by_shortcut(&mut self, event: &Event) -> Option<(u32, Bindings)> {
-        if !self.program.has_shortcuts || self.selection.is_some() || !event.links.is_empty() {
-            return None;
-        }
-        let args = &event.atom.args[..];
-        let key = (event.op, event.kind, event.atom.signature());
-        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
-        let mut candidates = self.program.candidates(&key, first);
-        loop {
-            let plan_id = candidates.next(&self.program)?;
-            let plan = &self.program.plans[plan_id as usize];
-            if !plan.shortcut.as_ref()?.applies(args)? {
-                continue;
-            }
-            let mut bindings = self.spare.bindings(plan.vars as usize);
-            plan.shortcut.as_ref().expect("checked").bind(args, &mut bindings);
-            return Some((plan_id, bindings));
-        }
-    }
-
     /// Handles the event at the front of the queue as [`Agent::handle`] would, when its plan
     /// is the first applicable one, that plan has a [`Shortcut`](crate::shortcut), and the
     /// cycle is one where `handle` would run the plan's lone goal at once
@@ -334,28 +313,8 @@ impl Agent {
     pub(super) fn handle_by_shortcut(&mut self) -> bool {
         let Some(event) = self.events.front() else { return false };
         let Some(id) = event.intention() else { return false };
-        if !event.links.is_empty() {
-            // (An event with links may have variables among its arguments.)
-            return false;
-        }
-        let args = &event.atom.args[..];
-        let key = (event.op, event.kind, event.atom.signature());
-        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
-        let mut candidates = self.program.candidates(&key, first);
-        let (plan_id, goal) = loop {
-            let Some(plan_id) = candidates.next(&self.program) else { return false };
-            let Some(shortcut) = &self.program.plans[plan_id as usize].shortcut else {
-                return false;
-            };
-            match shortcut.applies(args) {
-                Some(true) => match shortcut.goal(args) {
-                    Some(goal) if self.within_flat_quota(&goal) => break (plan_id, goal),
-                    _ => return false,
-                },
-                Some(false) => continue,
-                None => return false,
-            }
-        };
+        let Some(plan_id) = self.shortcut_for(event) else { return false };
+        let Some(goal) = self.shortcut_goal(plan_id, &event.atom.args) else { return false };
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
@@ -372,6 +331,38 @@ impl Agent {
         self.events.rotate_left(1);
         self.check_depth(id, depth, plan_id);
         true
+    }
+
+    /// The plan [`Agent::select`] would find for `event`, when the candidates' shortcuts
+    /// decide it: every candidate before it has a shortcut that says it does not apply, and it
+    /// has one that says it does. `None` in every other case, which the general path decides.
+    /// (The plan, not its goal too: a formula handed back from here, built and then moved,
+    /// made count 1.5 times slower on the wall clock for 10 fewer instructions.)
+    #[inline]
+    pub(super) fn shortcut_for(&self, event: &Event) -> Option<u32> {
+        if !event.links.is_empty() {
+            // (An event with links may have variables among its arguments.)
+            return None;
+        }
+        let args = &event.atom.args[..];
+        let key = (event.op, event.kind, event.atom.signature());
+        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
+        let mut candidates = self.program.candidates(&key, first);
+        loop {
+            let plan_id = candidates.next(&self.program)?;
+            let shortcut = self.program.plans[plan_id as usize].shortcut.as_ref()?;
+            if shortcut.applies(args)? {
+                return Some(plan_id);
+            }
+        }
+    }
+
+    /// The goal plan `plan_id`'s shortcut posts for an event with arguments `args`, if it is
+    /// within the size quota.
+    #[inline(always)]
+    pub(super) fn shortcut_goal(&self, plan_id: u32, args: &[Term]) -> Option<Formula> {
+        let shortcut = self.program.plans[plan_id as usize].shortcut.as_ref()?;
+        shortcut.goal(args).filter(|goal| self.within_flat_quota(goal))
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.
@@ -479,7 +470,7 @@ impl Agent {
     /// Traces a goal an intention posts, and shows it to the intentions waiting for one
     /// (`.wait`), before it is queued.
     #[inline(always)]
-    fn announce_goal(&mut self, kind: TriggerKind, atom: &Formula) {
+    pub(super) fn announce_goal(&mut self, kind: TriggerKind, atom: &Formula) {
         let op = TriggerOp::Add;
         self.detail(|me| Trace::Event(me.show_event(op, kind, &atom.to_term())));
         if !self.waiters.is_empty() {

@@ -74,6 +74,11 @@ impl Intentions {
         self.slots.iter().filter_map(|(id, i)| Some((id, i.as_ref()?)))
     }
 
+    /// The live intentions in id order, to change.
+    pub fn values_mut(&mut self) -> impl Iterator<Item = &mut Intention> {
+        self.slots.iter_mut().filter_map(|(_, i)| i.as_mut())
+    }
+
     /// The live intentions in id order.
     pub fn values(&self) -> impl Iterator<Item = &Intention> {
         self.iter().map(|(_, i)| i)
@@ -94,7 +99,7 @@ mod tests {
     use super::*;
 
     fn intention() -> Intention {
-        Intention { frames: Vec::new(), state: State::Runnable }
+        Intention { frames: Vec::new(), state: State::Runnable, deferred: None }
     }
 
     #[test]

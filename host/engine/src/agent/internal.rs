@@ -177,6 +177,12 @@ impl Agent {
                     goals.push(instantiate(&plan.trigger, &frame.env));
                 }
             }
+            if let Some(kept) = &intention.deferred {
+                let plan = &self.program.plans[kept.plan as usize];
+                if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
+                    goals.push(kept.trigger());
+                }
+            }
         }
         if desire {
             let waiting = self

@@ -1,6 +1,7 @@
 //! The reasoning cycle: events, plan selection, intentions, failure handling.
 
 mod blocks;
+mod deferred;
 mod events;
 mod failure;
 mod intentions;
@@ -149,6 +150,9 @@ pub struct Clock {
 struct Intention {
     frames: Vec<Frame>,
     state: State,
+    /// A plan selected and not yet run, standing for the frame on top of `frames`
+    /// (`deferred.rs`).
+    deferred: Option<deferred::Deferred>,
 }
 
 /// An AgentSpeak agent: knowledge, plan library, events and intentions.
@@ -339,7 +343,13 @@ impl Agent {
                     State::AwaitingAction(_) => IntentionStatus::AwaitingAction,
                     State::AwaitingTime(_) | State::AwaitingEvent => IntentionStatus::AwaitingTime,
                 },
-                stack: intention.frames.iter().map(frame).collect(),
+                stack: (intention.frames.iter().map(frame))
+                    .chain(intention.deferred.as_ref().map(|kept| {
+                        let plan = &self.program.plans[kept.plan as usize];
+                        let event = self.show_event(plan.op, plan.kind, &kept.trigger());
+                        FrameView { plan: kept.plan as usize, event, step: 0 }
+                    }))
+                    .collect(),
             })
             .collect()
     }
@@ -594,7 +604,8 @@ impl Agent {
     fn start_intention(&mut self) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
-        self.intentions.insert(id, Intention { frames: Vec::new(), state: State::Runnable });
+        let intention = Intention { frames: Vec::new(), state: State::Runnable, deferred: None };
+        self.intentions.insert(id, intention);
         self.detail(|_| Trace::IntentionStarted(id));
         id
     }
@@ -634,7 +645,10 @@ impl Agent {
         let Some(intention) = self.intentions.get(&id) else {
             return Ok(());
         };
-        let frame = intention.frames.last().expect("a runnable intention has a plan");
+        let Some(frame) = intention.frames.last().filter(|_| intention.deferred.is_none()) else {
+            self.run_deferred(id);
+            return Ok(());
+        };
         let plan: &Plan = &self.program.plans[frame.plan as usize];
         // The usual steps read their term only to build a formula: no need to hold on to
         // the body while they run.
