@@ -308,6 +308,16 @@ fn untraced(source: &str, quotas: Quotas, explicit: bool) -> Untraced {
     (cycles, None)
 }
 
+/// Every line the cycles of an [`untraced`] run printed, in order.
+fn printed_in(cycles: &[(Vec<Trace>, Vec<profeta_engine::IntentionView>)]) -> Vec<&str> {
+    (cycles.iter().flat_map(|(trace, _)| trace))
+        .filter_map(|t| match t {
+            Trace::Print(line) => Some(line.as_str()),
+            _ => None,
+        })
+        .collect()
+}
+
 const SHORTCUTS: &str = r#"
 !count(0).
 !chain.
@@ -347,12 +357,7 @@ fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
     // off.
     let (fast, fault) = untraced(SHORTCUTS, Quotas::default(), false);
     assert_eq!(fault, None);
-    let printed: Vec<&str> = (fast.iter().flat_map(|(trace, _)| trace))
-        .filter_map(|t| match t {
-            Trace::Print(line) => Some(line.as_str()),
-            _ => None,
-        })
-        .collect();
+    let printed = printed_in(&fast);
     for line in ["counted(5)", "hopped(a)", "back", "fl(2.5)", "k(2)", "saw(4)"] {
         assert!(printed.contains(&line), "{line} in {printed:?}");
     }
@@ -409,12 +414,7 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     // shortcuts off.
     let (fast, fault) = untraced(TAKING_TURNS, Quotas::default(), false);
     assert_eq!(fault, None);
-    let printed: Vec<&str> = (fast.iter().flat_map(|(trace, _)| trace))
-        .filter_map(|t| match t {
-            Trace::Print(line) => Some(line.as_str()),
-            _ => None,
-        })
-        .collect();
+    let printed = printed_in(&fast);
     for line in ["intends(a)", "desires(b)", "dropped(c)", "watched(10)", "back(1)", "back(2)"] {
         assert!(printed.contains(&line), "{line} in {printed:?}");
     }
