@@ -214,7 +214,8 @@ fn term_hash(term: &Term) -> u64 {
         match t {
             Term::Atom(a) => a.hash(h),
             Term::Int(i) => i.hash(h),
-            Term::Float(f) => f.to_bits().hash(h),
+            // (Equal terms hash alike: -0.0 is 0.0.)
+            Term::Float(f) => crate::term::number_bits(*f).hash(h),
             Term::Str(s) => s.hash(h),
             Term::Var(v) => v.hash(h),
             Term::Struct(s) => s.functor.hash(h),
@@ -729,6 +730,20 @@ mod tests {
 
     /// A small group keeps `+b` (first) and `+>b` (last) order, and removal from the middle,
     /// as the B-tree it turns into does.
+    #[test]
+    fn minus_zero_is_the_zero_held_in_a_large_group_too() {
+        let mut symbols = Symbols::default();
+        let p = symbols.intern("p");
+        let b = |x: f64| Term::structure(p, vec![Term::Float(x)]);
+        for size in [1, 2 * INDEX_FROM] {
+            let mut bb = BeliefBase::default();
+            assert!(bb.add(b(0.0)));
+            (1..size).for_each(|i| assert!(bb.add(b(i as f64))));
+            assert!(!bb.add(b(-0.0)), "{size} beliefs: -0.0 is held as 0.0");
+            assert_eq!(bb.len(), size);
+        }
+    }
+
     #[test]
     fn a_small_group_orders_as_a_large_one() {
         let mut symbols = Symbols::default();

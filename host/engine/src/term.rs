@@ -53,8 +53,9 @@ impl ArgKey {
     }
 }
 
-fn number_bits(x: f64) -> u64 {
-    // -0.0 and 0.0 are equal numbers.
+/// The bits a number is keyed and hashed by: -0.0 and 0.0 are equal numbers, so they share
+/// them.
+pub(crate) fn number_bits(x: f64) -> u64 {
     if x == 0.0 { 0 } else { x.to_bits() }
 }
 
