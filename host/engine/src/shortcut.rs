@@ -2,8 +2,10 @@
 //! constants, a context of integer comparisons over the trigger's variables, and a body of one
 //! goal built from them (`+!count(I) : I < N <- !count(I + 1).`, `+!g_7 <- !g_8.`). Selecting
 //! such a plan and running its one step binds nothing that outlives the step, so the cycle
-//! can check the context and build the next goal from the event's own arguments: no
-//! bindings, no frame, no new event (`Agent::handle_by_shortcut`).
+//! can check the context and build the next goal from the event's own arguments: when the
+//! plan's intention runs next, the event becomes the goal's event in place
+//! (`Agent::handle_by_shortcut`); when it waits its turn, the goal is kept on it instead of
+//! a frame (`agent/deferred.rs`). No bindings, no frame pushed and popped.
 //!
 //! Everything here is compiled with the plan's variables renumbered to the positions of the
 //! trigger's arguments, and read from the event's arguments through [`Values`] for `[Term]`.

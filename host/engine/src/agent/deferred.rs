@@ -38,9 +38,9 @@ impl Deferred {
     }
 
     /// The frame it stands for, the trigger's variables bound to the event's arguments.
-    fn into_frame(self, program: &Program, agent_spare: &mut super::Spare) -> Frame {
+    fn into_frame(self, program: &Program, spare: &mut super::Spare) -> Frame {
         let plan = &program.plans[self.plan as usize];
-        let mut bindings = agent_spare.bindings(plan.vars as usize);
+        let mut bindings = spare.bindings(plan.vars as usize);
         let shortcut = plan.shortcut.as_ref().expect("kept only for a plan with a shortcut");
         shortcut.bind(&self.args, &mut bindings);
         Frame::fresh(self.plan, bindings, Box::new([]), self.result)
