@@ -10,7 +10,7 @@ use super::{Agent, Environment, Fault};
 use crate::belief_base::{Belief, Place, signature};
 use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
-use crate::template::Comparison;
+use crate::template::{Comparison, Pattern};
 use crate::term::{ArgKey, Term};
 use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
 
@@ -185,21 +185,18 @@ impl Agent {
     }
 
     /// The next candidate for belief literal `pattern` after `after`, and whether it matched:
-    /// by the compiled pattern when `pattern` is the `i`th literal of plan `compiled`'s context
-    /// and it has one, else by unification.
+    /// by `compiled`, the literal's compiled pattern, if it has one, else by unification.
     #[inline]
     fn next_belief(
         &self,
         pattern: &Term,
-        i: usize,
-        compiled: Option<u32>,
+        compiled: Option<&Pattern>,
         env: &mut Bindings,
         trail: &mut Vec<u32>,
         after: Option<Place>,
     ) -> Option<(Place, bool)> {
         let beliefs = &self.knowledge.beliefs;
-        let plan = |plan: u32| self.program.plans[plan as usize].patterns.get(i)?.as_ref();
-        match compiled.and_then(plan) {
+        match compiled {
             Some(compiled) => {
                 let matches = |belief: &Belief, env: &mut Bindings, trail: &mut Vec<u32>| {
                     compiled.matches(belief.term.args(), env, trail)
@@ -255,6 +252,10 @@ impl Agent {
             mark: usize,
             evaluated: Option<Term>,
         }
+        // The `i`th literal's compiled pattern, if the literals are a plan's context.
+        let compiled_pattern = |i: usize| -> Option<&Pattern> {
+            self.program.plans[compiled? as usize].patterns.get(i)?.as_ref()
+        };
         let mut choices: smallvec::SmallVec<[Choice; 4]> = smallvec::SmallVec::new();
         let mut i = 0;
         loop {
@@ -288,11 +289,11 @@ impl Agent {
                     unreachable!("choices are belief literals")
                 };
                 // An evaluated pattern is not the compiled one.
-                let (found, literal, after) = match &choice.evaluated {
-                    Some(evaluated) => (evaluated, usize::MAX, choice.after),
-                    None => (pattern, choice.literal, choice.after),
+                let (found, matcher) = match &choice.evaluated {
+                    Some(evaluated) => (evaluated, None),
+                    None => (pattern, compiled_pattern(choice.literal)),
                 };
-                match self.next_belief(found, literal, compiled, env, trail, after) {
+                match self.next_belief(found, matcher, env, trail, choice.after) {
                     None => {
                         choices.pop();
                     }
