@@ -92,7 +92,13 @@ impl Shortcut {
     pub(crate) fn applies(&self, args: &[Term]) -> Option<bool> {
         for (wanted, arg) in self.args.iter().zip(args) {
             let TriggerArg::Constant(c) = wanted else { continue };
-            if c == arg {
+            // The same constant, down to the sign of a zero: the trigger as it stands is then
+            // the event's own formula (which a kept plan shows, and a tail call passes back).
+            let same = match (c, arg) {
+                (Term::Float(x), Term::Float(y)) => x == y && x.to_bits() == y.to_bits(),
+                _ => c == arg,
+            };
+            if same {
                 continue;
             }
             return match (c, arg) {
