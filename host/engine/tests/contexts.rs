@@ -432,3 +432,63 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
     assert_eq!((fast, Some(fault)), untraced(TAKING_TURNS, quotas, true));
 }
+
+#[test]
+fn a_trigger_constant_that_is_an_equal_number_of_another_sign_leaves_the_general_path_to_decide() {
+    // `+!z(0.0)` takes an event `z(-0.0)` (equal numbers): the frame shows the plan's own
+    // `0.0`, so the kept plan must too (`.intend` reads it: 1 / 0.0 is inf, 1 / -0.0 -inf).
+    let source = r#"
+!a(0). !c. !w(0).
++!a(N) : N < 9 <- !a(N + 1).
++!c <- X = -1 * 0.0; !z(X).
++!z(0.0) <- !zz.
++!zz.
++!w(N) : .intend(z(Y)) <- Z = 1 / Y; .print(Z).
++!w(N) : N < 9 <- !w(N + 1).
+"#;
+    let (fast, fault) = untraced(source, Quotas::default(), false);
+    assert_eq!(fault, None);
+    assert_eq!(printed_in(&fast), ["inf"]);
+    assert_eq!(fast, untraced(source, Quotas::default(), true).0);
+}
+
+#[test]
+fn an_intention_dropped_or_failed_while_its_goal_waits_in_the_queue_leaves_no_event_behind() {
+    // `+!c` waits for `!a(0)`'s plan when `+!d` drops it, fails it or ends it: the queued
+    // event has nothing to go on any more and goes (it used to be handled for the dropped
+    // intention: a panic; or on top of `-!c`, whose step it then skipped).
+    for (action, expected) in [
+        (".drop_intention(c)", vec!["d"]),
+        (".fail_goal(c)", vec!["c_failed", "d"]),
+        (".succeed_goal(c)", vec!["d"]),
+    ] {
+        let source = format!(
+            "!c. !d.\n+!c <- !a(0); .print(back).\n-!c <- .print(c_failed).\n\
+             +!a(N) : N < 5 <- !a(N + 1).\n+!a(N).\n+!d <- {action}; .print(d).\n"
+        );
+        let (fast, fault) = untraced(&source, Quotas::default(), false);
+        assert_eq!(fault, None, "{action}");
+        let mut printed = printed_in(&fast);
+        printed.sort();
+        assert_eq!(printed, expected, "{action}");
+        assert_eq!(fast, untraced(&source, Quotas::default(), true).0, "{action}");
+    }
+}
+
+#[test]
+fn a_belief_change_made_by_an_intention_dropped_before_its_plan_runs_is_still_reacted_to() {
+    // `+!c`'s `+seen(1)` waits in the queue behind the loops' goals when `+!d` drops `+!c`:
+    // the change happened, so its plan still runs, on an intention of its own.
+    let source = r#"
+!a(0). !b(0). !c. !d.
++!a(N) : N < 20 <- !a(N + 1).
++!b(N) : N < 20 <- !b(N + 1).
++!c <- +seen(1); .print(back).
++seen(X) <- .print(seen(X)).
++!d <- .drop_intention(c); .print(dropped).
+"#;
+    let (fast, fault) = untraced(source, Quotas::default(), false);
+    assert_eq!(fault, None);
+    assert_eq!(printed_in(&fast), ["dropped", "seen(1)"]);
+    assert_eq!(fast, untraced(source, Quotas::default(), true).0);
+}

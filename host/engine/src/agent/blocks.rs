@@ -300,8 +300,7 @@ impl Agent {
         }
         let current_hit = targets.iter().any(|(i, _)| *i == id);
         for (i, position) in targets {
-            self.pending_actions.retain(|_, (owner, _)| *owner != i);
-            self.runnable.retain(|r| *r != i);
+            self.forget_pending(i);
             let intention = self.intentions.get_mut(&i).expect("live");
             intention.frames.truncate(position + 1);
             intention.state = State::Runnable;
@@ -326,8 +325,7 @@ impl Agent {
     /// Removes intention `id` for `reason`.
     fn drop(&mut self, id: u64, reason: String) {
         self.intentions.remove(&id);
-        self.runnable.retain(|i| *i != id);
-        self.pending_actions.retain(|_, (i, _)| *i != id);
+        self.forget_pending(id);
         self.trace.push(Trace::IntentionDropped { intention: id, reason });
     }
 }

@@ -95,8 +95,7 @@ impl Agent {
             }
         }
         self.intentions.remove(&id);
-        self.runnable.retain(|i| *i != id);
-        self.pending_actions.retain(|_, (i, _)| *i != id);
+        self.forget_pending(id);
         let ours = format!("intention {id} dropped: {reason}");
         let message = match jason {
             Some(jason) => format!("{jason} ({ours})"),
@@ -109,6 +108,22 @@ impl Agent {
 
     /// The annotations of a `-!g` event, as Jason 2.5 gives them: `error(kind)` (what
     /// failed), `error_msg(text)` and `source(self)`.
+    /// Forgets what intention `id` was waiting for, now that it is dropped or its plans are
+    /// cut back from outside (`.drop_intention`, `.fail_goal`, `.succeed_goal`): its turn to
+    /// run, its durative actions, and the events of goals it posted (nothing is left to take
+    /// their plans). A belief change it made is still reacted to, on an intention of its own.
+    pub(super) fn forget_pending(&mut self, id: u64) {
+        self.runnable.retain(|i| *i != id);
+        self.pending_actions.retain(|_, (i, _)| *i != id);
+        self.events.retain_mut(|event| {
+            if event.intention() != Some(id) {
+                return true;
+            }
+            event.intention = None;
+            event.kind == TriggerKind::Belief
+        });
+    }
+
     pub(super) fn failure_annots(&mut self, reason: &str) -> Vec<Term> {
         let kind = match reason {
             r if r.starts_with("action ") => "action_failed",
