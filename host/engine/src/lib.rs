@@ -12,6 +12,7 @@
 
 mod agent;
 pub mod belief_base;
+mod context;
 mod knowledge;
 pub mod program;
 mod shortcut;

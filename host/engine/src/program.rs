@@ -11,6 +11,7 @@ use std::sync::Arc;
 use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, TriggerOp};
 
 use crate::belief_base::{Signature, signature};
+use crate::context::BeliefContext;
 use crate::shortcut::Shortcut;
 use crate::symbol::{BySymbol, Symbols};
 use crate::template::{Comparison, Pattern, Template};
@@ -176,6 +177,9 @@ pub struct Plan {
     /// The plan compiled to run straight from its event, if it has the shape
     /// (`crate::shortcut`).
     pub(crate) shortcut: Option<Shortcut>,
+    /// The context compiled, when it is one belief the plan binds, then comparisons
+    /// (`crate::context`); set with `loop_context`.
+    pub(crate) belief_context: Option<BeliefContext>,
 }
 
 /// A rule ready to use.
@@ -461,6 +465,7 @@ impl Compiler<'_> {
             atomic,
             source: plan.to_source(agent),
             shortcut: None,
+            belief_context: None,
         };
         compiled.shortcut = Shortcut::compile(&compiled);
         compiled

@@ -100,6 +100,47 @@ fn the_loop_counts_the_beliefs_it_tries_as_the_general_search_does() {
     assert!(general.is_err());
 }
 
+/// Contexts of one belief the plan binds, then comparisons (`crate::context`), next to the
+/// shapes that look like them and are not compiled (a repeated variable, one the trigger
+/// binds, annotations).
+const ONE_BELIEF: &str = r#"
+p(1). p(2). p(3).
+q(1, a). q(2.0, b). q(3, c).
+s(x). s(1.5). s(2).
+r(1, 2). r(2, 2).
+t(a)[source(self)]. t(b)[source(other)].
+!go.
++!go <- !first; !constant; !float; !mixed; !atom; !none; !twice; !bound(2); !annotated.
++!first : p(X) & X > 1 CONTEXT_END <- .print(first(X)).
++!constant : q(2, Y) CONTEXT_END <- .print(constant(Y)).
++!float : s(X) & X > 1 & X < 1.6 CONTEXT_END <- .print(float(X)).
++!mixed : q(K, V) & K > 1 & V \== b CONTEXT_END <- .print(mixed(K, V)).
++!atom : s(X) & X == x CONTEXT_END <- .print(atom(X)).
++!none : p(X) & X > 5 CONTEXT_END <- .print(wrong).
++!none <- .print(none).
++!twice : r(X, X) CONTEXT_END <- .print(twice(X)).
++!bound(N) : p(N) & N > 1 CONTEXT_END <- .print(bound(N)).
++!annotated : t(X)[source(other)] CONTEXT_END <- .print(annotated(X)).
+"#;
+
+#[test]
+fn a_compiled_belief_context_finds_what_the_general_search_finds() {
+    let (plain, general) = both_ways(ONE_BELIEF, Quotas::default());
+    let expected = [
+        "first(2)",
+        "constant(b)",
+        "float(1.5)",
+        "mixed(3,c)",
+        "atom(x)",
+        "none",
+        "twice(2)",
+        "bound(2)",
+        "annotated(b)",
+    ];
+    assert_eq!(plain.as_deref(), Ok(&expected.map(String::from)[..]));
+    assert_eq!(plain, general);
+}
+
 #[test]
 fn a_plain_trigger_binds_what_unification_binds() {
     // Trigger annotations make the trigger not plain: it is then unified with the event.

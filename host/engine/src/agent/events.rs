@@ -171,6 +171,10 @@ impl Agent {
             };
             return Ok(plan.context.iter().zip(&plan.comparisons).all(holds));
         }
+        if let Some(context) = &plan.belief_context {
+            let at = solve::Where::Context(id);
+            return self.solve_belief_context(context, &plan.context, bindings, at);
+        }
         if plan.loop_context {
             let mut trail = self.spare.trail();
             let plan = &self.program.plans[id as usize];

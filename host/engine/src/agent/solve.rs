@@ -8,6 +8,7 @@
 
 use super::{Agent, Environment, Fault};
 use crate::belief_base::{Belief, Place, signature};
+use crate::context::BeliefContext;
 use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
 use crate::template::{Comparison, Pattern};
@@ -153,6 +154,32 @@ impl Agent {
             undo(env, trail, 0);
         }
         found
+    }
+
+    /// The first solution of a plan's context compiled as a [`BeliefContext`] (`literals`
+    /// the context itself), bound in `env`; false, with `env` as it was, if there is none.
+    /// The same candidates in the same order as [`Agent::one_belief`], each counted.
+    pub(super) fn solve_belief_context(
+        &self,
+        context: &BeliefContext,
+        literals: &[Literal],
+        env: &mut Bindings,
+        at: Where<'_>,
+    ) -> Result<bool, Fault> {
+        let (sig, first) = context.candidates();
+        for belief in self.knowledge.beliefs.candidates_for(sig, first) {
+            let matched = context.bind(belief.term.args(), env);
+            self.count_match(at)?;
+            if !matched {
+                continue;
+            }
+            let holds = |(i, c)| self.compared(&literals[i], c, env, &mut Vec::new());
+            if context.comparisons().all(holds) {
+                return Ok(true);
+            }
+            context.unbind(env);
+        }
+        Ok(false)
     }
 
     /// [`Agent::backtrack`] for the usual context of one belief, then comparisons
@@ -551,6 +578,7 @@ pub(super) fn mark_loop_contexts(program: &mut Program) {
         .collect();
     for (plan, mark) in program.plans.iter_mut().zip(marks) {
         plan.loop_context = mark;
+        plan.belief_context = BeliefContext::compile(plan);
     }
 }
 
