@@ -606,6 +606,34 @@ impl BeliefBase {
         Ok(std::mem::replace(&mut inside.args, args))
     }
 
+    /// `-+b` in place for the lone belief of signature `sig`: `write` writes the new arguments
+    /// over its formula's, which takes `annots`. False, with nothing changed, when the group
+    /// holds more than that belief, something else holds it or its formula, or `write` does
+    /// not write. (Alone in its group, the new belief takes the old one's place, as removing
+    /// it and adding the new one first would.)
+    pub fn rewrite_lone(
+        &mut self,
+        sig: Signature,
+        annots: &Annots,
+        write: impl FnOnce(&mut [Term]) -> bool,
+    ) -> bool {
+        let Some(group) = self.group_of(sig) else { return false };
+        let group = &mut self.groups[group];
+        let (false, ByPlace::Few(few)) = (group.indexed, &mut group.beliefs) else { return false };
+        let [(_, held)] = &mut few[..] else { return false };
+        let Some(held) = Arc::get_mut(held) else { return false };
+        let Term::Struct(formula) = &mut held.term else { return false };
+        let Some(inside) = Arc::get_mut(formula) else { return false };
+        if !write(&mut inside.args) {
+            return false;
+        }
+        // The usual loop rewrites a belief with the annotations it has: no count to touch.
+        if !Arc::ptr_eq(&held.annots, annots) {
+            held.annots = annots.clone();
+        }
+        true
+    }
+
     /// The first belief of signature `sig`, to be replaced in place, when that is the same as
     /// removing it and adding the new one first: a small group, where nothing else holds the
     /// slot (no index, no other holder of the belief), and the new one (`is_new`) not held

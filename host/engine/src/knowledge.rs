@@ -195,6 +195,20 @@ impl Knowledge {
         Ok(removed)
     }
 
+    /// [`Knowledge::replace_first_unheard`] for the lone belief of signature `sig`, its new
+    /// arguments written over its own by `write`, annotated `[source(self)]`
+    /// ([`BeliefBase::rewrite_lone`]). False, with nothing changed, when it cannot be done so.
+    #[inline]
+    pub(crate) fn rewrite_lone_unheard(
+        &mut self,
+        sig: crate::belief_base::Signature,
+        write: impl FnOnce(&mut [Term]) -> bool,
+    ) -> bool {
+        let rewritten = self.beliefs.rewrite_lone(sig, &self.self_annots, write);
+        self.added += usize::from(rewritten);
+        rewritten
+    }
+
     /// [`Knowledge::replace_first_unheard`] for the first belief's functor with `args`,
     /// written into its formula ([`BeliefBase::replace_first_args`]), annotated
     /// `[source(self)]`. The arguments given back when it cannot be done in place.

@@ -48,6 +48,11 @@ impl Template {
         self.functor
     }
 
+    /// How many arguments the formula has.
+    pub fn arity(&self) -> usize {
+        self.parts.len()
+    }
+
     /// The arguments instantiated in `env`, each a constant: what the engine's general flat
     /// instantiation (`unify::instantiate_flat_args`) builds for the formula. `None` where it
     /// gives up too: a variable bound to a compound term or unbound, arithmetic over anything
@@ -56,23 +61,33 @@ impl Template {
     pub fn args<V: Values + ?Sized>(&self, env: &V) -> Option<Args> {
         let mut args = Args::new();
         for part in &self.parts {
-            args.push(match part {
-                Part::Constant(c) => c.clone(),
-                Part::Slot(slot) => match env.value(*slot) {
-                    Some(c) if c.is_constant() => c.clone(),
-                    _ => return None,
-                },
-                Part::Arithmetic { functor, lhs, rhs } => {
-                    let (x, y) = (lhs.int(env)?, rhs.int(env)?);
-                    // The usual `I + 1` without the general dispatch (same result).
-                    match (*functor, x.checked_add(y)) {
-                        (op::ADD, Some(sum)) => Term::Int(sum),
-                        _ => int_arithmetic(*functor, x, y)?,
-                    }
-                }
-            });
+            args.push(part.value(env)?);
         }
         Some(args)
+    }
+
+    /// [`Template::args`] written over `args`, the arguments of a formula of the same functor
+    /// and arity: true if written, false (`args` as they were) where `args` would give `None`.
+    #[inline]
+    pub fn rewrite<V: Values + ?Sized>(&self, env: &V, args: &mut [Term]) -> bool {
+        match (&self.parts[..], args) {
+            // The usual counter, `-+counter(C + 1)`: nothing built, one term written.
+            ([part], [arg]) => match part.value(env) {
+                Some(value) => {
+                    *arg = value;
+                    true
+                }
+                None => false,
+            },
+            (parts, args) if parts.len() == args.len() => match self.args(env) {
+                Some(new) => {
+                    args.clone_from_slice(&new);
+                    true
+                }
+                None => false,
+            },
+            _ => false,
+        }
     }
 }
 
@@ -174,6 +189,26 @@ impl Pattern {
 }
 
 impl Part {
+    /// The part instantiated in `env`, a constant; see [`Template::args`].
+    #[inline]
+    fn value<V: Values + ?Sized>(&self, env: &V) -> Option<Term> {
+        Some(match self {
+            Part::Constant(c) => c.clone(),
+            Part::Slot(slot) => match env.value(*slot) {
+                Some(c) if c.is_constant() => c.clone(),
+                _ => return None,
+            },
+            Part::Arithmetic { functor, lhs, rhs } => {
+                let (x, y) = (lhs.int(env)?, rhs.int(env)?);
+                // The usual `I + 1` without the general dispatch (same result).
+                match (*functor, x.checked_add(y)) {
+                    (op::ADD, Some(sum)) => Term::Int(sum),
+                    _ => int_arithmetic(*functor, x, y)?,
+                }
+            }
+        })
+    }
+
     fn compile(arg: &Term) -> Option<Part> {
         Some(match arg {
             Term::Var(v) => Part::Slot(*v),

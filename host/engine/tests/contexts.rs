@@ -268,9 +268,23 @@ fn a_lone_goal_run_at_once_meets_the_stack_quota_as_a_pushed_plan_does() {
 
 /// What `source` prints and its beliefs at the end (or the fault), traced in detail or not.
 fn printed_and_believed(source: &str, quotas: Quotas, detailed: bool) -> (Vec<String>, String) {
+    printed_and_believed_after(source, &[], quotas, detailed)
+}
+
+/// [`printed_and_believed`] with beliefs `perceived` first, `(functor, integer)` each.
+fn printed_and_believed_after(
+    source: &str,
+    perceived: &[(&str, i64)],
+    quotas: Quotas,
+    detailed: bool,
+) -> (Vec<String>, String) {
     let program = profeta_syntax::parse_agent(source).expect("the program parses");
     let mut agent = Agent::with_quotas("test", &program, quotas).expect("a valid program");
     agent.set_detailed_trace(detailed);
+    for (functor, value) in perceived {
+        let functor = agent.knowledge.symbols.intern(functor);
+        agent.perceive(Term::structure(functor, vec![Term::Int(*value)]));
+    }
     let mut printed = Vec::new();
     for _ in 0..1_000 {
         let outcome = agent.cycle(&mut NoWorld);
@@ -311,6 +325,40 @@ fn a_replacement_nothing_sees_changes_the_beliefs_as_a_recorded_one() {
     let (quiet, _) = printed_and_believed(REPLACED, none.clone(), false);
     assert!(quiet.last().is_some_and(|f| f.contains("beliefs added in one cycle")), "{quiet:?}");
     assert_eq!(quiet, printed_and_believed(REPLACED, none, true).0);
+}
+
+/// `-+b` of the shapes the in-place rewrites take and of those they leave to the general
+/// replacement: a lone belief perceived (`counter(0)`, its formula the agent's alone, so the
+/// first `-+` already rewrites it), two arguments, a group of two, a new argument that is not
+/// a constant.
+const REWRITTEN: &str = r#"
+pair(1, a)[source(percept)].
+two(1). two(2).
+!count.
++!count : counter(C)[source(S)] & C < 3 <- .print(S); -+counter(C + 1); -+pair(C, b); -+two(C); !count.
++!count : counter(C) & pair(K, V)[source(T)]
+    <- -+counter(f(C)); ?counter(F); .print(counted(C, F, K, V, T)).
+"#;
+
+#[test]
+fn a_rewrite_in_place_changes_the_beliefs_as_a_recorded_replacement() {
+    let run = |quotas: &Quotas, detailed| {
+        printed_and_believed_after(REWRITTEN, &[("counter", 0)], quotas.clone(), detailed)
+    };
+    let quiet = run(&Quotas::default(), false);
+    // The percept rewritten by the agent is its own.
+    assert_eq!(quiet.0, ["percept", "self", "self", "counted(3,f(3),2,b,self)"]);
+    assert_eq!(quiet.1, "counter(f(3)) pair(2,b) two(2)");
+    assert_eq!(quiet, run(&Quotas::default(), true));
+    // The addition counts towards the quota of beliefs added in a cycle.
+    let counting = "!count.\n+!count : counter(C) & C < 3 <- -+counter(C + 1); !count.";
+    let none = Quotas { beliefs_per_cycle: 0, ..Quotas::default() };
+    let run = |detailed| {
+        printed_and_believed_after(counting, &[("counter", 0)], none.clone(), detailed).0
+    };
+    let quiet = run(false);
+    assert!(matches!(&quiet[..], [f] if f.contains("beliefs added in one cycle")), "{quiet:?}");
+    assert_eq!(quiet, run(true));
 }
 
 #[test]

@@ -21,10 +21,14 @@ impl Agent {
     /// Turns recorded belief changes into events. A change made by a plan body (`focus` is
     /// its intention) is handled in that intention, as Jason does by default (`sameFocus`):
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
+    #[inline]
     pub(super) fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
-        if !self.knowledge.has_changes() {
-            return false;
-        }
+        // Most steps change no belief, or one nothing hears (recorded by nobody).
+        self.knowledge.has_changes() && self.raise_recorded_events(focus)
+    }
+
+    /// [`Agent::raise_belief_events_in`] when changes are recorded.
+    fn raise_recorded_events(&mut self, focus: Option<u64>) -> bool {
         let mut waits = false;
         let mut changes = self.knowledge.take_changes();
         for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {

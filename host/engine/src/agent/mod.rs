@@ -666,10 +666,21 @@ impl Agent {
                 return self.add_belief(id, belief, last, env);
             }
             Some(Step::ReplaceBelief(belief)) => {
-                if let Some(template) = &belief.template
-                    && let Some(args) = template.args(&frame.env)
-                {
-                    return self.replace_belief_args(id, template.functor(), args, env);
+                if let Some(template) = &belief.template {
+                    // A counter nothing hears, alone in its group: its arguments rewritten.
+                    let sig = (template.functor(), template.arity() as u32);
+                    if self.flat_fits(template.arity())
+                        && self.unheard(sig)
+                        && (self.knowledge)
+                            .rewrite_lone_unheard(sig, |args| template.rewrite(&frame.env, args))
+                    {
+                        // (Changes are raised where they are made: none is left to raise.)
+                        debug_assert!(!self.knowledge.has_changes());
+                        return self.advance(id, env);
+                    }
+                    if let Some(args) = template.args(&frame.env) {
+                        return self.replace_belief_args(id, template.functor(), args, env);
+                    }
                 }
                 let belief = goal_formula(belief, &frame.env, &mut self.spare);
                 return self.replace_belief(id, belief, env);
