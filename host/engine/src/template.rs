@@ -53,6 +53,11 @@ impl Template {
         self.parts.len()
     }
 
+    /// The formula's functor and arity.
+    pub fn signature(&self) -> (Sym, u32) {
+        (self.functor, self.parts.len() as u32)
+    }
+
     /// The arguments instantiated in `env`, each a constant: what the engine's general flat
     /// instantiation (`unify::instantiate_flat_args`) builds for the formula. `None` where it
     /// gives up too: a variable bound to a compound term or unbound, arithmetic over anything

@@ -407,6 +407,40 @@ fn printed_in(cycles: &[(Vec<Trace>, Vec<profeta_engine::IntentionView>)]) -> Ve
         .collect()
 }
 
+/// Loops whose first step rewrites their counter, run before their frame is pushed when the
+/// intention runs next: alone, taking turns with another, with the rewrite as the whole body
+/// (not taken), and over a counter another plan reacts to (not taken either).
+const FIRST_REWRITES: &str = r#"
+counter(0).
+other(0).
+heard(0).
+!count.
+!watch.
++!count : counter(C) & C < 4 <- -+counter(C + 1); .print(counted(C)); !count.
++!count : counter(C) <- -+counter(C + 10); !once; !loud.
++!once : counter(C) <- -+counter(C + 1).
++!loud : heard(H) & H < 2 <- -+heard(H + 1); !loud.
++!loud : counter(C) & other(O) & heard(H) <- .print(done(C, O, H)).
++!watch : other(O) & O < 2 <- -+other(O + 1); !watch.
++!watch : counter(C) <- .print(watched(C)).
++heard(H) <- .print(heard(H)).
+"#;
+
+#[test]
+fn a_first_step_rewritten_before_the_push_reasons_as_the_general_cycle_does() {
+    let (fast, fault) = untraced(FIRST_REWRITES, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let printed = printed_in(&fast);
+    assert_eq!(printed.last(), Some(&"done(15,2,2)"), "{printed:?}");
+    assert!(printed.contains(&"heard(2)") && printed.contains(&"counted(3)"), "{printed:?}");
+    assert_eq!((fast, fault), untraced(FIRST_REWRITES, Quotas::default(), true));
+    // The stack quota meets the pushed frame as it meets it after the general push.
+    let shallow = Quotas { stack_depth: 0, ..Quotas::default() };
+    let (fast, fault) = untraced(FIRST_REWRITES, shallow.clone(), false);
+    assert!(fault.as_ref().is_some_and(|f| f.contains("plans on an intention's stack")));
+    assert_eq!((fast, fault), untraced(FIRST_REWRITES, shallow, true));
+}
+
 const SHORTCUTS: &str = r#"
 !count(0).
 !chain.

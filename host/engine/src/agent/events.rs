@@ -9,7 +9,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Trace, export};
 use crate::belief_base::{Annots, signature};
-use crate::program::{Compiled, Plan, TriggerKey};
+use crate::program::{Compiled, Plan, Step, TriggerKey};
 use crate::term::{Args, Formula, Term};
 use crate::unify::{Bindings, instantiate_flat_args, unify, unify_annots};
 
@@ -244,7 +244,15 @@ impl Agent {
                     }
                 });
             }
-            self.push_frame(id, Frame::fresh(plan_id, bindings, links, result), !next);
+            // A loop's first step rewriting its counter (`-+counter(C + 1)`) runs before the
+            // push, which then leaves the intention at its second step, queued.
+            let mut frame = Frame::fresh(plan_id, bindings, links, result);
+            if next && self.first_step_rewritten(&frame) {
+                frame.pc = 1;
+                self.push_frame(id, frame, true);
+                return Ok(Handled::Stepped);
+            }
+            self.push_frame(id, frame, !next);
             return Ok(if next { Handled::Next(id) } else { Handled::Queued });
         }
         if event.kind == TriggerKind::Belief {
@@ -269,6 +277,17 @@ impl Agent {
         self.fail(id, reason, Some(Failed { kind, goal, result }), env).map(|()| Handled::Queued)
     }
 
+    /// Whether `frame`'s first step, a `-+b` with another step after it, was made in place
+    /// ([`super::rewrite`]), as running it would have made it.
+    #[inline]
+    fn first_step_rewritten(&mut self, frame: &Frame) -> bool {
+        let body = &self.program.plans[frame.plan as usize].body;
+        let [Step::ReplaceBelief(belief), _, ..] = &body[..] else { return false };
+        let Some(template) = &belief.template else { return false };
+        self.rewritten_in_place(template)
+            && super::rewrite(&mut self.knowledge, template, &frame.env)
+    }
+
     /// What pushing a frame for plan `plan_id`, a plan of one step, on intention `id`, the
     /// intention to run next, and running that step would do, done without the push and the
     /// pop when the step is a flat goal ([`flat_goal`]) within the size quota: the goal is
@@ -284,7 +303,7 @@ impl Agent {
     ) -> Result<(), Frame> {
         let plan = &self.program.plans[plan_id as usize];
         let atom = match &plan.body[..] {
-            [crate::program::Step::Achieve(goal)] => flat_goal(goal, &bindings),
+            [Step::Achieve(goal)] => flat_goal(goal, &bindings),
             _ => None,
         };
         let Some(atom) = atom.filter(|atom| self.within_flat_quota(atom)) else {

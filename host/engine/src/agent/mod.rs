@@ -30,6 +30,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 use crate::belief_base::{Annots, signature};
 use crate::knowledge::{Knowledge, Source};
 use crate::program::{Plan, Program, Step};
+use crate::template::Template;
 use crate::term::{Formula, Term};
 use crate::unify::{Bindings, instantiate, relation, unify};
 
@@ -667,15 +668,9 @@ impl Agent {
             }
             Some(Step::ReplaceBelief(belief)) => {
                 if let Some(template) = &belief.template {
-                    // A counter nothing hears, alone in its group: its arguments rewritten.
-                    let sig = (template.functor(), template.arity() as u32);
-                    if self.flat_fits(template.arity())
-                        && self.unheard(sig)
-                        && (self.knowledge)
-                            .rewrite_lone_unheard(sig, |args| template.rewrite(&frame.env, args))
+                    if self.rewritten_in_place(template)
+                        && rewrite(&mut self.knowledge, template, &frame.env)
                     {
-                        // (Changes are raised where they are made: none is left to raise.)
-                        debug_assert!(!self.knowledge.has_changes());
                         return self.advance(id, env);
                     }
                     if let Some(args) = template.args(&frame.env) {
@@ -721,6 +716,13 @@ impl Agent {
             other => self.execute_extended(id, other, env)?,
         }
         Ok(())
+    }
+
+    /// Whether `-+b` by `template` may be written in place, if its belief is alone in its
+    /// group ([`rewrite`]): nothing would see the change, and it is within the size quota.
+    #[inline]
+    fn rewritten_in_place(&self, template: &Template) -> bool {
+        self.flat_fits(template.arity()) && self.unheard(template.signature())
     }
 
     /// `+b` (`+>b` if `last`), `belief` instantiated.
@@ -874,6 +876,18 @@ impl Agent {
             caller.pc += 1;
         }
     }
+}
+
+/// `-+b` by `template` in `env` written over the lone belief of its signature, when it is one
+/// ([`Knowledge::rewrite_lone_unheard`]: a counter churned in a loop); the caller has checked
+/// [`Agent::rewritten_in_place`]. False, with nothing changed, when it cannot be done so.
+#[inline]
+fn rewrite(knowledge: &mut Knowledge, template: &Template, env: &Bindings) -> bool {
+    let rewritten =
+        knowledge.rewrite_lone_unheard(template.signature(), |args| template.rewrite(env, args));
+    // (Changes are raised where they are made, so none is left for the step to raise.)
+    debug_assert!(!knowledge.has_changes());
+    rewritten
 }
 
 /// A finished (or failed) plan's trigger with its bindings, in the caller's variable space:
