@@ -195,7 +195,7 @@ impl Pattern {
 
 impl Part {
     /// The part instantiated in `env`, a constant; see [`Template::args`].
-    #[inline]
+    #[inline(always)]
     fn value<V: Values + ?Sized>(&self, env: &V) -> Option<Term> {
         Some(match self {
             Part::Constant(c) => c.clone(),

@@ -464,34 +464,29 @@ impl Agent {
         annots: Option<Annots>,
     ) {
         let intention = self.intentions.get_mut(&id).expect("live");
-        let mut event = Event {
-            op: TriggerOp::Add,
-            kind,
-            atom,
-            links,
-            intention: NonZeroU64::new(id),
-            result: None,
-            annots,
-        };
         let frames = &mut intention.frames;
         let bottom = frames.len() == 1;
         let top = frames.last().expect("a posting intention has a plan");
         let plan = &self.program.plans[top.plan as usize];
         let tail = kind == TriggerKind::Achieve && top.pc + 1 == plan.body.len();
-        let shared = || shares_unbound(&event.links, &plan.trigger, &top.env);
+        let shared = || shares_unbound(&links, &plan.trigger, &top.env);
+        let mut result = None;
         if tail && (bottom || top.result.is_some() || !shared()) {
             // Taken apart, so that what a plan without loops does not hold costs nothing to
             // drop.
-            let Frame { env: done, links, result, loops, .. } = frames.pop().expect("checked");
+            let Frame { env: done, links, result: passed, loops, .. } =
+                frames.pop().expect("checked");
             if let Some(loops) = loops {
                 drop(loops);
             }
-            event.result = passed_back(plan, result, &links, &done, frames.last_mut());
+            result = passed_back(plan, passed, &links, &done, frames.last_mut());
             self.spare.keep(done);
         }
         intention.state = State::AwaitingPlan;
-        self.announce_goal(kind, &event.atom);
-        self.events.push_back(event);
+        self.announce_goal(kind, &atom);
+        let intention = NonZeroU64::new(id);
+        let op = TriggerOp::Add;
+        self.events.push_back(Event { op, kind, atom, links, intention, result, annots });
     }
 
     /// Traces a goal an intention posts, and shows it to the intentions waiting for one
