@@ -75,19 +75,17 @@ impl BeliefContext {
     }
 
     /// Whether a candidate with arguments `args` matches the belief, binding its fresh
-    /// variables in `env` if so (and leaving `env` as it was if not).
+    /// variables in `env` if so (some may be bound if not: [`BeliefContext::unbind`]).
     #[inline]
     pub(crate) fn bind(&self, args: &[Term], env: &mut Bindings) -> bool {
         for (wanted, arg) in self.args.iter().zip(args) {
-            if let BeliefArg::Constant(c) = wanted
-                && !unify(c, arg, env, &mut Vec::new())
-            {
-                return false;
-            }
-        }
-        for (wanted, arg) in self.args.iter().zip(args) {
-            if let BeliefArg::Fresh(slot) = wanted {
-                env[*slot as usize] = Some(arg.clone());
+            match wanted {
+                BeliefArg::Fresh(slot) => env[*slot as usize] = Some(arg.clone()),
+                BeliefArg::Constant(c) => {
+                    if !unify(c, arg, env, &mut Vec::new()) {
+                        return false;
+                    }
+                }
             }
         }
         true
@@ -103,9 +101,24 @@ impl BeliefContext {
         }
     }
 
-    /// The comparisons, each with its literal's place in the context (1 on).
-    pub(crate) fn comparisons(&self) -> impl Iterator<Item = (usize, Option<&Comparison>)> {
-        self.comparisons.iter().enumerate().map(|(i, c)| (i + 1, c.as_ref()))
+    /// Whether the comparisons hold in `env`: by their compiled form where they compare two
+    /// integers, by `general` (given the literal's place in the context) otherwise.
+    #[inline]
+    pub(crate) fn comparisons_hold(
+        &self,
+        env: &mut Bindings,
+        general: impl Fn(usize, &mut Bindings) -> bool,
+    ) -> bool {
+        for (i, comparison) in self.comparisons.iter().enumerate() {
+            let holds = match comparison.as_ref().and_then(|c| c.holds(env)) {
+                Some(holds) => holds,
+                None => general(i + 1, env),
+            };
+            if !holds {
+                return false;
+            }
+        }
+        true
     }
 }
 

@@ -100,9 +100,20 @@ impl Template {
 /// so that two integers are compared without looking at the expression's shape.
 #[derive(Debug, Clone)]
 pub struct Comparison {
-    functor: Sym,
+    order: Order,
     lhs: Operand,
     rhs: Operand,
+}
+
+/// Which comparison: decided once, at load, rather than by the functor at every check.
+#[derive(Debug, Clone, Copy)]
+enum Order {
+    Less,
+    LessOrEqual,
+    Greater,
+    GreaterOrEqual,
+    Equal,
+    NotEqual,
 }
 
 impl Comparison {
@@ -111,11 +122,17 @@ impl Comparison {
     pub fn compile(expr: &Term) -> Option<Comparison> {
         let Term::Struct(s) = expr else { return None };
         let [lhs, rhs] = &s.args[..] else { return None };
-        if !op::is_comparison(s.functor) {
-            return None;
-        }
+        let order = match s.functor {
+            op::LT => Order::Less,
+            op::LE => Order::LessOrEqual,
+            op::GT => Order::Greater,
+            op::GE => Order::GreaterOrEqual,
+            op::EQ => Order::Equal,
+            op::NE => Order::NotEqual,
+            _ => return None,
+        };
         let (lhs, rhs) = (Operand::compile(lhs)?, Operand::compile(rhs)?);
-        Some(Comparison { functor: s.functor, lhs, rhs })
+        Some(Comparison { order, lhs, rhs })
     }
 
     /// Whether it holds, when both operands are integers in `env` (`None` otherwise: the
@@ -123,14 +140,13 @@ impl Comparison {
     #[inline]
     pub fn holds<V: Values + ?Sized>(&self, env: &V) -> Option<bool> {
         let (x, y) = (self.lhs.int(env)?, self.rhs.int(env)?);
-        Some(match self.functor {
-            op::LT => x < y,
-            op::LE => x <= y,
-            op::GT => x > y,
-            op::GE => x >= y,
-            op::EQ => x == y,
-            op::NE => x != y,
-            _ => return None,
+        Some(match self.order {
+            Order::Less => x < y,
+            Order::LessOrEqual => x <= y,
+            Order::Greater => x > y,
+            Order::GreaterOrEqual => x >= y,
+            Order::Equal => x == y,
+            Order::NotEqual => x != y,
         })
     }
 }

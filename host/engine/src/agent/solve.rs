@@ -167,14 +167,12 @@ impl Agent {
         at: Where<'_>,
     ) -> Result<bool, Fault> {
         let (sig, first) = context.candidates();
+        let general =
+            |i: usize, env: &mut Bindings| self.compared(&literals[i], None, env, &mut Vec::new());
         for belief in self.knowledge.beliefs.candidates_for(sig, first) {
             let matched = context.bind(belief.term.args(), env);
             self.count_match(at)?;
-            if !matched {
-                continue;
-            }
-            let holds = |(i, c)| self.compared(&literals[i], c, env, &mut Vec::new());
-            if context.comparisons().all(holds) {
+            if matched && context.comparisons_hold(env, general) {
                 return Ok(true);
             }
             context.unbind(env);
