@@ -180,6 +180,11 @@ pub struct Plan {
     /// The context compiled, when it is one belief the plan binds, then comparisons
     /// (`crate::context`); set with `loop_context`.
     pub(crate) belief_context: Option<BeliefContext>,
+    /// Whether the body is a `-+b` with a template, then one goal over the trigger's
+    /// variables (`-+counter(C + 1); !churn`), the trigger distinct variables: once the first
+    /// step is made, the goal can be built and kept on the intention in place of the frame
+    /// (`agent/deferred.rs`).
+    pub(crate) rewrite_then_goal: bool,
 }
 
 /// A rule ready to use.
@@ -374,6 +379,18 @@ impl Program {
     }
 }
 
+/// Whether `plan` is what [`Plan::rewrite_then_goal`] says.
+fn rewrite_then_goal(plan: &Plan) -> bool {
+    let [Step::ReplaceBelief(belief), Step::Achieve(goal)] = &plan.body[..] else { return false };
+    let Some(slots) = &plan.open_trigger else { return false };
+    let mut over_trigger = true;
+    goal.term.map_vars(&mut |v| {
+        over_trigger &= slots.contains(&v);
+        Term::Var(v)
+    });
+    !plan.atomic && belief.template.is_some() && over_trigger
+}
+
 /// The slots of `trigger`'s arguments, if each is a variable of its own.
 fn open_slots(trigger: &Term) -> Option<Box<[u32]>> {
     let mut slots = Vec::new();
@@ -466,8 +483,10 @@ impl Compiler<'_> {
             source: plan.to_source(agent),
             shortcut: None,
             belief_context: None,
+            rewrite_then_goal: false,
         };
         compiled.shortcut = Shortcut::compile(&compiled);
+        compiled.rewrite_then_goal = rewrite_then_goal(&compiled);
         compiled
     }
 

@@ -441,6 +441,43 @@ fn a_first_step_rewritten_before_the_push_reasons_as_the_general_cycle_does() {
     assert_eq!((fast, fault), untraced(FIRST_REWRITES, shallow, true));
 }
 
+/// Loops whose first step rewrites their counter and whose second posts a goal: over the
+/// trigger's variables (kept on the intention, goal built, after the first step), or over a
+/// context variable (pushed as a frame); with a caller below them. (`+!go` replaces the
+/// counters first, by a formula it builds: the program's own beliefs share their formulas
+/// with it, so a `-+` of them is never made in place.)
+const KEPT_AFTER_REWRITES: &str = r#"
+other(0).
+third(0).
+!go.
++!go <- Z = 0; -+other(Z); -+third(Z); !w(0); !v; .print(end).
++!w(N) : other(O) & O < 4 <- -+other(O + 1); !w(N + 1).
++!w(N) <- .print(w(N)).
++!v : third(T) & T < 3 <- -+third(T + 1); !v2(T).
++!v2(T) <- .print(v2(T)); !v.
++!v <- .print(v_done).
+"#;
+
+#[test]
+fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
+    let (fast, fault) = untraced(KEPT_AFTER_REWRITES, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let expected = ["w(4)", "v2(0)", "v2(1)", "v2(2)", "v_done", "end"];
+    assert_eq!(printed_in(&fast), expected);
+    // The kept plan shows as its frame at its second step.
+    let kept = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
+        views.iter().any(|v| v.stack.iter().any(|f| f.event == "+!w(2)" && f.step == 1))
+    };
+    assert!(fast.iter().any(kept), "{fast:?}");
+    assert_eq!((fast, fault), untraced(KEPT_AFTER_REWRITES, Quotas::default(), true));
+    // It counts on its intention's stack: `+!w` above `+!go` is two.
+    let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
+    let (fast, fault) = untraced(KEPT_AFTER_REWRITES, quotas.clone(), false);
+    let fault = fault.expect("over the stack quota");
+    assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
+    assert_eq!((fast, Some(fault)), untraced(KEPT_AFTER_REWRITES, quotas, true));
+}
+
 const SHORTCUTS: &str = r#"
 !count(0).
 !chain.

@@ -1,13 +1,20 @@
-//! A plan with a shortcut (`crate::shortcut`) selected for an intention that waits its turn
-//! to run (ten intentions looping, each a `+!cnt(I, K) : K < N <- !cnt(I, K + 1)`): its one
-//! step posts a goal that depends on nothing but the event, so the goal is built when the plan
-//! is selected and kept on the intention, in place of the plan's frame, until the intention's
-//! turn comes and the goal is posted. No bindings, no frame pushed and popped.
+//! A plan whose only step left posts a goal that depends on nothing but the event: the goal
+//! is built at once and kept on the intention, in place of the plan's frame, until the
+//! intention's turn comes and the goal is posted. No bindings kept, no frame pushed and
+//! popped. Two plans are kept so:
+//!
+//! - a plan with a shortcut (`crate::shortcut`) selected for an intention that waits its
+//!   turn (ten intentions looping, each a `+!cnt(I, K) : K < N <- !cnt(I, K + 1)`), before
+//!   its one step;
+//! - a loop whose first step rewrote its counter before its frame was pushed, and whose
+//!   second and last posts a goal over its trigger's variables (`+!churn : counter(C) &
+//!   C < N <- -+counter(C + 1); !churn`), after that first step.
 //!
 //! Whoever looks at an intention's plans sees the kept plan as the frame it stands for:
 //! [`Agent::intentions`] shows it, `.intend`/`.desire` find its goal, and `.drop_intention`,
 //! `.succeed_goal` and `.fail_goal` first turn every kept plan into its frame
-//! ([`Agent::settle_deferred`]). Nothing else reads a waiting intention's plans.
+//! ([`Agent::settle_deferred`]), its trigger's variables bound (no later step reads any
+//! other). Nothing else reads a waiting intention's plans.
 
 use std::num::NonZeroU64;
 
@@ -22,6 +29,8 @@ use crate::term::{Args, Formula, Term};
 #[derive(Debug, Clone)]
 pub(super) struct Deferred {
     pub plan: u32,
+    /// The step the plan is at: its goal's.
+    pub pc: usize,
     /// The event's functor and arguments: the plan's trigger as it stands.
     functor: Sym,
     args: Args,
@@ -37,13 +46,30 @@ impl Deferred {
         Term::compound(self.functor, self.args.clone())
     }
 
+    /// A plan of [`Plan::rewrite_then_goal`](crate::program::Plan) whose first step was made,
+    /// selected for an event with formula `atom`, its goal built, and what the event carried
+    /// back for a tail call.
+    pub fn after_first_step(plan: u32, atom: Formula, goal: Formula, result: Option<Term>) -> Self {
+        let (functor, args) = (atom.functor, atom.args);
+        Deferred { plan, pc: 1, functor, args, goal, result }
+    }
+
     /// The frame it stands for, the trigger's variables bound to the event's arguments.
     fn into_frame(self, program: &Program, spare: &mut super::Spare) -> Frame {
         let plan = &program.plans[self.plan as usize];
         let mut bindings = spare.bindings(plan.vars as usize);
-        let shortcut = plan.shortcut.as_ref().expect("kept only for a plan with a shortcut");
-        shortcut.bind(&self.args, &mut bindings);
-        Frame::fresh(self.plan, bindings, Box::new([]), self.result)
+        match (&plan.shortcut, &plan.open_trigger) {
+            (Some(shortcut), _) => shortcut.bind(&self.args, &mut bindings),
+            (None, Some(slots)) => {
+                for (slot, arg) in slots.iter().zip(&self.args) {
+                    bindings[*slot as usize] = Some(arg.clone());
+                }
+            }
+            (None, None) => unreachable!("kept only for a plan whose trigger binds by position"),
+        }
+        let mut frame = Frame::fresh(self.plan, bindings, Box::new([]), self.result);
+        frame.pc = self.pc;
+        frame
     }
 }
 
@@ -64,7 +90,7 @@ impl Agent {
         let depth = intention.frames.len() + 1;
         let Event { atom, result, .. } = event;
         let (functor, args) = (atom.functor, atom.args);
-        intention.deferred = Some(Deferred { plan, functor, args, goal, result });
+        intention.deferred = Some(Deferred { plan, pc: 0, functor, args, goal, result });
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan);

@@ -6,6 +6,7 @@ use std::num::NonZeroU64;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
+use super::deferred::Deferred;
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Trace, export};
 use crate::belief_base::{Annots, signature};
@@ -139,6 +140,22 @@ impl Agent {
             }
             return Some(bindings);
         }
+        self.unify_trigger(id, args, links, annots, bindings)
+    }
+
+    /// [`Agent::match_trigger`] by unification, `bindings` fresh (out of line: the usual
+    /// trigger needs none of it).
+    #[inline(never)]
+    fn unify_trigger(
+        &mut self,
+        id: u32,
+        args: &[Term],
+        links: &[u32],
+        annots: Option<&[Term]>,
+        mut bindings: Bindings,
+    ) -> Option<Bindings> {
+        let plan = &self.program.plans[id as usize];
+        let base = plan.vars;
         // The event's own variables (a caller's unbound ones) live above the plan's.
         let renamed: Args;
         let args = if links.is_empty() {
@@ -231,11 +248,11 @@ impl Agent {
                 let event = me.show_event(event.op, event.kind, &event.atom.to_term());
                 Trace::PlanSelected { event, plan, intention: id }
             });
-            let (links, result) = (event.links, event.result);
-            crate::term::discard(event.atom.args);
+            let (links, result, atom) = (event.links, event.result, event.atom);
             // (Nothing made another intention runnable meanwhile: checked all the same.)
             let next = next && self.runnable.is_empty();
             if next && self.program.plans[plan].body.len() == 1 {
+                crate::term::discard(atom.args);
                 return Ok(match self.run_lone_goal(id, plan_id, bindings, links, result) {
                     Ok(()) => Handled::Stepped,
                     Err(frame) => {
@@ -246,12 +263,12 @@ impl Agent {
             }
             // A loop's first step rewriting its counter (`-+counter(C + 1)`) runs before the
             // push, which then leaves the intention at its second step, queued.
-            let mut frame = Frame::fresh(plan_id, bindings, links, result);
+            let frame = Frame::fresh(plan_id, bindings, links, result);
             if next && self.first_step_rewritten(&frame) {
-                frame.pc = 1;
-                self.push_frame(id, frame, true);
+                self.after_first_step(id, frame, atom);
                 return Ok(Handled::Stepped);
             }
+            crate::term::discard(atom.args);
             self.push_frame(id, frame, !next);
             return Ok(if next { Handled::Next(id) } else { Handled::Queued });
         }
@@ -286,6 +303,34 @@ impl Agent {
         let Some(template) = &belief.template else { return false };
         self.rewritten_in_place(template)
             && super::rewrite(&mut self.knowledge, template, &frame.env)
+    }
+
+    /// Leaves intention `id` at the second step of `frame`, whose first was made
+    /// ([`Agent::first_step_rewritten`]), queued: the plan kept with its goal built when the
+    /// goal is all that is left ([`Deferred::after_first_step`]), else the frame pushed.
+    /// `atom` is the formula of the event the plan was selected for.
+    fn after_first_step(&mut self, id: u64, mut frame: Frame, atom: Formula) {
+        let plan = &self.program.plans[frame.plan as usize];
+        if plan.rewrite_then_goal
+            && frame.links.is_empty()
+            && let Some(Step::Achieve(goal)) = plan.body.get(1)
+            && let Some(goal) = flat_goal(goal, &frame.env)
+            && self.within_flat_quota(&goal)
+        {
+            let intention = self.intentions.get_mut(&id).expect("live");
+            // The push would have checked the stack's depth with the frame on it.
+            let depth = intention.frames.len() + 1;
+            let Frame { plan, env, result, .. } = frame;
+            intention.deferred = Some(Deferred::after_first_step(plan, atom, goal, result));
+            intention.state = State::Runnable;
+            self.runnable.push_back(id);
+            self.check_depth(id, depth, plan);
+            self.spare.keep(env);
+            return;
+        }
+        crate::term::discard(atom.args);
+        frame.pc = 1;
+        self.push_frame(id, frame, true);
     }
 
     /// What pushing a frame for plan `plan_id`, a plan of one step, on intention `id`, the

@@ -348,7 +348,7 @@ impl Agent {
                     .chain(intention.deferred.as_ref().map(|kept| {
                         let plan = &self.program.plans[kept.plan as usize];
                         let event = self.show_event(plan.op, plan.kind, &kept.trigger());
-                        FrameView { plan: kept.plan as usize, event, step: 0 }
+                        FrameView { plan: kept.plan as usize, event, step: kept.pc }
                     }))
                     .collect(),
             })
