@@ -611,6 +611,7 @@ impl BeliefBase {
     /// holds more than that belief, something else holds it or its formula, or `write` does
     /// not write. (Alone in its group, the new belief takes the old one's place, as removing
     /// it and adding the new one first would.)
+    #[inline(always)]
     pub fn rewrite_lone(
         &mut self,
         sig: Signature,

@@ -73,7 +73,7 @@ impl Template {
 
     /// [`Template::args`] written over `args`, the arguments of a formula of the same functor
     /// and arity: true if written, false (`args` as they were) where `args` would give `None`.
-    #[inline]
+    #[inline(always)]
     pub fn rewrite<V: Values + ?Sized>(&self, env: &V, args: &mut [Term]) -> bool {
         match (&self.parts[..], args) {
             // The usual counter, `-+counter(C + 1)`: nothing built, one term written.
