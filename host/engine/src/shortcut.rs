@@ -134,7 +134,7 @@ impl Shortcut {
                 Some(Formula { functor: template.functor(), args: template.args(args)? })
             }
             Goal::Constant { functor, args } => {
-                Some(Formula { functor: *functor, args: args.clone() })
+                Some(Formula { functor: *functor, args: crate::term::copy_args(args) })
             }
         }
     }

@@ -139,6 +139,20 @@ pub(crate) fn discard(args: Args) {
     }
 }
 
+/// A copy of `args`: what cloning an [`Args`] makes, without the cost of the iterator it
+/// clones through (50 instructions for none at all).
+#[inline(always)]
+pub(crate) fn copy_args(args: &[Term]) -> Args {
+    let mut copy = Args::new();
+    if args.is_empty() {
+        return copy;
+    }
+    for arg in args {
+        copy.push(arg.clone());
+    }
+    copy
+}
+
 /// An atomic formula held by value, its arguments inline: what an event carries, so that
 /// posting `!count(I + 1)` builds no shared term (and touches no reference count).
 #[derive(Debug, Clone, PartialEq)]

@@ -43,7 +43,7 @@ pub(super) struct Deferred {
 impl Deferred {
     /// The plan's trigger as its bindings make it.
     pub fn trigger(&self) -> Term {
-        Term::compound(self.functor, self.args.clone())
+        Term::compound(self.functor, crate::term::copy_args(&self.args))
     }
 
     /// A plan of [`Plan::rewrite_then_goal`](crate::program::Plan) whose first step was made,
