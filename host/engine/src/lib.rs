@@ -13,6 +13,7 @@
 mod agent;
 pub mod belief_base;
 mod context;
+mod counter;
 mod knowledge;
 pub mod program;
 mod shortcut;

@@ -12,6 +12,7 @@ use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, Trigger
 
 use crate::belief_base::{Signature, signature};
 use crate::context::BeliefContext;
+use crate::counter::CounterStep;
 use crate::shortcut::Shortcut;
 use crate::symbol::{BySymbol, Symbols};
 use crate::template::{Comparison, Pattern, Template};
@@ -185,6 +186,9 @@ pub struct Plan {
     /// step is made, the goal can be built and kept on the intention in place of the frame
     /// (`agent/deferred.rs`).
     pub(crate) rewrite_then_goal: bool,
+    /// The plan compiled to make its first step straight from its event, if it is a counter
+    /// loop (`crate::counter`); set with `belief_context`.
+    pub(crate) counter: Option<CounterStep>,
 }
 
 /// A rule ready to use.
@@ -292,6 +296,8 @@ pub struct Program {
     pub has_atomic: bool,
     /// Whether any plan has a shortcut (when none has, no cycle tries one).
     pub(crate) has_shortcuts: bool,
+    /// Whether any plan has a counter step (`crate::counter`).
+    pub(crate) has_counters: bool,
     /// Every list of relevant plans (see `Relevant`), one after the other.
     lists: Vec<u32>,
 }
@@ -484,6 +490,7 @@ impl Compiler<'_> {
             shortcut: None,
             belief_context: None,
             rewrite_then_goal: false,
+            counter: None,
         };
         compiled.shortcut = Shortcut::compile(&compiled);
         compiled.rewrite_then_goal = rewrite_then_goal(&compiled);

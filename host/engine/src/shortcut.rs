@@ -12,18 +12,25 @@
 
 use crate::program::{Literal, Plan, Step};
 use crate::symbol::{Sym, op};
-use crate::template::{Comparison, Template};
+use crate::template::{Comparison, Template, Values};
 use crate::term::{Args, Formula, Term};
 use crate::unify::Bindings;
 
 /// A plan's shortcut; see the module documentation.
 #[derive(Debug, Clone)]
 pub(crate) struct Shortcut {
-    /// One per trigger argument.
-    args: Box<[TriggerArg]>,
+    trigger: Trigger,
     /// The context, every literal a comparison.
     comparisons: Box<[Comparison]>,
     goal: Goal,
+}
+
+/// A trigger of distinct variables and constants, matched against a ground event's
+/// arguments without unification.
+#[derive(Debug, Clone)]
+pub(crate) struct Trigger {
+    /// One per trigger argument.
+    args: Box<[TriggerArg]>,
 }
 
 #[derive(Debug, Clone)]
@@ -35,8 +42,9 @@ enum TriggerArg {
     Constant(Term),
 }
 
+/// A goal a plan posts, built from values read by position (`template::Values`).
 #[derive(Debug, Clone)]
-enum Goal {
+pub(crate) enum Goal {
     /// A formula with arguments to fill in.
     Template(Template),
     /// A formula of constants.
@@ -46,10 +54,60 @@ enum Goal {
 impl Shortcut {
     /// `plan`'s shortcut, if it has the shape.
     pub(crate) fn compile(plan: &Plan) -> Option<Shortcut> {
-        if plan.atomic || !plan.trigger_annots.is_empty() || !plan.plain_context {
+        if plan.atomic || !plan.plain_context {
             return None;
         }
-        // Where each of the plan's variables is among the trigger's arguments.
+        let (trigger, position) = Trigger::compile(plan)?;
+        let comparisons = (plan.context.iter())
+            .map(|literal| match literal {
+                Literal::Relation(expr) => Comparison::compile(&renamed(expr, &position)?),
+                _ => None,
+            })
+            .collect::<Option<_>>()?;
+        let [Step::Achieve(goal)] = &plan.body[..] else { return None };
+        let goal = Goal::compile(&goal.term, &position)?;
+        Some(Shortcut { trigger, comparisons, goal })
+    }
+
+    /// Whether the plan applies to an event with arguments `args` (its functor and arity are
+    /// the trigger's): `None` when that takes more than comparing constants and integers
+    /// (an argument that is a variable, a number of the other kind, a comparison of
+    /// anything but integers), which the general selection decides.
+    #[inline(always)]
+    pub(crate) fn applies(&self, args: &[Term]) -> Option<bool> {
+        if !self.trigger.matches(args)? {
+            return Some(false);
+        }
+        for comparison in &self.comparisons {
+            if !comparison.holds(args)? {
+                return Some(false);
+            }
+        }
+        Some(true)
+    }
+
+    /// Binds the trigger's variables to the event's arguments `args` in `env` (the plan's
+    /// bindings, all unbound): what unifying the trigger with a ground event binds.
+    #[inline]
+    pub(crate) fn bind(&self, args: &[Term], env: &mut Bindings) {
+        self.trigger.bind(args, env)
+    }
+
+    /// The goal the plan's step posts, built from the event's arguments; `None` where the
+    /// general instantiation would not give a formula of constants either.
+    #[inline]
+    pub(crate) fn goal(&self, args: &[Term]) -> Option<Formula> {
+        self.goal.build(args)
+    }
+}
+
+impl Trigger {
+    /// `plan`'s trigger, if it is distinct variables and constants and asks for no
+    /// annotations; and where each of the plan's variables is among its arguments.
+    pub(crate) fn compile(plan: &Plan) -> Option<(Trigger, Vec<Option<u32>>)> {
+        if !plan.trigger_annots.is_empty() {
+            return None;
+        }
         let mut position: Vec<Option<u32>> = vec![None; plan.vars as usize];
         let mut args = Vec::new();
         for (i, arg) in plan.trigger.args().iter().enumerate() {
@@ -62,34 +120,14 @@ impl Shortcut {
                 _ => return None,
             });
         }
-        let comparisons = (plan.context.iter())
-            .map(|literal| match literal {
-                Literal::Relation(expr) => Comparison::compile(&renamed(expr, &position)?),
-                _ => None,
-            })
-            .collect::<Option<_>>()?;
-        let [Step::Achieve(goal)] = &plan.body[..] else { return None };
-        let goal = renamed(&goal.term, &position)?;
-        let goal = match &goal {
-            Term::Atom(functor) => Goal::Constant { functor: *functor, args: Args::new() },
-            Term::Struct(s) if !op::is_arithmetic(s.functor) => match Template::compile(&goal) {
-                Some(template) => Goal::Template(template),
-                None if s.args.iter().all(Term::is_constant) => {
-                    Goal::Constant { functor: s.functor, args: s.args.clone() }
-                }
-                None => return None,
-            },
-            _ => return None,
-        };
-        Some(Shortcut { args: args.into(), comparisons, goal })
+        Some((Trigger { args: args.into() }, position))
     }
 
-    /// Whether the plan applies to an event with arguments `args` (its functor and arity are
-    /// the trigger's): `None` when that takes more than comparing constants and integers
-    /// (an argument that is a variable, a number of the other kind, a comparison of
-    /// anything but integers), which the general selection decides.
+    /// Whether an event with arguments `args` (of the trigger's functor and arity) matches:
+    /// `None` when comparing constants does not decide it (a variable, a number of the
+    /// other kind).
     #[inline(always)]
-    pub(crate) fn applies(&self, args: &[Term]) -> Option<bool> {
+    pub(crate) fn matches(&self, args: &[Term]) -> Option<bool> {
         for (wanted, arg) in self.args.iter().zip(args) {
             let TriggerArg::Constant(c) = wanted else { continue };
             // The same constant, down to the sign of a zero: the trigger as it stands is then
@@ -106,16 +144,10 @@ impl Shortcut {
                 _ => None,
             };
         }
-        for comparison in &self.comparisons {
-            if !comparison.holds(args)? {
-                return Some(false);
-            }
-        }
         Some(true)
     }
 
-    /// Binds the trigger's variables to the event's arguments `args` in `env` (the plan's
-    /// bindings, all unbound): what unifying the trigger with a ground event binds.
+    /// Binds the trigger's variables to the event's arguments `args` in `env`.
     #[inline]
     pub(crate) fn bind(&self, args: &[Term], env: &mut Bindings) {
         for (wanted, arg) in self.args.iter().zip(args) {
@@ -124,15 +156,32 @@ impl Shortcut {
             }
         }
     }
+}
 
-    /// The goal the plan's step posts, built from the event's arguments; `None` where the
-    /// general instantiation would not give a formula of constants either.
-    #[inline]
-    pub(crate) fn goal(&self, args: &[Term]) -> Option<Formula> {
-        match &self.goal {
-            Goal::Template(template) => {
-                Some(Formula { functor: template.functor(), args: template.args(args)? })
-            }
+impl Goal {
+    /// The goal `term` with the plan's variables read at `position`, if it is a formula of
+    /// constants and of variables that all have one, or a template of them.
+    pub(crate) fn compile(term: &Term, position: &[Option<u32>]) -> Option<Goal> {
+        let goal = renamed(term, position)?;
+        Some(match &goal {
+            Term::Atom(functor) => Goal::Constant { functor: *functor, args: Args::new() },
+            Term::Struct(s) if !op::is_arithmetic(s.functor) => match Template::compile(&goal) {
+                Some(template) => Goal::Template(template),
+                None if s.args.iter().all(Term::is_constant) => {
+                    Goal::Constant { functor: s.functor, args: s.args.clone() }
+                }
+                None => return None,
+            },
+            _ => return None,
+        })
+    }
+
+    /// The goal built from `values`; `None` where the general instantiation would not give
+    /// a formula of constants either.
+    #[inline(always)]
+    pub(crate) fn build<V: Values + ?Sized>(&self, values: &V) -> Option<Formula> {
+        match self {
+            Goal::Template(template) => built(template, values),
             Goal::Constant { functor, args } => {
                 Some(Formula { functor: *functor, args: crate::term::copy_args(args) })
             }
@@ -140,8 +189,15 @@ impl Shortcut {
     }
 }
 
+/// [`Goal::build`] for a template (left to the optimiser to inline: forced in, it costs a
+/// loop of one goal more than it saves).
+#[inline]
+fn built<V: Values + ?Sized>(template: &Template, values: &V) -> Option<Formula> {
+    Some(Formula { functor: template.functor(), args: template.args(values)? })
+}
+
 /// `term` with each variable `v` renamed `position[v]`, if every one of them has a position.
-fn renamed(term: &Term, position: &[Option<u32>]) -> Option<Term> {
+pub(crate) fn renamed(term: &Term, position: &[Option<u32>]) -> Option<Term> {
     let mut all = true;
     let term = term.map_vars(&mut |v| match position.get(v as usize) {
         Some(Some(i)) => Term::Var(*i),

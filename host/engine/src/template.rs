@@ -71,6 +71,12 @@ impl Template {
         Some(args)
     }
 
+    /// The `i`th of [`Template::args`], alone.
+    #[inline(always)]
+    pub fn arg<V: Values + ?Sized>(&self, i: usize, env: &V) -> Option<Term> {
+        self.parts.get(i)?.value(env)
+    }
+
     /// [`Template::args`] written over `args`, the arguments of a formula of the same functor
     /// and arity: true if written, false (`args` as they were) where `args` would give `None`.
     #[inline(always)]

@@ -130,7 +130,7 @@ pub type Args = smallvec::SmallVec<[Term; 3]>;
 /// Drops `args` without running the drop glue over them when there is nothing to free: kept
 /// inline, every one a scalar (an atom, a number, a variable), which owns nothing. (An event's
 /// arguments, once its plan has copied them, are dropped at every step.)
-#[inline]
+#[inline(always)]
 pub(crate) fn discard(args: Args) {
     let scalar =
         |a: &Term| matches!(a, Term::Atom(_) | Term::Int(_) | Term::Float(_) | Term::Var(_));

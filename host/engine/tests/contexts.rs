@@ -478,6 +478,56 @@ fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
     assert_eq!((fast, Some(fault)), untraced(KEPT_AFTER_REWRITES, quotas, true));
 }
 
+/// Counter loops (`+!w(N) : other(O) & O < N <- -+other(O + 1); !w(N)`), whose first step
+/// is made straight from the event: behind a plan a shortcut turns down and one it cannot
+/// decide, with a constant in the belief (and one the belief holds as a float), over a group
+/// of two beliefs, over a float.
+const COUNTERS: &str = r#"
+one(0).
+pair(k, 0).
+two(0). two(5).
+real(0.5).
+mixed(1.0, 0).
+!go.
++!go <- Z = 0; -+one(Z); -+pair(k, Z); !a(3); !b(3); !c(2); !d(1); !e; !f(2); .print(end).
++!f(N) : mixed(1, O) & O < N <- -+mixed(1.0, O + 1); !f(N).
++!f(N) : mixed(K, O) & O < 10 <- -+mixed(K, O + 5); !f(N).
++!f(N) : mixed(K, O) <- .print(f(K, O)).
++!a(N) : N < 0 <- !a(N).
++!a(N) : one(O) & O < N <- -+one(O + 1); !a(N).
++!a(N) <- .print(a(N)).
++!b(N) : pair(j, O) & O < N <- -+pair(j, O + 1); !b(N).
++!b(N) : pair(k, O) & O < N <- -+pair(k, O + 1); !b(N).
++!b(N) <- .print(b(N)).
++!c(N) : two(O) & O < N <- -+two(O + 1); !c(N).
++!c(N) <- .print(c(N)).
++!d(N) : real(R) & R < N <- -+real(R + 1); !d(N).
++!d(N) <- .print(d(N)).
++!e : one(O) & O < 5 & .count(two(_), 2) <- -+one(O + 1); .print(counted); !e.
++!e : one(O) & O < 6 <- -+one(O + 1); !e.
++!e <- .print(e).
+"#;
+
+#[test]
+fn a_counter_step_made_from_its_event_reasons_as_the_general_cycle_does() {
+    let (fast, fault) = untraced(COUNTERS, Quotas::default(), false);
+    assert_eq!(fault, None);
+    let expected = ["a(3)", "b(3)", "c(2)", "d(1)", "counted", "counted", "e", "f(1,12)", "end"];
+    assert_eq!(printed_in(&fast), expected);
+    assert_eq!((fast, fault), untraced(COUNTERS, Quotas::default(), true));
+    // The beliefs tried count towards their quota as the solver counts them, and the kept
+    // plan on its intention's stack.
+    for quotas in [
+        Quotas { matches_per_cycle: 1, ..Quotas::default() },
+        Quotas { matches_per_cycle: 2, ..Quotas::default() },
+        Quotas { stack_depth: 1, ..Quotas::default() },
+    ] {
+        let (fast, fault) = untraced(COUNTERS, quotas.clone(), false);
+        assert!(fault.is_some(), "{quotas:?}");
+        assert_eq!((fast, fault), untraced(COUNTERS, quotas, true));
+    }
+}
+
 const SHORTCUTS: &str = r#"
 !count(0).
 !chain.

@@ -479,7 +479,7 @@ impl Agent {
 
     /// Whether a flat goal is within the size quota (it is, unless the quota is tiny).
     #[inline]
-    fn within_flat_quota(&self, atom: &Formula) -> bool {
+    pub(super) fn within_flat_quota(&self, atom: &Formula) -> bool {
         self.flat_fits(atom.args.len())
     }
 

@@ -1,6 +1,7 @@
 //! The reasoning cycle: events, plan selection, intentions, failure handling.
 
 mod blocks;
+mod counter;
 mod deferred;
 mod events;
 mod failure;
@@ -451,6 +452,9 @@ impl Agent {
         let plain = atomic.is_none() && self.selection.is_none() && !self.detailed;
         let quiet = self.runnable.is_empty() && self.waiters.is_empty();
         if plain && quiet && self.program.has_shortcuts && self.handle_by_shortcut() {
+            return self.check_quotas("").map(|()| true);
+        }
+        if plain && quiet && self.program.has_counters && self.handle_by_counter() {
             return self.check_quotas("").map(|()| true);
         }
         let event = match atomic {

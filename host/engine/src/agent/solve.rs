@@ -9,6 +9,7 @@
 use super::{Agent, Environment, Fault};
 use crate::belief_base::{Belief, Place, signature};
 use crate::context::BeliefContext;
+use crate::counter::CounterStep;
 use crate::program::{Conjunction, Literal, Program};
 use crate::symbol::op;
 use crate::template::{Comparison, Pattern};
@@ -577,7 +578,9 @@ pub(super) fn mark_loop_contexts(program: &mut Program) {
     for (plan, mark) in program.plans.iter_mut().zip(marks) {
         plan.loop_context = mark;
         plan.belief_context = BeliefContext::compile(plan);
+        plan.counter = CounterStep::compile(plan);
     }
+    program.has_counters = program.plans.iter().any(|plan| plan.counter.is_some());
 }
 
 /// Whether the solver's loop can solve `literal`: a comparison, or a belief no rule defines.
