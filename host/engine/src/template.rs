@@ -64,6 +64,16 @@ impl Template {
     /// but integers, or with no integer value.
     #[inline]
     pub fn args<V: Values + ?Sized>(&self, env: &V) -> Option<Args> {
+        // The usual one or two arguments, written straight into the inline buffer.
+        let none = || Term::Int(0);
+        match &self.parts[..] {
+            [a] => return Some(Args::from_buf_and_len([a.value(env)?, none(), none()], 1)),
+            [a, b] => {
+                let (a, b) = (a.value(env)?, b.value(env)?);
+                return Some(Args::from_buf_and_len([a, b, none()], 2));
+            }
+            _ => {}
+        }
         let mut args = Args::new();
         for part in &self.parts {
             args.push(part.value(env)?);
