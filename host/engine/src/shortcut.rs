@@ -31,6 +31,8 @@ pub(crate) struct Shortcut {
 pub(crate) struct Trigger {
     /// One per trigger argument.
     args: Box<[TriggerArg]>,
+    /// Whether any of them is a constant (when none is, every event matches).
+    constants: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -120,7 +122,8 @@ impl Trigger {
                 _ => return None,
             });
         }
-        Some((Trigger { args: args.into() }, position))
+        let constants = args.iter().any(|arg| matches!(arg, TriggerArg::Constant(_)));
+        Some((Trigger { args: args.into(), constants }, position))
     }
 
     /// Whether an event with arguments `args` (of the trigger's functor and arity) matches:
@@ -128,6 +131,9 @@ impl Trigger {
     /// other kind).
     #[inline(always)]
     pub(crate) fn matches(&self, args: &[Term]) -> Option<bool> {
+        if !self.constants {
+            return Some(true);
+        }
         for (wanted, arg) in self.args.iter().zip(args) {
             let TriggerArg::Constant(c) = wanted else { continue };
             // The same constant, down to the sign of a zero: the trigger as it stands is then
