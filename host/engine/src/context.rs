@@ -132,13 +132,9 @@ fn mentions(term: &Term, slot: u32) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use crate::Agent;
-
     /// Which plans of `source` have a belief context, in source order.
     fn compiled(source: &str) -> Vec<bool> {
-        let program = profeta_syntax::parse_agent(source).expect("parses");
-        let agent = Agent::new(&program).expect("a valid program");
-        agent.program().plans.iter().map(|plan| plan.belief_context.is_some()).collect()
+        crate::plans_having(source, |plan| plan.belief_context.is_some())
     }
 
     #[test]

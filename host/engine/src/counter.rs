@@ -163,13 +163,9 @@ impl CounterStep {
 
 #[cfg(test)]
 mod tests {
-    use crate::Agent;
-
     /// Which plans of `source` have a counter step, in source order.
     fn compiled(source: &str) -> Vec<bool> {
-        let program = profeta_syntax::parse_agent(source).expect("parses");
-        let agent = Agent::new(&program).expect("a valid program");
-        agent.program().plans.iter().map(|plan| plan.counter.is_some()).collect()
+        crate::plans_having(source, |plan| plan.counter.is_some())
     }
 
     #[test]

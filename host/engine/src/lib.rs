@@ -32,3 +32,12 @@ pub use knowledge::{Knowledge, Source};
 pub use program::Program;
 pub use symbol::{Sym, Symbols};
 pub use term::Term;
+
+/// Which plans of the agent `source` makes have what `has` looks for, in source order (for the
+/// unit tests of what is compiled at load).
+#[cfg(test)]
+pub(crate) fn plans_having(source: &str, has: impl Fn(&program::Plan) -> bool) -> Vec<bool> {
+    let program = profeta_syntax::parse_agent(source).expect("parses");
+    let agent = Agent::new(&program).expect("a valid program");
+    agent.program().plans.iter().map(has).collect()
+}

@@ -217,14 +217,9 @@ pub(crate) fn renamed(term: &Term, position: &[Option<u32>]) -> Option<Term> {
 
 #[cfg(test)]
 mod tests {
-    use crate::program::Program;
-    use crate::symbol::Symbols;
-
     /// Which plans of `source` have a shortcut, in source order.
     fn shortcuts(source: &str) -> Vec<bool> {
-        let agent = profeta_syntax::parse_agent(source).expect("parses");
-        let program = Program::compile(&agent, &mut Symbols::default());
-        program.plans.iter().map(|plan| plan.shortcut.is_some()).collect()
+        crate::plans_having(source, |plan| plan.shortcut.is_some())
     }
 
     #[test]
