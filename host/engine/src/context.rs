@@ -132,11 +132,6 @@ fn mentions(term: &Term, slot: u32) -> bool {
 
 #[cfg(test)]
 mod tests {
-    /// Which plans of `source` have a belief context, in source order.
-    fn compiled(source: &str) -> Vec<bool> {
-        crate::plans_having(source, |plan| plan.belief_context.is_some())
-    }
-
     #[test]
     fn only_a_context_of_one_belief_the_plan_binds_then_comparisons_is_compiled() {
         let source = r#"
@@ -154,6 +149,7 @@ mod tests {
             +!g[source(A)] : p(A) <- .print(A).
         "#;
         let (yes, no) = (true, false);
-        assert_eq!(compiled(source), [yes, yes, yes, no, no, no, no, no, no, no, no]);
+        let compiled = crate::plans_having(source, |plan| plan.belief_context.is_some());
+        assert_eq!(compiled, [yes, yes, yes, no, no, no, no, no, no, no, no]);
     }
 }

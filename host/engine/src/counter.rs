@@ -163,11 +163,6 @@ impl CounterStep {
 
 #[cfg(test)]
 mod tests {
-    /// Which plans of `source` have a counter step, in source order.
-    fn compiled(source: &str) -> Vec<bool> {
-        crate::plans_having(source, |plan| plan.counter.is_some())
-    }
-
     #[test]
     fn only_a_loop_of_a_rewrite_then_a_goal_over_a_belief_context_has_a_counter_step() {
         let source = r#"
@@ -183,6 +178,7 @@ mod tests {
             +!g : counter(C) <- -+other(C + 1); !g.
         "#;
         let (yes, no) = (true, false);
-        assert_eq!(compiled(source), [yes, yes, no, no, no, no, no, no, no, no]);
+        let compiled = crate::plans_having(source, |plan| plan.counter.is_some());
+        assert_eq!(compiled, [yes, yes, no, no, no, no, no, no, no, no]);
     }
 }

@@ -217,11 +217,6 @@ pub(crate) fn renamed(term: &Term, position: &[Option<u32>]) -> Option<Term> {
 
 #[cfg(test)]
 mod tests {
-    /// Which plans of `source` have a shortcut, in source order.
-    fn shortcuts(source: &str) -> Vec<bool> {
-        crate::plans_having(source, |plan| plan.shortcut.is_some())
-    }
-
     #[test]
     fn only_a_plan_of_one_goal_over_its_triggers_variables_has_a_shortcut() {
         let source = r#"
@@ -239,6 +234,7 @@ mod tests {
             +!nested(X) <- !g(f(X)).
         "#;
         let (yes, no) = (true, false);
-        assert_eq!(shortcuts(source), [yes, yes, yes, yes, no, no, no, no, no, no, no, no]);
+        let compiled = crate::plans_having(source, |plan| plan.shortcut.is_some());
+        assert_eq!(compiled, [yes, yes, yes, yes, no, no, no, no, no, no, no, no]);
     }
 }
