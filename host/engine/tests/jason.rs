@@ -567,3 +567,19 @@ fn expressions_in_a_belief_pattern_are_evaluated_first() {
     });
     assert_eq!(prints(&program(&["fact(2, two)", "fact(7, seven)"], vec![plan])), ["two"]);
 }
+
+#[test]
+fn findall_and_count_answer_through_internal_queries_such_as_intend() {
+    // The query of `.findall` and `.count` is a term: an internal action in it (`.intend`,
+    // `.member`) is asked as in a context, not looked up as a belief named `.intend`.
+    let source = r#"
+        !start.
+        +!start <- !!hold(1); !!hold(2); .print(wait); .print(wait);
+            .findall(X, .intend(hold(X)), L); .count(.intend(hold(_)), N);
+            .findall(Y, .member(Y, [a, b, c]) & Y \== a, M); .print(L, N, M); .stopMAS.
+        +!hold(X) <- .wait(100000).
+    "#;
+    let program = syntax::parse_agent(source).expect("parses");
+    let (printed, _) = run(&program);
+    assert_eq!(printed, ["wait", "wait", "[1,2]2[b,c]"]);
+}

@@ -148,7 +148,8 @@ impl Agent {
         world: &mut dyn Environment,
         search: &mut Search<'_>,
     ) -> Result<Vec<Term>, Fault> {
-        let literals = formula(query).unwrap_or_else(|| vec![Literal::Belief(query.clone())]);
+        let literals = formula(query, &self.knowledge.symbols)
+            .unwrap_or_else(|| vec![Literal::Belief(query.clone())]);
         let mut answers = Vec::new();
         let mut trail = Vec::new();
         let size = env.len();

@@ -11,7 +11,7 @@ use crate::belief_base::{Belief, Place, signature};
 use crate::context::BeliefContext;
 use crate::counter::CounterStep;
 use crate::program::{Conjunction, Literal, Program};
-use crate::symbol::op;
+use crate::symbol::{Symbols, op};
 use crate::template::{Comparison, Pattern};
 use crate::term::{ArgKey, Term};
 use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
@@ -483,7 +483,7 @@ impl Agent {
         };
         let instantiated = evaluated_pattern(pattern, q.env);
         let pattern = instantiated.as_ref().unwrap_or(pattern);
-        if let Some(formula) = formula(pattern) {
+        if let Some(formula) = formula(pattern, &self.knowledge.symbols) {
             let goals = Goals { literals: &formula, then: Some(&next) };
             return self.solve(goals, q);
         }
@@ -631,12 +631,18 @@ fn is_formula(term: &Term) -> bool {
 }
 
 /// A term that stands for a formula rather than one belief, as literals: `a & b`, `a | b`,
-/// `not a`, a relation. `None` for an atomic formula.
-pub(super) fn formula(term: &Term) -> Option<Vec<Literal>> {
+/// `not a`, a relation, an internal query (`.member(X, L)`, `.intend(g(X))`, a term named
+/// with its dot). `None` for an atomic formula.
+pub(super) fn formula(term: &Term, symbols: &Symbols) -> Option<Vec<Literal>> {
     let Term::Struct(s) = term else { return None };
     let conj = |t: &Term| -> Conjunction {
-        formula(t).unwrap_or_else(|| vec![Literal::Belief(t.clone())]).into()
+        formula(t, symbols).unwrap_or_else(|| vec![Literal::Belief(t.clone())]).into()
     };
+    if let Some(name) = symbols.name(s.functor).strip_prefix('.')
+        && super::internal_known(name, s.args.len(), false)
+    {
+        return Some(vec![Literal::Internal { name: name.into(), args: s.args.to_vec().into() }]);
+    }
     Some(match (s.functor, &s.args[..]) {
         (op::AND, [a, b]) => {
             let mut all = conj(a).to_vec();
