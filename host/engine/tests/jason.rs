@@ -583,3 +583,19 @@ fn findall_and_count_answer_through_internal_queries_such_as_intend() {
     let (printed, _) = run(&program);
     assert_eq!(printed, ["wait", "wait", "[1,2]2[b,c]"]);
 }
+
+#[test]
+fn a_goal_with_annotations_returns_to_its_caller_when_achieved() {
+    // `!g(1)[foo]` posts `+!g(1)[foo, source(self)]`, which the annotated plan takes; once it
+    // is achieved the caller goes on, its variables bound by the goal's formula.
+    let source = r#"
+        !start.
+        +!start <- !g(1)[foo]; !h(X)[foo]; .print(after(X)).
+        +!g(X)[foo] <- .print(got(X)).
+        +!g(X) <- .print(plain(X)).
+        +!h(2)[foo] <- .print(h).
+    "#;
+    let program = syntax::parse_agent(source).expect("parses");
+    let (printed, _) = run(&program);
+    assert_eq!(printed, ["got(1)", "h", "after(2)"]);
+}

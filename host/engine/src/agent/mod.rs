@@ -873,6 +873,12 @@ impl Agent {
                 }
                 _ => unreachable!("a subplan is only pushed for a goal or belief step"),
             };
+            // A goal's own annotations (`!g(1)[foo]`) went with its event, which the plan's
+            // trigger matched; what flows back is the formula.
+            let posted = match posted {
+                Term::Annotated(annotated) => annotated.term.clone(),
+                posted => posted,
+            };
             if !unify(&posted, &result, &mut caller.env, &mut Vec::new()) {
                 let reason = "the finished subgoal does not unify with its goal".to_string();
                 return self.fail(id, reason, None, env);
