@@ -106,8 +106,6 @@ impl Agent {
         Ok(())
     }
 
-    /// The annotations of a `-!g` event, as Jason 2.5 gives them: `error(kind)` (what
-    /// failed), `error_msg(text)` and `source(self)`.
     /// Forgets what intention `id` was waiting for, now that it is dropped or its plans are
     /// cut back from outside (`.drop_intention`, `.fail_goal`, `.succeed_goal`): its turn to
     /// run, its durative actions, and the events of goals it posted (nothing is left to take
@@ -124,6 +122,8 @@ impl Agent {
         });
     }
 
+    /// The annotations of a `-!g` event, as Jason 2.5 gives them: `error(kind)` (what
+    /// failed), `error_msg(text)` and `source(self)`.
     pub(super) fn failure_annots(&mut self, reason: &str) -> Vec<Term> {
         let kind = match reason {
             r if r.starts_with("action ") => "action_failed",
