@@ -40,8 +40,8 @@ impl Agent {
         if !self.knowledge.rewrite_lone_unheard(step.rewrite.signature(), write) {
             return false;
         }
-        let event = self.events.pop_front().expect("checked");
-        self.keep_after_rewrite(id, plan_id, event, goal);
+        let Event { atom, result, .. } = self.events.pop_front().expect("checked");
+        self.keep_after_rewrite(id, plan_id, atom, result, goal);
         true
     }
 
@@ -90,13 +90,21 @@ impl Agent {
         Some(false)
     }
 
-    /// Intention `id` left as [`Agent::after_first_step`] leaves it: plan `plan_id`, chosen
-    /// for `event`, kept with `goal`, queued to run.
-    fn keep_after_rewrite(&mut self, id: u64, plan_id: u32, event: Event, goal: Formula) {
+    /// Intention `id` left as [`Agent::after_first_step`] leaves it when the plan is kept:
+    /// plan `plan_id`, chosen for an event of formula `atom` that carried `result`, kept with
+    /// `goal`, queued to run.
+    #[inline(always)]
+    pub(super) fn keep_after_rewrite(
+        &mut self,
+        id: u64,
+        plan_id: u32,
+        atom: Formula,
+        result: Option<crate::Term>,
+        goal: Formula,
+    ) {
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        let Event { atom, result, .. } = event;
         intention.deferred = Some(Deferred::after_first_step(plan_id, atom, goal, result));
         intention.state = State::Runnable;
         self.runnable.push_back(id);

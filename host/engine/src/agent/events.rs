@@ -6,7 +6,6 @@ use std::num::NonZeroU64;
 
 use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
-use super::deferred::Deferred;
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Trace, export};
 use crate::belief_base::{Annots, signature};
@@ -317,14 +316,8 @@ impl Agent {
             && let Some(goal) = flat_goal(goal, &frame.env)
             && self.within_flat_quota(&goal)
         {
-            let intention = self.intentions.get_mut(&id).expect("live");
-            // The push would have checked the stack's depth with the frame on it.
-            let depth = intention.frames.len() + 1;
             let Frame { plan, env, result, .. } = frame;
-            intention.deferred = Some(Deferred::after_first_step(plan, atom, goal, result));
-            intention.state = State::Runnable;
-            self.runnable.push_back(id);
-            self.check_depth(id, depth, plan);
+            self.keep_after_rewrite(id, plan, atom, result, goal);
             self.spare.keep(env);
             return;
         }
