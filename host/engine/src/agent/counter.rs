@@ -49,14 +49,7 @@ impl Agent {
     /// candidate before it decided by its counter step or its shortcut (`crate::shortcut`)
     /// not to apply. `None` in every other case, which the general path decides.
     fn counter_for(&self, event: &Event) -> Option<u32> {
-        if !event.links.is_empty() {
-            // (An event with links may have variables among its arguments.)
-            return None;
-        }
-        let args = &event.atom.args[..];
-        let key = (event.op, event.kind, event.atom.signature());
-        let first = args.first().filter(|a| !matches!(a, crate::Term::Var(_)));
-        let mut candidates = self.program.candidates(&key, first);
+        let (args, mut candidates) = self.ground_candidates(event)?;
         loop {
             let plan_id = candidates.next(&self.program)?;
             let plan = &self.program.plans[plan_id as usize];

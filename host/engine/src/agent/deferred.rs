@@ -90,6 +90,7 @@ impl Agent {
         let depth = intention.frames.len() + 1;
         let Event { atom, result, .. } = event;
         let (functor, args) = (atom.functor, atom.args);
+        // (As `keep_after_rewrite` keeps its plan: through it, 22 instructions more here.)
         intention.deferred = Some(Deferred { plan, pc: 0, functor, args, goal, result });
         intention.state = State::Runnable;
         self.runnable.push_back(id);

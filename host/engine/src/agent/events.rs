@@ -405,14 +405,7 @@ impl Agent {
     /// made count 1.5 times slower on the wall clock for 10 fewer instructions.)
     #[inline]
     pub(super) fn shortcut_for(&self, event: &Event) -> Option<u32> {
-        if !event.links.is_empty() {
-            // (An event with links may have variables among its arguments.)
-            return None;
-        }
-        let args = &event.atom.args[..];
-        let key = (event.op, event.kind, event.atom.signature());
-        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
-        let mut candidates = self.program.candidates(&key, first);
+        let (args, mut candidates) = self.ground_candidates(event)?;
         loop {
             let plan_id = candidates.next(&self.program)?;
             let shortcut = self.program.plans[plan_id as usize].shortcut.as_ref()?;
@@ -420,6 +413,23 @@ impl Agent {
                 return Some(plan_id);
             }
         }
+    }
+
+    /// A ground event's arguments and its candidate plans, in the order [`Agent::select`]
+    /// tries them, for a fast path to decide by its plans' compiled forms; `None` for an
+    /// event with links, whose arguments may hold variables.
+    #[inline(always)]
+    pub(super) fn ground_candidates<'e>(
+        &self,
+        event: &'e Event,
+    ) -> Option<(&'e [Term], crate::program::Candidates)> {
+        if !event.links.is_empty() {
+            return None;
+        }
+        let args = &event.atom.args[..];
+        let key = (event.op, event.kind, event.atom.signature());
+        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
+        Some((args, self.program.candidates(&key, first)))
     }
 
     /// The goal plan `plan_id`'s shortcut posts for an event with arguments `args`, if it is
