@@ -12,7 +12,7 @@
 
 use crate::belief_base::{Signature, signature};
 use crate::program::{Literal, Plan, Step};
-use crate::shortcut::{Goal, Trigger, renamed};
+use crate::shortcut::{Goal, Trigger, renamed, same_constant};
 use crate::template::{Comparison, Template, Values};
 use crate::term::{ArgKey, Formula, Term};
 
@@ -88,8 +88,7 @@ impl CounterStep {
             return None;
         }
         let goal = Goal::compile(&goal.term, &goal_position)?;
-        let first = belief.args().first().and_then(ArgKey::of);
-        let sig = signature(belief)?;
+        let (sig, first) = plan.belief_context.as_ref()?.candidates();
         Some(CounterStep {
             trigger,
             sig,
@@ -114,11 +113,8 @@ impl CounterStep {
     pub(crate) fn holds(&self, event: &[Term], belief: &[Term]) -> Option<bool> {
         for (wanted, arg) in self.constants.iter().zip(belief) {
             let Some(c) = wanted else { continue };
-            if c != arg {
-                return match (c, arg) {
-                    (Term::Int(_), Term::Int(_)) | (Term::Atom(_), Term::Atom(_)) => Some(false),
-                    _ => None,
-                };
+            if !same_constant(c, arg)? {
+                return Some(false);
             }
         }
         let values = Joined { event, belief };

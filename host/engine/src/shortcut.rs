@@ -136,19 +136,9 @@ impl Trigger {
         }
         for (wanted, arg) in self.args.iter().zip(args) {
             let TriggerArg::Constant(c) = wanted else { continue };
-            // The same constant, down to the sign of a zero: the trigger as it stands is then
-            // the event's own formula (which a kept plan shows, and a tail call passes back).
-            let same = match (c, arg) {
-                (Term::Float(x), Term::Float(y)) => x == y && x.to_bits() == y.to_bits(),
-                _ => c == arg,
-            };
-            if same {
-                continue;
+            if !same_constant(c, arg)? {
+                return Some(false);
             }
-            return match (c, arg) {
-                (Term::Int(_), Term::Int(_)) | (Term::Atom(_), Term::Atom(_)) => Some(false),
-                _ => None,
-            };
         }
         Some(true)
     }
@@ -200,6 +190,24 @@ impl Goal {
 #[inline]
 fn built<V: Values + ?Sized>(template: &Template, values: &V) -> Option<Formula> {
     Some(Formula { functor: template.functor(), args: template.args(values)? })
+}
+
+/// Whether `arg` is the constant `wanted`, as far as comparing them decides it: the same
+/// constant, down to the sign of a zero (a trigger as it stands is then the event's own
+/// formula, which a kept plan shows and a tail call passes back), or two integers or two atoms
+/// that differ. `None` for anything else (a number of the other kind, a variable), which
+/// unification decides.
+#[inline(always)]
+pub(crate) fn same_constant(wanted: &Term, arg: &Term) -> Option<bool> {
+    let same = match (wanted, arg) {
+        (Term::Float(x), Term::Float(y)) => x == y && x.to_bits() == y.to_bits(),
+        _ => wanted == arg,
+    };
+    match (wanted, arg) {
+        _ if same => Some(true),
+        (Term::Int(_), Term::Int(_)) | (Term::Atom(_), Term::Atom(_)) => Some(false),
+        _ => None,
+    }
 }
 
 /// `term` with each variable `v` renamed `position[v]`, if every one of them has a position.
