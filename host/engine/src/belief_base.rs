@@ -207,6 +207,23 @@ struct Group {
     back: Place,
 }
 
+/// The arguments of `held`'s formula, to write over in place, when nothing else holds the
+/// formula.
+#[inline(always)]
+fn own_args(held: &mut Belief) -> Option<&mut Args> {
+    let Term::Struct(formula) = &mut held.term else { return None };
+    Some(&mut Arc::get_mut(formula)?.args)
+}
+
+/// Gives `held` the annotations `annots`: the usual loop rewrites a belief with the ones it
+/// has, and then no count is touched.
+#[inline(always)]
+fn annotate(held: &mut Belief, annots: &Annots) {
+    if !Arc::ptr_eq(&held.annots, annots) {
+        held.annots = annots.clone();
+    }
+}
+
 /// A hash of a ground formula, consistent with `==` on terms.
 fn term_hash(term: &Term) -> u64 {
     fn feed(t: &Term, h: &mut FxHasher) {
@@ -597,13 +614,10 @@ impl BeliefBase {
         let Some(held) = self.first_to_replace(sig, |b| b.term.args() == &args[..]) else {
             return Err(args);
         };
-        let Term::Struct(formula) = &mut held.term else { return Err(args) };
-        let Some(inside) = Arc::get_mut(formula) else { return Err(args) };
-        // The usual loop rewrites a belief with the annotations it has: no count to touch.
-        if !Arc::ptr_eq(&held.annots, annots) {
-            held.annots = annots.clone();
-        }
-        Ok(std::mem::replace(&mut inside.args, args))
+        let Some(own) = own_args(held) else { return Err(args) };
+        let old = std::mem::replace(own, args);
+        annotate(held, annots);
+        Ok(old)
     }
 
     /// `-+b` in place for the lone belief of signature `sig`: `write` writes the new arguments
@@ -618,20 +632,13 @@ impl BeliefBase {
         annots: &Annots,
         write: impl FnOnce(&mut [Term]) -> bool,
     ) -> bool {
-        let Some(group) = self.group_of(sig) else { return false };
-        let group = &mut self.groups[group];
-        let (false, ByPlace::Few(few)) = (group.indexed, &mut group.beliefs) else { return false };
-        let [(_, held)] = &mut few[..] else { return false };
-        let Some(held) = Arc::get_mut(held) else { return false };
-        let Term::Struct(formula) = &mut held.term else { return false };
-        let Some(inside) = Arc::get_mut(formula) else { return false };
-        if !write(&mut inside.args) {
+        // (Any belief after the first is one the new arguments, not known yet, could be.)
+        let Some(held) = self.first_to_replace(sig, |_| true) else { return false };
+        let Some(own) = own_args(held) else { return false };
+        if !write(own) {
             return false;
         }
-        // The usual loop rewrites a belief with the annotations it has: no count to touch.
-        if !Arc::ptr_eq(&held.annots, annots) {
-            held.annots = annots.clone();
-        }
+        annotate(held, annots);
         true
     }
 
