@@ -397,6 +397,15 @@ fn untraced(source: &str, quotas: Quotas, explicit: bool) -> Untraced {
     (cycles, None)
 }
 
+/// [`untraced`] with the engine's own selection, once checked to give every cycle's output
+/// and intentions, and the fault, that Jason's selection given explicitly (which turns the
+/// fast paths off) gives.
+fn untraced_both_ways(source: &str, quotas: Quotas) -> Untraced {
+    let fast = untraced(source, quotas.clone(), false);
+    assert_eq!(fast, untraced(source, quotas, true), "the fast paths against the general cycle");
+    fast
+}
+
 /// Every line the cycles of an [`untraced`] run printed, in order.
 fn printed_in(cycles: &[(Vec<Trace>, Vec<profeta_engine::IntentionView>)]) -> Vec<&str> {
     (cycles.iter().flat_map(|(trace, _)| trace))
@@ -428,17 +437,15 @@ heard(0).
 
 #[test]
 fn a_first_step_rewritten_before_the_push_reasons_as_the_general_cycle_does() {
-    let (fast, fault) = untraced(FIRST_REWRITES, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(FIRST_REWRITES, Quotas::default());
     assert_eq!(fault, None);
     let printed = printed_in(&fast);
     assert_eq!(printed.last(), Some(&"done(15,2,2)"), "{printed:?}");
     assert!(printed.contains(&"heard(2)") && printed.contains(&"counted(3)"), "{printed:?}");
-    assert_eq!((fast, fault), untraced(FIRST_REWRITES, Quotas::default(), true));
     // The stack quota meets the pushed frame as it meets it after the general push.
     let shallow = Quotas { stack_depth: 0, ..Quotas::default() };
-    let (fast, fault) = untraced(FIRST_REWRITES, shallow.clone(), false);
+    let (_, fault) = untraced_both_ways(FIRST_REWRITES, shallow);
     assert!(fault.as_ref().is_some_and(|f| f.contains("plans on an intention's stack")));
-    assert_eq!((fast, fault), untraced(FIRST_REWRITES, shallow, true));
 }
 
 /// Loops whose first step rewrites their counter and whose second posts a goal: over the
@@ -460,7 +467,7 @@ third(0).
 
 #[test]
 fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
-    let (fast, fault) = untraced(KEPT_AFTER_REWRITES, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(KEPT_AFTER_REWRITES, Quotas::default());
     assert_eq!(fault, None);
     let expected = ["w(4)", "v2(0)", "v2(1)", "v2(2)", "v_done", "end"];
     assert_eq!(printed_in(&fast), expected);
@@ -469,13 +476,11 @@ fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
         views.iter().any(|v| v.stack.iter().any(|f| f.event == "+!w(2)" && f.step == 1))
     };
     assert!(fast.iter().any(kept), "{fast:?}");
-    assert_eq!((fast, fault), untraced(KEPT_AFTER_REWRITES, Quotas::default(), true));
     // It counts on its intention's stack: `+!w` above `+!go` is two.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (fast, fault) = untraced(KEPT_AFTER_REWRITES, quotas.clone(), false);
+    let (_, fault) = untraced_both_ways(KEPT_AFTER_REWRITES, quotas);
     let fault = fault.expect("over the stack quota");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
-    assert_eq!((fast, Some(fault)), untraced(KEPT_AFTER_REWRITES, quotas, true));
 }
 
 /// Counter loops (`+!w(N) : other(O) & O < N <- -+other(O + 1); !w(N)`), whose first step
@@ -510,11 +515,10 @@ mixed(1.0, 0).
 
 #[test]
 fn a_counter_step_made_from_its_event_reasons_as_the_general_cycle_does() {
-    let (fast, fault) = untraced(COUNTERS, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(COUNTERS, Quotas::default());
     assert_eq!(fault, None);
     let expected = ["a(3)", "b(3)", "c(2)", "d(1)", "counted", "counted", "e", "f(1,12)", "end"];
     assert_eq!(printed_in(&fast), expected);
-    assert_eq!((fast, fault), untraced(COUNTERS, Quotas::default(), true));
     // The beliefs tried count towards their quota as the solver counts them, and the kept
     // plan on its intention's stack.
     for quotas in [
@@ -522,9 +526,8 @@ fn a_counter_step_made_from_its_event_reasons_as_the_general_cycle_does() {
         Quotas { matches_per_cycle: 2, ..Quotas::default() },
         Quotas { stack_depth: 1, ..Quotas::default() },
     ] {
-        let (fast, fault) = untraced(COUNTERS, quotas.clone(), false);
+        let (_, fault) = untraced_both_ways(COUNTERS, quotas.clone());
         assert!(fault.is_some(), "{quotas:?}");
-        assert_eq!((fast, fault), untraced(COUNTERS, quotas, true));
     }
 }
 
@@ -565,27 +568,23 @@ fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
     // other kind against a trigger's constant, a belief event, a next goal with no value
     // (`1 mod 0`): each cycle prints, warns and leaves the intentions as with the shortcuts
     // off.
-    let (fast, fault) = untraced(SHORTCUTS, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(SHORTCUTS, Quotas::default());
     assert_eq!(fault, None);
     let printed = printed_in(&fast);
     for line in ["counted(5)", "hopped(a)", "back", "fl(2.5)", "k(2)", "saw(4)"] {
         assert!(printed.contains(&line), "{line} in {printed:?}");
     }
     assert!(printed.iter().any(|line| line.starts_with("m(1 mod 0")), "{printed:?}");
-    let (general, fault) = untraced(SHORTCUTS, Quotas::default(), true);
-    assert_eq!(fault, None);
-    assert_eq!(fast, general);
 }
 
 #[test]
 fn a_plan_run_straight_from_its_event_meets_the_stack_quota_as_a_pushed_plan_does() {
     // `+!inner` runs on `+!caller`'s intention: two plans on its stack.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (fast, fault) = untraced(SHORTCUTS, quotas.clone(), false);
+    let (_, fault) = untraced_both_ways(SHORTCUTS, quotas);
     let fault = fault.expect("over the stack quota");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
     assert!(fault.contains("+!inner(N) : N < 3"), "{fault}");
-    assert_eq!((fast, Some(fault)), untraced(SHORTCUTS, quotas, true));
 }
 
 const TAKING_TURNS: &str = r#"
@@ -622,7 +621,7 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     // not pushed); the watcher finds those goals (`.intend`, `.desire`) and ends, fails and
     // drops them while they wait: the same output and intentions, cycle by cycle, as with the
     // shortcuts off.
-    let (fast, fault) = untraced(TAKING_TURNS, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(TAKING_TURNS, Quotas::default());
     assert_eq!(fault, None);
     let printed = printed_in(&fast);
     for line in ["intends(a)", "desires(b)", "dropped(c)", "watched(10)", "back(1)", "back(2)"] {
@@ -634,13 +633,11 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
         views.iter().any(|v| v.stack.iter().any(|f| f.event.starts_with("+!a(")))
     };
     assert!(fast.iter().any(waiting), "the loops' plans show while they wait");
-    assert_eq!(fast, untraced(TAKING_TURNS, Quotas::default(), true).0);
     // A kept plan counts on its intention's stack: `+!inner` above `+!caller` is two.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (fast, fault) = untraced(TAKING_TURNS, quotas.clone(), false);
+    let (_, fault) = untraced_both_ways(TAKING_TURNS, quotas);
     let fault = fault.expect("over the stack quota");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
-    assert_eq!((fast, Some(fault)), untraced(TAKING_TURNS, quotas, true));
 }
 
 #[test]
@@ -656,10 +653,9 @@ fn a_trigger_constant_that_is_an_equal_number_of_another_sign_leaves_the_general
 +!w(N) : .intend(z(Y)) <- Z = 1 / Y; .print(Z).
 +!w(N) : N < 9 <- !w(N + 1).
 "#;
-    let (fast, fault) = untraced(source, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(source, Quotas::default());
     assert_eq!(fault, None);
     assert_eq!(printed_in(&fast), ["inf"]);
-    assert_eq!(fast, untraced(source, Quotas::default(), true).0);
 }
 
 #[test]
@@ -676,12 +672,11 @@ fn an_intention_dropped_or_failed_while_its_goal_waits_in_the_queue_leaves_no_ev
             "!c. !d.\n+!c <- !a(0); .print(back).\n-!c <- .print(c_failed).\n\
              +!a(N) : N < 5 <- !a(N + 1).\n+!a(N).\n+!d <- {action}; .print(d).\n"
         );
-        let (fast, fault) = untraced(&source, Quotas::default(), false);
+        let (fast, fault) = untraced_both_ways(&source, Quotas::default());
         assert_eq!(fault, None, "{action}");
         let mut printed = printed_in(&fast);
         printed.sort();
         assert_eq!(printed, expected, "{action}");
-        assert_eq!(fast, untraced(&source, Quotas::default(), true).0, "{action}");
     }
 }
 
@@ -697,8 +692,7 @@ fn a_belief_change_made_by_an_intention_dropped_before_its_plan_runs_is_still_re
 +seen(X) <- .print(seen(X)).
 +!d <- .drop_intention(c); .print(dropped).
 "#;
-    let (fast, fault) = untraced(source, Quotas::default(), false);
+    let (fast, fault) = untraced_both_ways(source, Quotas::default());
     assert_eq!(fault, None);
     assert_eq!(printed_in(&fast), ["dropped", "seen(1)"]);
-    assert_eq!(fast, untraced(source, Quotas::default(), true).0);
 }
