@@ -12,9 +12,9 @@
 
 use crate::belief_base::{Signature, signature};
 use crate::program::{Literal, Plan, Step};
-use crate::shortcut::{Goal, Trigger, renamed, same_constant};
+use crate::shortcut::{Trigger, renamed, same_constant};
 use crate::template::{Comparison, Template, Values};
-use crate::term::{ArgKey, Formula, Term};
+use crate::term::{ArgKey, Term};
 
 /// A counter loop's first step; see the module documentation.
 #[derive(Debug, Clone)]
@@ -30,7 +30,6 @@ pub(crate) struct CounterStep {
     comparisons: Box<[Comparison]>,
     /// The `-+b`'s formula, of the belief's signature.
     pub rewrite: Template,
-    goal: Goal,
 }
 
 /// The values a counter step reads: the event's arguments, then the belief's.
@@ -60,7 +59,6 @@ impl CounterStep {
             return None;
         }
         let (trigger, mut position) = Trigger::compile(plan)?;
-        let goal_position = position.clone();
         let [Literal::Belief(belief), rest @ ..] = &plan.context[..] else { return None };
         let arity = plan.trigger.args().len();
         let mut constants = Vec::new();
@@ -79,7 +77,7 @@ impl CounterStep {
             _ => None,
         };
         let comparisons = rest.iter().map(comparison).collect::<Option<_>>()?;
-        let [Step::ReplaceBelief(rewritten), Step::Achieve(goal)] = &plan.body[..] else {
+        let [Step::ReplaceBelief(rewritten), Step::Achieve(_)] = &plan.body[..] else {
             return None;
         };
         let rewrite = Template::compile(&renamed(&rewritten.term, &position)?)?;
@@ -87,17 +85,8 @@ impl CounterStep {
         if signature(&rewritten.term)? != signature(belief)? {
             return None;
         }
-        let goal = Goal::compile(&goal.term, &goal_position)?;
         let (sig, first) = plan.belief_context.as_ref()?.candidates();
-        Some(CounterStep {
-            trigger,
-            sig,
-            first,
-            constants: constants.into(),
-            comparisons,
-            rewrite,
-            goal,
-        })
+        Some(CounterStep { trigger, sig, first, constants: constants.into(), comparisons, rewrite })
     }
 
     /// The belief's signature and its first argument's key, which pick its candidates.
@@ -148,12 +137,6 @@ impl CounterStep {
             }
             _ => false,
         }
-    }
-
-    /// The goal the second step posts, built from the event's arguments.
-    #[inline]
-    pub(crate) fn goal(&self, event: &[Term]) -> Option<Formula> {
-        self.goal.build(event)
     }
 }
 

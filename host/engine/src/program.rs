@@ -13,7 +13,7 @@ use profeta_syntax::{self as syntax, ActionDecl, GuardDecl, TriggerKind, Trigger
 use crate::belief_base::{Signature, signature};
 use crate::context::BeliefContext;
 use crate::counter::CounterStep;
-use crate::shortcut::Shortcut;
+use crate::shortcut::{Goal, Shortcut};
 use crate::symbol::{BySymbol, Symbols};
 use crate::template::{Comparison, Pattern, Template};
 use crate::term::{ArgKey, Term};
@@ -175,6 +175,10 @@ pub struct Plan {
     /// The context's belief literals compiled ([`Pattern`]), one entry per literal: `None`
     /// for a literal that is not a belief of variables and constants.
     pub patterns: Box<[Option<Pattern>]>,
+    /// The goal of the last step read from the trigger's arguments by position, for a plan
+    /// kept on its intention in place of its frame until that step (`agent/deferred.rs`):
+    /// set for a plan with a shortcut or a [`Plan::rewrite_then_goal`] one.
+    pub(crate) kept_goal: Option<Goal>,
     /// The plan compiled to run straight from its event, if it has the shape
     /// (`crate::shortcut`).
     pub(crate) shortcut: Option<Shortcut>,
@@ -394,7 +398,7 @@ fn rewrite_then_goal(plan: &Plan) -> bool {
         over_trigger &= slots.contains(&v);
         Term::Var(v)
     });
-    !plan.atomic && belief.template.is_some() && over_trigger
+    !plan.atomic && belief.template.is_some() && over_trigger && plan.kept_goal.is_some()
 }
 
 /// The slots of `trigger`'s arguments, if each is a variable of its own.
@@ -487,13 +491,18 @@ impl Compiler<'_> {
             vars: plan.var_names.len() as u32,
             atomic,
             source: plan.to_source(agent),
+            kept_goal: None,
             shortcut: None,
             belief_context: None,
             rewrite_then_goal: false,
             counter: None,
         };
+        compiled.kept_goal = Goal::of_last_step(&compiled);
         compiled.shortcut = Shortcut::compile(&compiled);
         compiled.rewrite_then_goal = rewrite_then_goal(&compiled);
+        if compiled.shortcut.is_none() && !compiled.rewrite_then_goal {
+            compiled.kept_goal = None;
+        }
         compiled
     }
 

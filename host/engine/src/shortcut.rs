@@ -12,7 +12,7 @@
 
 use crate::program::{Literal, Plan, Step};
 use crate::symbol::{Sym, op};
-use crate::template::{Comparison, Template, Values};
+use crate::template::{Comparison, Template};
 use crate::term::{Args, Formula, Term};
 use crate::unify::Bindings;
 
@@ -22,7 +22,6 @@ pub(crate) struct Shortcut {
     trigger: Trigger,
     /// The context, every literal a comparison.
     comparisons: Box<[Comparison]>,
-    goal: Goal,
 }
 
 /// A trigger of distinct variables and constants, matched against a ground event's
@@ -47,16 +46,19 @@ enum TriggerArg {
 /// A goal a plan posts, built from values read by position (`template::Values`).
 #[derive(Debug, Clone)]
 pub(crate) enum Goal {
-    /// A formula with arguments to fill in.
-    Template(Template),
+    /// A formula with arguments to fill in; `lone` is the one argument that changes when
+    /// the goal is built from the trigger's own arguments, if only one does
+    /// ([`Template::lone_change`]).
+    Template { template: Template, lone: Option<usize> },
     /// A formula of constants.
     Constant { functor: Sym, args: Args },
 }
 
 impl Shortcut {
-    /// `plan`'s shortcut, if it has the shape.
+    /// `plan`'s shortcut, if it has the shape (its goal is the plan's
+    /// [`kept_goal`](Plan::kept_goal), compiled first).
     pub(crate) fn compile(plan: &Plan) -> Option<Shortcut> {
-        if plan.atomic || !plan.plain_context {
+        if plan.atomic || !plan.plain_context || plan.kept_goal.is_none() {
             return None;
         }
         let (trigger, position) = Trigger::compile(plan)?;
@@ -66,9 +68,8 @@ impl Shortcut {
                 _ => None,
             })
             .collect::<Option<_>>()?;
-        let [Step::Achieve(goal)] = &plan.body[..] else { return None };
-        let goal = Goal::compile(&goal.term, &position)?;
-        Some(Shortcut { trigger, comparisons, goal })
+        let [Step::Achieve(_)] = &plan.body[..] else { return None };
+        Some(Shortcut { trigger, comparisons })
     }
 
     /// Whether the plan applies to an event with arguments `args` (its functor and arity are
@@ -93,13 +94,6 @@ impl Shortcut {
     #[inline]
     pub(crate) fn bind(&self, args: &[Term], env: &mut Bindings) {
         self.trigger.bind(args, env)
-    }
-
-    /// The goal the plan's step posts, built from the event's arguments; `None` where the
-    /// general instantiation would not give a formula of constants either.
-    #[inline]
-    pub(crate) fn goal(&self, args: &[Term]) -> Option<Formula> {
-        self.goal.build(args)
     }
 }
 
@@ -162,7 +156,7 @@ impl Goal {
         Some(match &goal {
             Term::Atom(functor) => Goal::Constant { functor: *functor, args: Args::new() },
             Term::Struct(s) if !op::is_arithmetic(s.functor) => match Template::compile(&goal) {
-                Some(template) => Goal::Template(template),
+                Some(template) => Goal::Template { template, lone: None },
                 None if s.args.iter().all(Term::is_constant) => {
                     Goal::Constant { functor: s.functor, args: s.args.clone() }
                 }
@@ -172,24 +166,67 @@ impl Goal {
         })
     }
 
-    /// The goal built from `values`; `None` where the general instantiation would not give
-    /// a formula of constants either.
-    #[inline(always)]
-    pub(crate) fn build<V: Values + ?Sized>(&self, values: &V) -> Option<Formula> {
+    /// The goal of `plan`'s last step with its variables read from the trigger's arguments
+    /// by position, if the trigger is distinct variables and constants and the goal reads
+    /// no other variable: what the plan posts from its event alone ([`Plan::kept_goal`]).
+    pub(crate) fn of_last_step(plan: &Plan) -> Option<Goal> {
+        let (_, position) = Trigger::compile(plan)?;
+        let Some(Step::Achieve(goal)) = plan.body.last() else { return None };
+        let mut goal = Goal::compile(&goal.term, &position)?;
+        if let Goal::Template { template, lone } = &mut goal
+            && template.arity() == plan.trigger.args().len()
+        {
+            *lone = template.lone_change();
+        }
+        Some(goal)
+    }
+
+    /// How many arguments the goal has.
+    #[inline]
+    pub(crate) fn arity(&self) -> usize {
         match self {
-            Goal::Template(template) => built(template, values),
-            Goal::Constant { functor, args } => {
-                Some(Formula { functor: *functor, args: crate::term::copy_args(args) })
-            }
+            Goal::Template { template, .. } => template.arity(),
+            Goal::Constant { args, .. } => args.len(),
         }
     }
-}
 
-/// [`Goal::build`] for a template (left to the optimiser to inline: forced in, it costs a
-/// loop of one goal more than it saves).
-#[inline]
-fn built<V: Values + ?Sized>(template: &Template, values: &V) -> Option<Formula> {
-    Some(Formula { functor: template.functor(), args: template.args(values)? })
+    /// Turns `atom`, the formula of the event the plan was selected for, into the goal, its
+    /// values read from the event's own arguments, and written over them where only one
+    /// changes (`cnt(I, K)` to `cnt(I, K + 1)`: one argument written, nothing built). False,
+    /// with `atom` as it was, where the general instantiation would not give a formula of
+    /// constants either.
+    #[inline(always)]
+    pub(crate) fn rewrite(&self, atom: &mut Formula) -> bool {
+        let args = match self {
+            Goal::Template { template, lone: Some(at) } if template.arity() == atom.args.len() => {
+                if !template.rewrite_lone(*at, &mut atom.args) {
+                    return false;
+                }
+                atom.functor = template.functor();
+                return true;
+            }
+            Goal::Template { template, .. } => match template.args(&atom.args[..]) {
+                Some(args) => args,
+                None => return false,
+            },
+            // The usual `!churn` after `!churn`: nothing to write but the functor.
+            Goal::Constant { functor, args } if args.is_empty() && atom.args.is_empty() => {
+                atom.functor = *functor;
+                return true;
+            }
+            Goal::Constant { args, .. } => crate::term::copy_args(args),
+        };
+        atom.functor = self.functor();
+        crate::term::discard(std::mem::replace(&mut atom.args, args));
+        true
+    }
+
+    fn functor(&self) -> Sym {
+        match self {
+            Goal::Template { template, .. } => template.functor(),
+            Goal::Constant { functor, .. } => *functor,
+        }
+    }
 }
 
 /// Whether `arg` is the constant `wanted`, as far as comparing them decides it: the same

@@ -6,7 +6,7 @@
 //! (`counter(C)`) are compiled the same way.
 
 use crate::symbol::{Sym, op};
-use crate::term::{Args, Term};
+use crate::term::{Args, Term, overwrite};
 use crate::unify::{Bindings, deref, int_arithmetic, undo, unify};
 
 /// A formula `functor(parts...)` with at least one part to fill in from the bindings (a
@@ -108,6 +108,37 @@ impl Template {
                 None => false,
             },
             _ => false,
+        }
+    }
+
+    /// The one position whose part is not a slot reading its own position, if there is
+    /// exactly one: the argument that changes when the formula is built from the arguments
+    /// of one of its own functor and arity (`cnt(I, K + 1)` from `cnt(I, K)`, slot `i`
+    /// being argument `i`: position 1).
+    pub fn lone_change(&self) -> Option<usize> {
+        let stays = |(i, part): &(usize, &Part)| matches!(part, Part::Slot(s) if *s as usize == *i);
+        let mut changes = self.parts.iter().enumerate().filter(|p| !stays(p));
+        let (at, _) = changes.next()?;
+        changes.next().is_none().then_some(at)
+    }
+
+    /// [`Template::args`] read from `args` themselves ([`Values`] for `[Term]`) and written
+    /// over them, when only position `at` changes ([`Template::lone_change`]): that one
+    /// argument written, nothing built. False, with `args` as they were, where the part at
+    /// `at` gives `None`.
+    ///
+    /// The arguments that stay are not checked to be constants, as [`Template::args`] would
+    /// check them: a compound among them was already within the size quota in the formula
+    /// rewritten (every formula an intention posts is checked), and the one written, a
+    /// constant, can only shrink it. The formula is the one the general path would post.
+    #[inline(always)]
+    pub fn rewrite_lone(&self, at: usize, args: &mut [Term]) -> bool {
+        match self.parts[at].value(&*args) {
+            Some(value) => {
+                overwrite(&mut args[at], value);
+                true
+            }
+            None => false,
         }
     }
 }
@@ -348,6 +379,49 @@ mod tests {
             }
         }
         assert!(compared >= 10, "most cases instantiate: {compared}");
+    }
+
+    /// A formula built from its own arguments in place, where one argument changes: what
+    /// building it anew gives, the arguments left as they were where that gives nothing.
+    #[test]
+    fn a_lone_change_written_in_place_gives_what_building_gives() {
+        let mut symbols = Symbols::default();
+        let f = symbols.intern("f");
+        let a = Term::Atom(symbols.intern("a"));
+        let var = Term::Var;
+        let plus = |x: Term, y: Term| Term::structure(op::ADD, vec![x, y]);
+        let modulo = |x: Term, y: Term| Term::structure(op::MOD, vec![x, y]);
+        let compiled = |args: Vec<Term>| Template::compile(&Term::structure(f, args)).unwrap();
+        let lone = [
+            (compiled(vec![plus(var(0), Term::Int(1))]), 0),
+            (compiled(vec![var(0), plus(var(1), Term::Int(1))]), 1),
+            (compiled(vec![modulo(var(1), var(0)), var(1)]), 0),
+            (compiled(vec![var(0), a.clone()]), 1),
+            (compiled(vec![var(0), var(0)]), 1),
+        ];
+        let args: [Vec<Term>; 4] = [
+            vec![Term::Int(3), Term::Int(4)],
+            vec![Term::Int(0), Term::Int(i64::MAX)],
+            vec![Term::Float(1.5), a.clone()],
+            vec![Term::Int(5), Term::string("s")],
+        ];
+        let mut written = 0;
+        for (template, at) in &lone {
+            assert_eq!(template.lone_change(), Some(*at), "{template:?}");
+            for before in &args {
+                let before = &before[..template.arity()];
+                let mut after = before.to_vec();
+                let built = template.args(before);
+                assert_eq!(template.rewrite_lone(*at, &mut after), built.is_some());
+                assert_eq!(after, built.map_or(before.to_vec(), |b| b.to_vec()), "{template:?}");
+                written += usize::from(after != before);
+            }
+        }
+        assert!(written >= 6, "most cases write: {written}");
+        // None or two changes: built, not written in place.
+        assert_eq!(compiled(vec![var(0), var(1)]).lone_change(), None);
+        assert_eq!(compiled(vec![var(1), var(0)]).lone_change(), None);
+        assert_eq!(compiled(vec![a, plus(var(1), Term::Int(1))]).lone_change(), None);
     }
 
     /// Every compiled comparison against the general evaluation, wherever it answers.

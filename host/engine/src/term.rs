@@ -139,6 +139,16 @@ pub(crate) fn discard(args: Args) {
     }
 }
 
+/// Writes `value` over `slot`: without the call to the drop glue when the term written over
+/// is a scalar, which owns nothing.
+#[inline(always)]
+pub(crate) fn overwrite(slot: &mut Term, value: Term) {
+    let old = std::mem::replace(slot, value);
+    if matches!(old, Term::Atom(_) | Term::Int(_) | Term::Float(_) | Term::Var(_)) {
+        std::mem::forget(old);
+    }
+}
+
 /// A copy of `args`: what cloning an [`Args`] makes, without the cost of the iterator it
 /// clones through (50 instructions for none at all).
 #[inline(always)]

@@ -640,6 +640,38 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
 }
 
+/// Kept plans whose goal is not all constants once their turn comes: a compound argument
+/// that stays where it is, a value that is not a number (`1 mod 0`). A loop of two steps
+/// keeps its intention runnable between them, so that their plans wait their turn, kept.
+const KEPT_UNBUILT: &str = r#"
+!b(0).
+!sp.
+!sq.
++!sp <- !p(f(a), 0).
++!sq <- !q(0).
++!b(N) : N < 9 <- X = N; !b(X + 1).
++!b(N) <- .print(b(N)).
++!p(X, N) : N < 3 <- !p(X, N + 1).
++!p(X, N) <- .print(p(X, N)).
++!q(N) : N < 1 <- !q(1 mod N).
++!q(X) <- .print(q(X)).
+"#;
+
+#[test]
+fn a_kept_goal_that_is_not_all_constants_is_posted_as_the_general_path_posts_it() {
+    let (fast, fault) = untraced_both_ways(KEPT_UNBUILT, Quotas::default());
+    assert_eq!(fault, None);
+    let printed = printed_in(&fast);
+    for line in ["p(f(a),3)", "b(9)"] {
+        assert!(printed.contains(&line), "{line} in {printed:?}");
+    }
+    assert!(printed.iter().any(|line| line.starts_with("q(1 mod 0")), "{printed:?}");
+    let kept = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
+        views.iter().any(|v| v.stack.iter().any(|f| f.event == "+!q(0)"))
+    };
+    assert!(fast.iter().any(kept), "the loop's plan waits its turn");
+}
+
 #[test]
 fn a_trigger_constant_that_is_an_equal_number_of_another_sign_leaves_the_general_path_to_decide() {
     // `+!z(0.0)` takes an event `z(-0.0)` (equal numbers): the frame shows the plan's own

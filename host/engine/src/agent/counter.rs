@@ -29,10 +29,7 @@ impl Agent {
         let Some(id) = event.intention() else { return false };
         let Some(plan_id) = self.counter_for(event) else { return false };
         let step = self.program.plans[plan_id as usize].counter.as_ref().expect("selected");
-        let Some(goal) = step.goal(&event.atom.args).filter(|g| self.within_flat_quota(g)) else {
-            return false;
-        };
-        if !self.rewritten_in_place(&step.rewrite) {
+        if !self.kept_goal_fits(plan_id) || !self.rewritten_in_place(&step.rewrite) {
             return false;
         }
         // Alone in its group, the belief rewritten is the one the context held for.
@@ -41,7 +38,7 @@ impl Agent {
             return false;
         }
         let Event { atom, result, .. } = self.events.pop_front().expect("checked");
-        self.keep_after_rewrite(id, plan_id, atom, result, goal);
+        self.keep_after_rewrite(id, plan_id, atom, result);
         true
     }
 
@@ -84,8 +81,8 @@ impl Agent {
     }
 
     /// Intention `id` left as [`Agent::after_first_step`] leaves it when the plan is kept:
-    /// plan `plan_id`, chosen for an event of formula `atom` that carried `result`, kept with
-    /// `goal`, queued to run.
+    /// plan `plan_id`, chosen for an event of formula `atom` that carried `result`, kept,
+    /// queued to run.
     #[inline(always)]
     pub(super) fn keep_after_rewrite(
         &mut self,
@@ -93,12 +90,11 @@ impl Agent {
         plan_id: u32,
         atom: Formula,
         result: Option<crate::Term>,
-        goal: Formula,
     ) {
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        intention.deferred = Some(Deferred::after_first_step(plan_id, atom, goal, result));
+        intention.deferred = Some(Deferred::after_first_step(plan_id, atom, result));
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan_id);

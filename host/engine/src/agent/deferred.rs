@@ -20,10 +20,9 @@ use std::num::NonZeroU64;
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::{Agent, Event, Frame, Handled, State};
+use super::{Agent, Environment, Event, Fault, Frame, Handled, State};
 use crate::program::Program;
-use crate::symbol::Sym;
-use crate::term::{Args, Formula, Term};
+use crate::term::{Formula, Term};
 
 /// A plan selected and not yet run, kept on its intention in place of its frame.
 #[derive(Debug, Clone)]
@@ -31,11 +30,9 @@ pub(super) struct Deferred {
     pub plan: u32,
     /// The step the plan is at: its goal's.
     pub pc: usize,
-    /// The event's functor and arguments: the plan's trigger as it stands.
-    functor: Sym,
-    args: Args,
-    /// The goal its step posts.
-    goal: Formula,
+    /// The event's formula: the plan's trigger as it stands, turned into the goal when the
+    /// step runs ([`Goal::rewrite`](crate::shortcut::Goal)).
+    atom: Formula,
     /// What the event carried back for a tail call (the frame's `result`).
     result: Option<Term>,
 }
@@ -43,15 +40,14 @@ pub(super) struct Deferred {
 impl Deferred {
     /// The plan's trigger as its bindings make it.
     pub fn trigger(&self) -> Term {
-        Term::compound(self.functor, crate::term::copy_args(&self.args))
+        self.atom.to_term()
     }
 
     /// A plan of [`Plan::rewrite_then_goal`](crate::program::Plan) whose first step was made,
-    /// selected for an event with formula `atom`, its goal built, and what the event carried
-    /// back for a tail call.
-    pub fn after_first_step(plan: u32, atom: Formula, goal: Formula, result: Option<Term>) -> Self {
-        let (functor, args) = (atom.functor, atom.args);
-        Deferred { plan, pc: 1, functor, args, goal, result }
+    /// selected for an event with formula `atom`, and what the event carried back for a tail
+    /// call.
+    pub fn after_first_step(plan: u32, atom: Formula, result: Option<Term>) -> Self {
+        Deferred { plan, pc: 1, atom, result }
     }
 
     /// The frame it stands for, the trigger's variables bound to the event's arguments.
@@ -59,9 +55,9 @@ impl Deferred {
         let plan = &program.plans[self.plan as usize];
         let mut bindings = spare.bindings(plan.vars as usize);
         match (&plan.shortcut, &plan.open_trigger) {
-            (Some(shortcut), _) => shortcut.bind(&self.args, &mut bindings),
+            (Some(shortcut), _) => shortcut.bind(&self.atom.args, &mut bindings),
             (None, Some(slots)) => {
-                for (slot, arg) in slots.iter().zip(&self.args) {
+                for (slot, arg) in slots.iter().zip(&self.atom.args) {
                     bindings[*slot as usize] = Some(arg.clone());
                 }
             }
@@ -74,9 +70,9 @@ impl Deferred {
 }
 
 impl Agent {
-    /// Handles `event` by keeping its plan's goal on the intention waiting for it, when the
-    /// plan has a shortcut and the intention is not the one to run next (then it waits its
-    /// turn, queued, as it would with the frame pushed). Gives `event` back when not.
+    /// Handles `event` by keeping its plan on the intention waiting for it, when the plan
+    /// has a shortcut and the intention is not the one to run next (then it waits its turn,
+    /// queued, as it would with the frame pushed). Gives `event` back when not.
     // The event moves in and, when not kept, back out by value: taken apart from a `&mut`
     // instead, it cost concurrent 46 instructions a plan execution (854 against 808).
     #[allow(clippy::result_large_err)]
@@ -84,14 +80,15 @@ impl Agent {
         let plain = self.program.has_shortcuts && self.selection.is_none() && !self.detailed;
         let Some(id) = event.intention().filter(|_| plain) else { return Err(event) };
         let Some(plan) = self.shortcut_for(&event) else { return Err(event) };
-        let Some(goal) = self.shortcut_goal(plan, &event.atom.args) else { return Err(event) };
+        if !self.kept_goal_fits(plan) {
+            return Err(event);
+        }
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
         let Event { atom, result, .. } = event;
-        let (functor, args) = (atom.functor, atom.args);
         // (As `keep_after_rewrite` keeps its plan: through it, 22 instructions more here.)
-        intention.deferred = Some(Deferred { plan, pc: 0, functor, args, goal, result });
+        intention.deferred = Some(Deferred { plan, pc: 0, atom, result });
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan);
@@ -100,32 +97,46 @@ impl Agent {
 
     /// Runs intention `id`'s kept plan: its goal posted as the step would post it, a tail
     /// call (the plan is done with it).
-    pub(super) fn run_deferred(&mut self, id: u64) {
+    pub(super) fn run_deferred(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
         let intention = self.intentions.get_mut(&id).expect("live intention");
-        let Deferred { functor, args, goal, result, .. } =
+        let Deferred { plan, pc, mut atom, result } =
             intention.deferred.take().expect("a kept plan");
         // What `passed_back` gives: the trigger as it stands, to a caller below.
-        let result = match result {
-            Some(result) => Some(result),
-            None if !intention.frames.is_empty() => Some(Term::compound(functor, args)),
-            None => {
-                crate::term::discard(args);
-                None
-            }
-        };
+        let trigger = (result.is_none() && !intention.frames.is_empty()).then(|| atom.to_term());
+        let goal = self.program.plans[plan as usize].kept_goal.as_ref().expect("a kept goal");
+        if !goal.rewrite(&mut atom) {
+            return self.run_as_frame(id, Deferred { plan, pc, atom, result }, env);
+        }
         intention.state = State::AwaitingPlan;
-        self.announce_goal(TriggerKind::Achieve, &goal);
+        self.announce_goal(TriggerKind::Achieve, &atom);
         let (op, kind, links) = (TriggerOp::Add, TriggerKind::Achieve, Box::new([]) as Box<[u32]>);
         let intention = NonZeroU64::new(id);
-        self.events.push_back(Event {
-            op,
-            kind,
-            atom: goal,
-            links,
-            intention,
-            result,
-            annots: None,
-        });
+        let result = result.or(trigger);
+        self.events.push_back(Event { op, kind, atom, links, intention, result, annots: None });
+        Ok(())
+    }
+
+    /// Runs `kept`, intention `id`'s kept plan whose goal is not a formula of constants
+    /// (`!g(X)` for an event `g(f(a))`), as its frame: pushed, its step run by the general
+    /// path.
+    #[cold]
+    fn run_as_frame(
+        &mut self,
+        id: u64,
+        kept: Deferred,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let frame = kept.into_frame(&self.program, &mut self.spare);
+        self.intentions.get_mut(&id).expect("live intention").frames.push(frame);
+        self.execute(id, env)
+    }
+
+    /// Whether plan `plan_id`'s kept goal (`Plan::kept_goal`), a formula of constants, is
+    /// within the size quota.
+    #[inline]
+    pub(super) fn kept_goal_fits(&self, plan_id: u32) -> bool {
+        let goal = self.program.plans[plan_id as usize].kept_goal.as_ref();
+        goal.is_some_and(|goal| self.flat_fits(goal.arity()))
     }
 
     /// Turns every kept plan into the frame it stands for, before something reads or changes

@@ -310,14 +310,9 @@ impl Agent {
     /// `atom` is the formula of the event the plan was selected for.
     fn after_first_step(&mut self, id: u64, mut frame: Frame, atom: Formula) {
         let plan = &self.program.plans[frame.plan as usize];
-        if plan.rewrite_then_goal
-            && frame.links.is_empty()
-            && let Some(Step::Achieve(goal)) = plan.body.get(1)
-            && let Some(goal) = flat_goal(goal, &frame.env)
-            && self.within_flat_quota(&goal)
-        {
+        if plan.rewrite_then_goal && frame.links.is_empty() && self.kept_goal_fits(frame.plan) {
             let Frame { plan, env, result, .. } = frame;
-            self.keep_after_rewrite(id, plan, atom, result, goal);
+            self.keep_after_rewrite(id, plan, atom, result);
             self.spare.keep(env);
             return;
         }
@@ -379,20 +374,25 @@ impl Agent {
         let Some(event) = self.events.front() else { return false };
         let Some(id) = event.intention() else { return false };
         let Some(plan_id) = self.shortcut_for(event) else { return false };
-        let Some(goal) = self.shortcut_goal(plan_id, &event.atom.args) else { return false };
+        if !self.kept_goal_fits(plan_id) {
+            return false;
+        }
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
         let has_caller = !intention.frames.is_empty();
-        intention.state = State::AwaitingPlan;
         let event = self.events.front_mut().expect("checked");
         // What `passed_back` gives: the trigger as it stands is the event's own formula.
-        if event.result.is_none() && has_caller {
-            event.result = Some(event.atom.to_term());
+        let trigger = (event.result.is_none() && has_caller).then(|| event.atom.to_term());
+        let goal = self.program.plans[plan_id as usize].kept_goal.as_ref().expect("fits");
+        if !goal.rewrite(&mut event.atom) {
+            return false;
         }
-        crate::term::discard(std::mem::replace(&mut event.atom.args, goal.args));
-        event.atom.functor = goal.functor;
+        if trigger.is_some() {
+            event.result = trigger;
+        }
         (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
+        intention.state = State::AwaitingPlan;
         self.events.rotate_left(1);
         self.check_depth(id, depth, plan_id);
         true
@@ -430,14 +430,6 @@ impl Agent {
         let key = (event.op, event.kind, event.atom.signature());
         let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
         Some((args, self.program.candidates(&key, first)))
-    }
-
-    /// The goal plan `plan_id`'s shortcut posts for an event with arguments `args`, if it is
-    /// within the size quota.
-    #[inline(always)]
-    pub(super) fn shortcut_goal(&self, plan_id: u32, args: &[Term]) -> Option<Formula> {
-        let shortcut = self.program.plans[plan_id as usize].shortcut.as_ref()?;
-        shortcut.goal(args).filter(|goal| self.within_flat_quota(goal))
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.

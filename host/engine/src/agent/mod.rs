@@ -651,8 +651,7 @@ impl Agent {
             return Ok(());
         };
         let Some(frame) = intention.frames.last().filter(|_| intention.deferred.is_none()) else {
-            self.run_deferred(id);
-            return Ok(());
+            return self.run_deferred(id, env);
         };
         let plan: &Plan = &self.program.plans[frame.plan as usize];
         // The usual steps read their term only to build a formula: no need to hold on to
