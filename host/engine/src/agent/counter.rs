@@ -94,7 +94,10 @@ impl Agent {
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        intention.deferred = Some(Deferred::after_first_step(plan_id, atom, result));
+        super::deferred::keep(
+            &mut intention.deferred,
+            Deferred::after_first_step(plan_id, atom, result),
+        );
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan_id);

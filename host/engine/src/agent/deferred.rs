@@ -69,6 +69,17 @@ impl Deferred {
     }
 }
 
+/// Puts `kept` in an intention's `slot`, empty but for a bug (an intention's kept plan is run
+/// or settled before the intention waits for another event), without the call to the drop
+/// glue an assignment makes (14 instructions a kept plan).
+#[inline(always)]
+pub(super) fn keep(slot: &mut Option<Deferred>, kept: Deferred) {
+    match slot {
+        None => *slot = Some(kept),
+        Some(old) => *old = kept,
+    }
+}
+
 impl Agent {
     /// Handles `event` by keeping its plan on the intention waiting for it, when the plan
     /// has a shortcut and the intention is not the one to run next (then it waits its turn,
@@ -88,17 +99,22 @@ impl Agent {
         let depth = intention.frames.len() + 1;
         let Event { atom, result, .. } = event;
         // (As `keep_after_rewrite` keeps its plan: through it, 22 instructions more here.)
-        intention.deferred = Some(Deferred { plan, pc: 0, atom, result });
+        keep(&mut intention.deferred, Deferred { plan, pc: 0, atom, result });
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan);
         Ok(Handled::Queued)
     }
 
-    /// Runs intention `id`'s kept plan: its goal posted as the step would post it, a tail
-    /// call (the plan is done with it).
-    pub(super) fn run_deferred(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        let intention = self.intentions.get_mut(&id).expect("live intention");
+    /// Runs intention `id`'s kept plan, the intention at position `at`: its goal posted as
+    /// the step would post it, a tail call (the plan is done with it).
+    pub(super) fn run_deferred(
+        &mut self,
+        id: u64,
+        at: usize,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let intention = self.intentions.at_mut(at);
         let Deferred { plan, pc, mut atom, result } =
             intention.deferred.take().expect("a kept plan");
         // What `passed_back` gives: the trigger as it stands, to a caller below.

@@ -43,6 +43,18 @@ impl Intentions {
         self.slots[slot].1.as_mut()
     }
 
+    /// Intention `id`, if it is live, and where it is: [`Intentions::at_mut`] finds it there
+    /// without a search, until the next insertion or removal.
+    pub fn find(&self, id: u64) -> Option<(usize, &Intention)> {
+        let slot = self.slot(id)?;
+        Some((slot, self.slots[slot].1.as_ref()?))
+    }
+
+    /// The intention at `position` ([`Intentions::find`]), to change.
+    pub fn at_mut(&mut self, position: usize) -> &mut Intention {
+        self.slots[position].1.as_mut().expect("a live intention's position")
+    }
+
     /// Whether intention `id` is live.
     pub fn contains_key(&self, id: &u64) -> bool {
         self.get(id).is_some()

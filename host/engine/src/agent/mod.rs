@@ -647,11 +647,11 @@ impl Agent {
 
     /// Runs the next step of intention `id`'s top plan.
     fn execute(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        let Some(intention) = self.intentions.get(&id) else {
+        let Some((at, intention)) = self.intentions.find(id) else {
             return Ok(());
         };
         let Some(frame) = intention.frames.last().filter(|_| intention.deferred.is_none()) else {
-            return self.run_deferred(id, env);
+            return self.run_deferred(id, at, env);
         };
         let plan: &Plan = &self.program.plans[frame.plan as usize];
         // The usual steps read their term only to build a formula: no need to hold on to
