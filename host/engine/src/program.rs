@@ -346,6 +346,19 @@ impl Program {
         program
     }
 
+    /// Takes the kept goal from every plan `forget` names, and with it the shortcut, the
+    /// counter step and [`Plan::rewrite_then_goal`] that rely on it.
+    pub(crate) fn forget_kept_goals(&mut self, forget: impl Fn(usize) -> bool) {
+        for (id, plan) in self.plans.iter_mut().enumerate() {
+            if plan.kept_goal.is_some() && forget(id) {
+                (plan.kept_goal, plan.shortcut, plan.counter) = (None, None, None);
+                plan.rewrite_then_goal = false;
+            }
+        }
+        self.has_shortcuts = self.plans.iter().any(|plan| plan.shortcut.is_some());
+        self.has_counters = self.plans.iter().any(|plan| plan.counter.is_some());
+    }
+
     /// The plans relevant to an event, in source order.
     pub fn relevant(&self, key: &TriggerKey) -> &[u32] {
         self.relevant_of(key).map_or(&[], |r| &self.lists[r.all.clone()])

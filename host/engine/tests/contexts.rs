@@ -672,6 +672,37 @@ fn a_kept_goal_that_is_not_all_constants_is_posted_as_the_general_path_posts_it(
     assert!(fast.iter().any(kept), "the loop's plan waits its turn");
 }
 
+/// Goals of two arguments posted by plans run straight from their events: kept for their
+/// turn (`+!v`), the event rewritten in place (`+!two`), a counter loop's (`+!churn`).
+const TWO_ARGUMENTS: &str = r#"
+c(0).
+!start.
+!one.
++!start <- !!w(0); !!w(1); !!w(2).
++!w(I) <- !v(I).
++!v(I) <- !cnt(I, 0).
++!cnt(I, K) : K < 5 <- !cnt(I, K + 1).
++!cnt(I, K) <- .print(cnt(I, K)).
++!one <- !two.
++!two <- !churn(0, 0).
++!churn(X, Y) : c(C) & C < 5 <- -+c(C + 1); !churn(X, Y).
++!churn(X, Y) <- .print(churned).
+"#;
+
+#[test]
+fn a_goal_over_the_size_quota_is_left_to_the_general_path_which_reports_it() {
+    let (fast, fault) = untraced_both_ways(TWO_ARGUMENTS, Quotas::default());
+    assert_eq!(fault, None);
+    for line in ["cnt(2,5)", "churned"] {
+        assert!(printed_in(&fast).contains(&line), "{line} in {:?}", printed_in(&fast));
+    }
+    // Two nodes a term at most: none of those goals fits.
+    let quotas = Quotas { term_nodes: 2, ..Quotas::default() };
+    let (_, fault) = untraced_both_ways(TWO_ARGUMENTS, quotas);
+    let fault = fault.expect("over the size quota");
+    assert!(fault.contains("limit of 2 nodes in one term"), "{fault}");
+}
+
 #[test]
 fn a_trigger_constant_that_is_an_equal_number_of_another_sign_leaves_the_general_path_to_decide() {
     // `+!z(0.0)` takes an event `z(-0.0)` (equal numbers): the frame shows the plan's own

@@ -29,7 +29,7 @@ impl Agent {
         let Some(id) = event.intention() else { return false };
         let Some(plan_id) = self.counter_for(event) else { return false };
         let step = self.program.plans[plan_id as usize].counter.as_ref().expect("selected");
-        if !self.kept_goal_fits(plan_id) || !self.rewritten_in_place(&step.rewrite) {
+        if !self.rewritten_in_place(&step.rewrite) {
             return false;
         }
         // Alone in its group, the belief rewritten is the one the context held for.

@@ -91,9 +91,6 @@ impl Agent {
         let plain = self.program.has_shortcuts && self.selection.is_none() && !self.detailed;
         let Some(id) = event.intention().filter(|_| plain) else { return Err(event) };
         let Some(plan) = self.shortcut_for(&event) else { return Err(event) };
-        if !self.kept_goal_fits(plan) {
-            return Err(event);
-        }
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
@@ -147,12 +144,15 @@ impl Agent {
         self.execute(id, env)
     }
 
-    /// Whether plan `plan_id`'s kept goal (`Plan::kept_goal`), a formula of constants, is
-    /// within the size quota.
-    #[inline]
-    pub(super) fn kept_goal_fits(&self, plan_id: u32) -> bool {
-        let goal = self.program.plans[plan_id as usize].kept_goal.as_ref();
-        goal.is_some_and(|goal| self.flat_fits(goal.arity()))
+    /// Leaves a kept goal (`Plan::kept_goal`) only to plans whose goal, a formula of
+    /// constants, is within the size quota, and with it their shortcuts and counter steps:
+    /// the others run by the general path, which reports the breach. (Checked once, so that
+    /// no kept plan needs to check it.)
+    pub(super) fn keep_only_goals_that_fit(&mut self) {
+        let fits: Vec<bool> = (self.program.plans.iter())
+            .map(|plan| plan.kept_goal.as_ref().is_none_or(|g| self.flat_fits(g.arity())))
+            .collect();
+        self.program.forget_kept_goals(|id| !fits[id]);
     }
 
     /// Turns every kept plan into the frame it stands for, before something reads or changes

@@ -310,7 +310,7 @@ impl Agent {
     /// `atom` is the formula of the event the plan was selected for.
     fn after_first_step(&mut self, id: u64, mut frame: Frame, atom: Formula) {
         let plan = &self.program.plans[frame.plan as usize];
-        if plan.rewrite_then_goal && frame.links.is_empty() && self.kept_goal_fits(frame.plan) {
+        if plan.rewrite_then_goal && frame.links.is_empty() {
             let Frame { plan, env, result, .. } = frame;
             self.keep_after_rewrite(id, plan, atom, result);
             self.spare.keep(env);
@@ -374,9 +374,6 @@ impl Agent {
         let Some(event) = self.events.front() else { return false };
         let Some(id) = event.intention() else { return false };
         let Some(plan_id) = self.shortcut_for(event) else { return false };
-        if !self.kept_goal_fits(plan_id) {
-            return false;
-        }
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
@@ -384,7 +381,7 @@ impl Agent {
         let event = self.events.front_mut().expect("checked");
         // What `passed_back` gives: the trigger as it stands is the event's own formula.
         let trigger = (event.result.is_none() && has_caller).then(|| event.atom.to_term());
-        let goal = self.program.plans[plan_id as usize].kept_goal.as_ref().expect("fits");
+        let goal = self.program.plans[plan_id as usize].kept_goal.as_ref().expect("a shortcut's");
         if !goal.rewrite(&mut event.atom) {
             return false;
         }

@@ -245,6 +245,7 @@ impl Agent {
             detailed: true,
             spare: Spare::default(),
         };
+        me.keep_only_goals_that_fit();
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
         for belief in me.program.beliefs.clone().into_iter().rev() {
