@@ -6,7 +6,6 @@
 use super::deferred::Deferred;
 use super::{Agent, Event, State};
 use crate::counter::CounterStep;
-use crate::term::Formula;
 
 impl Agent {
     /// Handles the event at the front of the queue as [`Agent::handle`] would, when the plan
@@ -37,8 +36,8 @@ impl Agent {
         if !self.knowledge.rewrite_lone_unheard(step.rewrite.signature(), write) {
             return false;
         }
-        let Event { atom, result, .. } = self.events.pop_front().expect("checked");
-        self.keep_after_rewrite(id, plan_id, atom, result);
+        let event = self.events.take_front().expect("checked");
+        self.keep_after_rewrite(id, plan_id, event);
         true
     }
 
@@ -46,7 +45,7 @@ impl Agent {
     /// candidate before it decided by its counter step or its shortcut (`crate::shortcut`)
     /// not to apply. `None` in every other case, which the general path decides.
     fn counter_for(&self, event: &Event) -> Option<u32> {
-        let (args, mut candidates) = self.ground_candidates(event)?;
+        let (args, mut candidates) = super::events::ground_candidates(&self.program, event)?;
         loop {
             let plan_id = candidates.next(&self.program)?;
             let plan = &self.program.plans[plan_id as usize];
@@ -81,23 +80,13 @@ impl Agent {
     }
 
     /// Intention `id` left as [`Agent::after_first_step`] leaves it when the plan is kept:
-    /// plan `plan_id`, chosen for an event of formula `atom` that carried `result`, kept,
-    /// queued to run.
+    /// plan `plan_id`, chosen for the event kept at `event`, kept, queued to run.
     #[inline(always)]
-    pub(super) fn keep_after_rewrite(
-        &mut self,
-        id: u64,
-        plan_id: u32,
-        atom: Formula,
-        result: Option<crate::Term>,
-    ) {
+    pub(super) fn keep_after_rewrite(&mut self, id: u64, plan_id: u32, event: super::queue::Place) {
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        super::deferred::keep(
-            &mut intention.deferred,
-            Deferred::after_first_step(plan_id, atom, result),
-        );
+        super::deferred::keep(&mut intention.deferred, Deferred::after_first_step(plan_id, event));
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan_id);

@@ -1,7 +1,8 @@
-//! A plan whose only step left posts a goal that depends on nothing but the event: the goal
-//! is built at once and kept on the intention, in place of the plan's frame, until the
-//! intention's turn comes and the goal is posted. No bindings kept, no frame pushed and
-//! popped. Two plans are kept so:
+//! A plan whose only step left posts a goal that depends on nothing but the event: the plan
+//! is kept on the intention, in place of its frame, with the event it was selected for left
+//! in its slot of the queue (`queue.rs`); when the intention's turn comes the goal is written
+//! over that event ([`Plan::kept_goal`](crate::program::Plan)), which is queued again. No
+//! bindings kept, no frame pushed and popped, no event copied. Two plans are kept so:
 //!
 //! - a plan with a shortcut (`crate::shortcut`) selected for an intention that waits its
 //!   turn (ten intentions looping, each a `+!cnt(I, K) : K < N <- !cnt(I, K + 1)`), before
@@ -16,13 +17,12 @@
 //! ([`Agent::settle_deferred`]), its trigger's variables bound (no later step reads any
 //! other). Nothing else reads a waiting intention's plans.
 
-use std::num::NonZeroU64;
-
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::{Agent, Environment, Event, Fault, Frame, Handled, State};
+use super::queue::{Events, Place};
+use super::{Agent, Environment, Fault, Frame, State};
 use crate::program::Program;
-use crate::term::{Formula, Term};
+use crate::term::Term;
 
 /// A plan selected and not yet run, kept on its intention in place of its frame.
 #[derive(Debug, Clone)]
@@ -30,40 +30,41 @@ pub(super) struct Deferred {
     pub plan: u32,
     /// The step the plan is at: its goal's.
     pub pc: usize,
-    /// The event's formula: the plan's trigger as it stands, turned into the goal when the
-    /// step runs ([`Goal::rewrite`](crate::shortcut::Goal)).
-    atom: Formula,
-    /// What the event carried back for a tail call (the frame's `result`).
-    result: Option<Term>,
+    /// The event the plan was selected for, kept in its slot of the queue (`queue.rs`):
+    /// its formula is the plan's trigger as it stands, turned into the goal when the step
+    /// runs ([`Goal::rewrite`](crate::shortcut::Goal)), and it carries what flows back for a
+    /// tail call (the frame's `result`).
+    event: Place,
 }
 
 impl Deferred {
     /// The plan's trigger as its bindings make it.
-    pub fn trigger(&self) -> Term {
-        self.atom.to_term()
+    pub fn trigger(&self, events: &Events) -> Term {
+        events.at(&self.event).atom.to_term()
     }
 
     /// A plan of [`Plan::rewrite_then_goal`](crate::program::Plan) whose first step was made,
-    /// selected for an event with formula `atom`, and what the event carried back for a tail
-    /// call.
-    pub fn after_first_step(plan: u32, atom: Formula, result: Option<Term>) -> Self {
-        Deferred { plan, pc: 1, atom, result }
+    /// selected for the event kept at `event`.
+    pub fn after_first_step(plan: u32, event: Place) -> Self {
+        Deferred { plan, pc: 1, event }
     }
 
-    /// The frame it stands for, the trigger's variables bound to the event's arguments.
-    fn into_frame(self, program: &Program, spare: &mut super::Spare) -> Frame {
+    /// The frame it stands for, the trigger's variables bound to the event's arguments; the
+    /// event's slot is freed.
+    fn into_frame(self, program: &Program, spare: &mut super::Spare, events: &mut Events) -> Frame {
         let plan = &program.plans[self.plan as usize];
+        let event = events.release(self.event);
         let mut bindings = spare.bindings(plan.vars as usize);
         match (&plan.shortcut, &plan.open_trigger) {
-            (Some(shortcut), _) => shortcut.bind(&self.atom.args, &mut bindings),
+            (Some(shortcut), _) => shortcut.bind(&event.atom.args, &mut bindings),
             (None, Some(slots)) => {
-                for (slot, arg) in slots.iter().zip(&self.atom.args) {
+                for (slot, arg) in slots.iter().zip(&event.atom.args) {
                     bindings[*slot as usize] = Some(arg.clone());
                 }
             }
             (None, None) => unreachable!("kept only for a plan whose trigger binds by position"),
         }
-        let mut frame = Frame::fresh(self.plan, bindings, Box::new([]), self.result);
+        let mut frame = Frame::fresh(self.plan, bindings, Box::new([]), event.result);
         frame.pc = self.pc;
         frame
     }
@@ -81,30 +82,32 @@ pub(super) fn keep(slot: &mut Option<Deferred>, kept: Deferred) {
 }
 
 impl Agent {
-    /// Handles `event` by keeping its plan on the intention waiting for it, when the plan
-    /// has a shortcut and the intention is not the one to run next (then it waits its turn,
-    /// queued, as it would with the frame pushed). Gives `event` back when not.
-    // The event moves in and, when not kept, back out by value: taken apart from a `&mut`
-    // instead, it cost concurrent 46 instructions a plan execution (854 against 808).
-    #[allow(clippy::result_large_err)]
-    pub(super) fn defer_by_shortcut(&mut self, event: Event) -> Result<Handled, Event> {
-        let plain = self.program.has_shortcuts && self.selection.is_none() && !self.detailed;
-        let Some(id) = event.intention().filter(|_| plain) else { return Err(event) };
-        let Some(plan) = self.shortcut_for(&event) else { return Err(event) };
+    /// Handles the event at the front of the queue by keeping its plan on the intention
+    /// waiting for it, when the plan has a shortcut and the intention is not the one to run
+    /// next (the caller checks that: then it waits its turn, queued, as it would with the
+    /// frame pushed). The event stays in its slot. Returns whether it did; when not, nothing
+    /// has changed.
+    pub(super) fn defer_by_shortcut(&mut self) -> bool {
+        if !self.program.has_shortcuts || self.selection.is_some() || self.detailed {
+            return false;
+        }
+        let Some(event) = self.events.front() else { return false };
+        let Some(id) = event.intention() else { return false };
+        let Some(plan) = super::events::shortcut_for(&self.program, event) else { return false };
+        let event = self.events.take_front().expect("checked");
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        let Event { atom, result, .. } = event;
-        // (As `keep_after_rewrite` keeps its plan: through it, 22 instructions more here.)
-        keep(&mut intention.deferred, Deferred { plan, pc: 0, atom, result });
+        keep(&mut intention.deferred, Deferred { plan, pc: 0, event });
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan);
-        Ok(Handled::Queued)
+        true
     }
 
     /// Runs intention `id`'s kept plan, the intention at position `at`: its goal posted as
-    /// the step would post it, a tail call (the plan is done with it).
+    /// the step would post it, a tail call (the plan is done with it). The goal is written
+    /// over the kept event, which is queued again.
     pub(super) fn run_deferred(
         &mut self,
         id: u64,
@@ -112,20 +115,25 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let intention = self.intentions.at_mut(at);
-        let Deferred { plan, pc, mut atom, result } =
-            intention.deferred.take().expect("a kept plan");
-        // What `passed_back` gives: the trigger as it stands, to a caller below.
-        let trigger = (result.is_none() && !intention.frames.is_empty()).then(|| atom.to_term());
+        let Deferred { plan, pc, event: place } = intention.deferred.take().expect("a kept plan");
+        let has_caller = !intention.frames.is_empty();
         let goal = self.program.plans[plan as usize].kept_goal.as_ref().expect("a kept goal");
-        if !goal.rewrite(&mut atom) {
-            return self.run_as_frame(id, Deferred { plan, pc, atom, result }, env);
+        let event = self.events.at_mut(&place);
+        // What `passed_back` gives: the trigger as it stands, to a caller below.
+        let trigger = (event.result.is_none() && has_caller).then(|| event.atom.to_term());
+        if !goal.rewrite(&mut event.atom) {
+            return self.run_as_frame(id, Deferred { plan, pc, event: place }, env);
         }
+        if trigger.is_some() {
+            event.result = trigger;
+        }
+        (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
         intention.state = State::AwaitingPlan;
-        self.announce_goal(TriggerKind::Achieve, &atom);
-        let (op, kind, links) = (TriggerOp::Add, TriggerKind::Achieve, Box::new([]) as Box<[u32]>);
-        let intention = NonZeroU64::new(id);
-        let result = result.or(trigger);
-        self.events.push_back(Event { op, kind, atom, links, intention, result, annots: None });
+        if self.detailed || !self.waiters.is_empty() {
+            let atom = self.events.at(&place).atom.clone();
+            self.announce_goal(TriggerKind::Achieve, &atom);
+        }
+        self.events.requeue(place);
         Ok(())
     }
 
@@ -139,7 +147,7 @@ impl Agent {
         kept: Deferred,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let frame = kept.into_frame(&self.program, &mut self.spare);
+        let frame = kept.into_frame(&self.program, &mut self.spare, &mut self.events);
         self.intentions.get_mut(&id).expect("live intention").frames.push(frame);
         self.execute(id, env)
     }
@@ -158,10 +166,10 @@ impl Agent {
     /// Turns every kept plan into the frame it stands for, before something reads or changes
     /// the intentions' stacks.
     pub(super) fn settle_deferred(&mut self) {
-        let (program, spare) = (&self.program, &mut self.spare);
+        let (program, spare, events) = (&self.program, &mut self.spare, &mut self.events);
         for intention in self.intentions.values_mut() {
             if let Some(deferred) = intention.deferred.take() {
-                intention.frames.push(deferred.into_frame(program, spare));
+                intention.frames.push(deferred.into_frame(program, spare, events));
             }
         }
     }

@@ -9,7 +9,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 use super::solve;
 use super::{Agent, Environment, Event, Failed, Fault, Frame, Handled, State, Trace, export};
 use crate::belief_base::{Annots, signature};
-use crate::program::{Compiled, Plan, Step, TriggerKey};
+use crate::program::{Compiled, Plan, Program, Step, TriggerKey};
 use crate::term::{Args, Formula, Term};
 use crate::unify::{Bindings, instantiate_flat_args, unify, unify_annots};
 
@@ -212,20 +212,14 @@ impl Agent {
     /// goes on will be the one this cycle runs a step of (nothing else is runnable, Jason's
     /// selection): then it is not queued, only to be taken off the queue again ([`Handled`]),
     /// and a plan whose whole body is one goal (`+!g(X) <- !h(X).`) runs that step at once,
-    /// without being pushed and popped.
+    /// without being pushed and popped. (When it is not, the cycle first tries to keep the
+    /// plan, [`Agent::defer_by_shortcut`].)
     pub(super) fn handle(
         &mut self,
         event: Event,
         next: bool,
         env: &mut dyn Environment,
     ) -> Result<Handled, Fault> {
-        let event = match next {
-            true => event,
-            false => match self.defer_by_shortcut(event) {
-                Ok(handled) => return Ok(handled),
-                Err(event) => event,
-            },
-        };
         let key = (event.op, event.kind, event.atom.signature());
         if let Some((plan_id, bindings)) =
             self.select(key, &event.atom.args, &event.links, event.annots.as_deref(), env)?
@@ -312,7 +306,15 @@ impl Agent {
         let plan = &self.program.plans[frame.plan as usize];
         if plan.rewrite_then_goal && frame.links.is_empty() {
             let Frame { plan, env, result, .. } = frame;
-            self.keep_after_rewrite(id, plan, atom, result);
+            let (op, kind, links, intention) = (
+                TriggerOp::Add,
+                TriggerKind::Achieve,
+                Box::new([]) as Box<[u32]>,
+                NonZeroU64::new(id),
+            );
+            let event = Event { op, kind, atom, links, intention, result, annots: None };
+            let event = self.events.keep(event);
+            self.keep_after_rewrite(id, plan, event);
             self.spare.keep(env);
             return;
         }
@@ -371,14 +373,13 @@ impl Agent {
     /// `handle` would have been given: the intention will run next, nothing is traced in
     /// detail and nobody waits for an event.
     pub(super) fn handle_by_shortcut(&mut self) -> bool {
-        let Some(event) = self.events.front() else { return false };
+        let Some(event) = self.events.front_mut() else { return false };
         let Some(id) = event.intention() else { return false };
-        let Some(plan_id) = self.shortcut_for(event) else { return false };
+        let Some(plan_id) = shortcut_for(&self.program, event) else { return false };
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
         let has_caller = !intention.frames.is_empty();
-        let event = self.events.front_mut().expect("checked");
         // What `passed_back` gives: the trigger as it stands is the event's own formula.
         let trigger = (event.result.is_none() && has_caller).then(|| event.atom.to_term());
         let goal = self.program.plans[plan_id as usize].kept_goal.as_ref().expect("a shortcut's");
@@ -390,43 +391,9 @@ impl Agent {
         }
         (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
         intention.state = State::AwaitingPlan;
-        self.events.rotate_left(1);
+        self.events.rotate_front_to_back();
         self.check_depth(id, depth, plan_id);
         true
-    }
-
-    /// The plan [`Agent::select`] would find for `event`, when the candidates' shortcuts
-    /// decide it: every candidate before it has a shortcut that says it does not apply, and it
-    /// has one that says it does. `None` in every other case, which the general path decides.
-    /// (The plan, not its goal too: a formula handed back from here, built and then moved,
-    /// made count 1.5 times slower on the wall clock for 10 fewer instructions.)
-    #[inline]
-    pub(super) fn shortcut_for(&self, event: &Event) -> Option<u32> {
-        let (args, mut candidates) = self.ground_candidates(event)?;
-        loop {
-            let plan_id = candidates.next(&self.program)?;
-            let shortcut = self.program.plans[plan_id as usize].shortcut.as_ref()?;
-            if shortcut.applies(args)? {
-                return Some(plan_id);
-            }
-        }
-    }
-
-    /// A ground event's arguments and its candidate plans, in the order [`Agent::select`]
-    /// tries them, for a fast path to decide by its plans' compiled forms; `None` for an
-    /// event with links, whose arguments may hold variables.
-    #[inline(always)]
-    pub(super) fn ground_candidates<'e>(
-        &self,
-        event: &'e Event,
-    ) -> Option<(&'e [Term], crate::program::Candidates)> {
-        if !event.links.is_empty() {
-            return None;
-        }
-        let args = &event.atom.args[..];
-        let key = (event.op, event.kind, event.atom.signature());
-        let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
-        Some((args, self.program.candidates(&key, first)))
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled.
@@ -536,6 +503,41 @@ impl Agent {
             self.notify_waiters(op, kind, &atom.to_term());
         }
     }
+}
+
+/// The plan [`Agent::select`] would find for `event` in `program`, when the candidates'
+/// shortcuts decide it: every candidate before it has a shortcut that says it does not apply,
+/// and it has one that says it does. `None` in every other case, which the general path
+/// decides. (A function of the program alone, so that a caller can hold the event it reads
+/// as it changes it. The plan, not its goal too: a formula handed back from here, built and
+/// then moved, made count 1.5 times slower on the wall clock for 10 fewer instructions.)
+#[inline]
+pub(super) fn shortcut_for(program: &Program, event: &Event) -> Option<u32> {
+    let (args, mut candidates) = ground_candidates(program, event)?;
+    loop {
+        let plan_id = candidates.next(program)?;
+        let shortcut = program.plans[plan_id as usize].shortcut.as_ref()?;
+        if shortcut.applies(args)? {
+            return Some(plan_id);
+        }
+    }
+}
+
+/// A ground event's arguments and its candidate plans in `program`, in the order
+/// [`Agent::select`] tries them, for a fast path to decide by its plans' compiled forms;
+/// `None` for an event with links, whose arguments may hold variables.
+#[inline(always)]
+pub(super) fn ground_candidates<'e>(
+    program: &Program,
+    event: &'e Event,
+) -> Option<(&'e [Term], crate::program::Candidates)> {
+    if !event.links.is_empty() {
+        return None;
+    }
+    let args = &event.atom.args[..];
+    let key = (event.op, event.kind, event.atom.signature());
+    let first = args.first().filter(|a| !matches!(a, Term::Var(_)));
+    Some((args, program.candidates(&key, first)))
 }
 
 /// What a plan replaced by a tail call (its `result`, `links` and `env`) passes back to its

@@ -64,6 +64,8 @@ impl Intentions {
     pub fn remove(&mut self, id: &u64) -> Option<Intention> {
         let slot = self.slot(*id)?;
         let removed = self.slots[slot].1.take()?;
+        // (Settled first, or its event's slot in the queue would never be freed.)
+        debug_assert!(removed.deferred.is_none(), "intention {id} ends with a kept plan");
         self.live -= 1;
         if self.slots.len() > 2 * self.live + 8 {
             self.slots.retain(|(_, i)| i.is_some());

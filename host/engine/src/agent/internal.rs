@@ -181,7 +181,7 @@ impl Agent {
             if let Some(kept) = &intention.deferred {
                 let plan = &self.program.plans[kept.plan as usize];
                 if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
-                    goals.push(kept.trigger());
+                    goals.push(kept.trigger(&self.events));
                 }
             }
         }

@@ -8,6 +8,7 @@ mod failure;
 mod intentions;
 mod interface;
 mod internal;
+mod queue;
 mod selection;
 mod solve;
 mod spare;
@@ -169,7 +170,7 @@ pub struct Agent {
     /// read: the solver's loop).
     matches: std::cell::Cell<usize>,
     program: Program,
-    events: VecDeque<Event>,
+    events: queue::Events,
     intentions: intentions::Intentions,
     runnable: VecDeque<u64>,
     /// Durative actions under way: ticket -> (intention, the action as traced).
@@ -229,7 +230,7 @@ impl Agent {
             breach: None,
             matches: Default::default(),
             program,
-            events: VecDeque::new(),
+            events: Default::default(),
             intentions: Default::default(),
             runnable: VecDeque::new(),
             pending_actions: BTreeMap::new(),
@@ -349,7 +350,8 @@ impl Agent {
                 stack: (intention.frames.iter().map(frame))
                     .chain(intention.deferred.as_ref().map(|kept| {
                         let plan = &self.program.plans[kept.plan as usize];
-                        let event = self.show_event(plan.op, plan.kind, &kept.trigger());
+                        let event =
+                            self.show_event(plan.op, plan.kind, &kept.trigger(&self.events));
                         FrameView { plan: kept.plan as usize, event, step: kept.pc }
                     }))
                     .collect(),
@@ -466,22 +468,23 @@ impl Agent {
         // ways it would be copied twice (a selection function choosing another moves it
         // to the front first).
         if let Some(i @ 1..) = event {
-            let chosen = self.events.remove(i).expect("a pending event");
-            self.events.push_front(chosen);
+            self.events.move_to_front(i);
         }
-        if event.is_some()
-            && let Some(event) = self.events.pop_front()
-        {
+        if event.is_some() && !self.events.is_empty() {
             // The intention the event's plan goes on is the one to run next when nothing
             // else is runnable (and no selection function decides).
             let next = self.runnable.is_empty() && atomic.is_none() && self.selection.is_none();
             worked = true;
-            match self.handle(event, next, env)? {
-                Handled::Queued => {}
-                Handled::Stepped => return self.check_quotas("").map(|()| true),
-                Handled::Next(id) => {
-                    self.execute(id, env)?;
-                    return self.check_quotas("").map(|()| true);
+            // When it is not, a plan with a shortcut is kept on it, its event left in place.
+            if next || !self.defer_by_shortcut() {
+                let event = self.events.pop_front().expect("checked");
+                match self.handle(event, next, env)? {
+                    Handled::Queued => {}
+                    Handled::Stepped => return self.check_quotas("").map(|()| true),
+                    Handled::Next(id) => {
+                        self.execute(id, env)?;
+                        return self.check_quotas("").map(|()| true);
+                    }
                 }
             }
         }
