@@ -36,7 +36,7 @@ pub use term::Term;
 /// Which plans of the agent `source` makes have what `has` looks for, in source order (for the
 /// unit tests of what is compiled at load).
 #[cfg(test)]
-pub(crate) fn plans_having(source: &str, has: impl Fn(&program::Plan) -> bool) -> Vec<bool> {
+pub(crate) fn plans_having<T>(source: &str, has: impl Fn(&program::Plan) -> T) -> Vec<T> {
     let program = profeta_syntax::parse_agent(source).expect("parses");
     let agent = Agent::new(&program).expect("a valid program");
     agent.program().plans.iter().map(has).collect()

@@ -46,6 +46,10 @@ enum TriggerArg {
 /// A goal a plan posts, built from values read by position (`template::Values`).
 #[derive(Debug, Clone)]
 pub(crate) enum Goal {
+    /// The trigger's own arguments with the integer at `at` increased by `by`
+    /// ([`Template::step_at`]): what a loop posts most (`!count(I + 1)` for `+!count(I)`,
+    /// `!cnt(I, K + 1)` for `+!cnt(I, K)`), written with one addition.
+    Step { functor: Sym, arity: usize, at: usize, by: i64 },
     /// A formula with arguments to fill in; `lone` is the one argument that changes when
     /// the goal is built from the trigger's own arguments, if only one does
     /// ([`Template::lone_change`]).
@@ -177,6 +181,12 @@ impl Goal {
             && template.arity() == plan.trigger.args().len()
         {
             *lone = template.lone_change();
+            if let Some(at) = *lone
+                && let Some(by) = template.step_at(at)
+            {
+                let (functor, arity) = (template.functor(), template.arity());
+                goal = Goal::Step { functor, arity, at, by };
+            }
         }
         Some(goal)
     }
@@ -186,6 +196,7 @@ impl Goal {
     pub(crate) fn arity(&self) -> usize {
         match self {
             Goal::Template { template, .. } => template.arity(),
+            Goal::Step { arity, .. } => *arity,
             Goal::Constant { args, .. } => args.len(),
         }
     }
@@ -198,6 +209,14 @@ impl Goal {
     #[inline(always)]
     pub(crate) fn rewrite(&self, atom: &mut Formula) -> bool {
         let args = match self {
+            // An integer argument that overflows, or is none, leaves the general path to say.
+            Goal::Step { functor, at, by, .. } => {
+                let Some(Term::Int(k)) = atom.args.get_mut(*at) else { return false };
+                let Some(next) = k.checked_add(*by) else { return false };
+                *k = next;
+                atom.functor = *functor;
+                return true;
+            }
             Goal::Template { template, lone: Some(at) } if template.arity() == atom.args.len() => {
                 if !template.rewrite_lone(*at, &mut atom.args) {
                     return false;
@@ -224,6 +243,7 @@ impl Goal {
     fn functor(&self) -> Sym {
         match self {
             Goal::Template { template, .. } => template.functor(),
+            Goal::Step { functor, .. } => *functor,
             Goal::Constant { functor, .. } => *functor,
         }
     }
@@ -281,5 +301,55 @@ mod tests {
         let (yes, no) = (true, false);
         let compiled = crate::plans_having(source, |plan| plan.shortcut.is_some());
         assert_eq!(compiled, [yes, yes, yes, yes, no, no, no, no, no, no, no, no]);
+    }
+
+    /// A loop's step goal (`!cnt(I, K + 1)` for `+!cnt(I, K)`) is written as one addition,
+    /// and gives what building the goal from its template gives; an integer that overflows
+    /// or a float gives nothing, for the general path to decide.
+    #[test]
+    fn a_step_goal_writes_what_its_template_builds() {
+        use super::Goal;
+        use crate::term::{Formula, Term};
+        let source = r#"
+            +!cnt(I, K) : K < 10 <- !cnt(I, K + 1).
+            +!down(K, I) <- !down(K - 2, I).
+            +!up(K) <- !other(3 + K).
+            +!swap(I, K) <- !swap(K + 1, I).
+        "#;
+        let steps = crate::plans_having(source, |plan| match &plan.kept_goal {
+            Some(Goal::Step { at, by, .. }) => Some((*at, *by)),
+            _ => None,
+        });
+        assert_eq!(steps, [Some((1, 1)), Some((0, -2)), Some((0, 3)), None]);
+        let templates = crate::plans_having(source, |plan| {
+            let goal = plan.kept_goal.clone().expect("a shortcut plan");
+            let template = match &plan.body[0] {
+                crate::program::Step::Achieve(goal) => goal.template.clone(),
+                _ => None,
+            };
+            (goal, template.expect("a template"))
+        });
+        for (goal, template) in templates.iter().take(3) {
+            let Goal::Step { at, by, .. } = goal else { unreachable!("checked above") };
+            let mut over = [Term::Int(0), Term::Int(0)];
+            over[*at] = Term::Int(if *by > 0 { i64::MAX } else { i64::MIN });
+            for (args, fits) in [([Term::Int(4), Term::Int(7)], true), (over, false)] {
+                let args = &args[..template.arity()];
+                let mut atom = Formula { functor: template.functor(), args: args.into() };
+                let written = goal.rewrite(&mut atom);
+                // The plan's own template reads its slots from bindings: the trigger's
+                // variables are its first slots, in order, here.
+                let bindings: crate::unify::Bindings = args.iter().cloned().map(Some).collect();
+                match written {
+                    true => assert_eq!(Some(atom.args), template.args(&bindings), "{goal:?}"),
+                    false => assert_eq!(&atom.args[..], args, "{goal:?}: left as it was"),
+                }
+                assert_eq!(written, fits, "{goal:?} on {args:?}: written unless it overflows");
+            }
+            let floats = [Term::Float(1.5), Term::Float(2.5)];
+            let args = floats[..template.arity()].into();
+            let mut atom = Formula { functor: template.functor(), args };
+            assert!(!goal.rewrite(&mut atom), "{goal:?} on floats");
+        }
     }
 }

@@ -122,6 +122,18 @@ impl Template {
         changes.next().is_none().then_some(at)
     }
 
+    /// The integer the part at position `at` adds to the argument at that same position
+    /// (`K + 1`, `1 + K`, `K - 1` at `K`'s position), if it is such a sum.
+    pub fn step_at(&self, at: usize) -> Option<i64> {
+        let Part::Arithmetic { functor, lhs, rhs } = self.parts.get(at)? else { return None };
+        let own = |operand: &Operand| matches!(operand, Operand::Slot(s) if *s as usize == at);
+        match (*functor, lhs, rhs) {
+            (op::ADD, x, Operand::Int(by)) | (op::ADD, Operand::Int(by), x) if own(x) => Some(*by),
+            (op::SUB, x, Operand::Int(by)) if own(x) => by.checked_neg(),
+            _ => None,
+        }
+    }
+
     /// [`Template::args`] read from `args` themselves ([`Values`] for `[Term]`) and written
     /// over them, when only position `at` changes ([`Template::lone_change`]): that one
     /// argument written, nothing built. False, with `args` as they were, where the part at

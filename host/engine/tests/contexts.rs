@@ -559,6 +559,9 @@ const SHORTCUTS: &str = r#"
 +!saw(X) <- .print(saw(X)).
 +!m(N) : N < 1 <- !m(1 mod N).
 +!m(X) <- .print(m(X)).
+!ov(9223372036854775806).
++!ov(N) : N > 9223372036854775805 <- !ov(N + 1).
++!ov(N) <- .print(ov(N)).
 "#;
 
 #[test]
@@ -575,6 +578,8 @@ fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
         assert!(printed.contains(&line), "{line} in {printed:?}");
     }
     assert!(printed.iter().any(|line| line.starts_with("m(1 mod 0")), "{printed:?}");
+    // Past the largest integer, the sum is the general path's (a float).
+    assert!(printed.iter().any(|line| line.starts_with("ov(9.2")), "{printed:?}");
 }
 
 #[test]
@@ -641,14 +646,19 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
 }
 
 /// Kept plans whose goal is not all constants once their turn comes: a compound argument
-/// that stays where it is, a value that is not a number (`1 mod 0`). A loop of two steps
+/// that stays where it is, a value that is not a number (`1 mod 0`), a sum past the largest
+/// integer. A loop of two steps
 /// keeps its intention runnable between them, so that their plans wait their turn, kept.
 const KEPT_UNBUILT: &str = r#"
 !b(0).
 !sp.
 !sq.
+!so.
 +!sp <- !p(f(a), 0).
 +!sq <- !q(0).
++!so <- !ov(9223372036854775806).
++!ov(N) : N > 9223372036854775805 <- !ov(N + 1).
++!ov(N) <- .print(ov(N)).
 +!b(N) : N < 9 <- X = N; !b(X + 1).
 +!b(N) <- .print(b(N)).
 +!p(X, N) : N < 3 <- !p(X, N + 1).
@@ -666,6 +676,7 @@ fn a_kept_goal_that_is_not_all_constants_is_posted_as_the_general_path_posts_it(
         assert!(printed.contains(&line), "{line} in {printed:?}");
     }
     assert!(printed.iter().any(|line| line.starts_with("q(1 mod 0")), "{printed:?}");
+    assert!(printed.iter().any(|line| line.starts_with("ov(9.2")), "{printed:?}");
     let kept = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
         views.iter().any(|v| v.stack.iter().any(|f| f.event == "+!q(0)"))
     };
