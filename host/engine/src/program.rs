@@ -179,6 +179,11 @@ pub struct Plan {
     /// kept on its intention in place of its frame until that step (`agent/deferred.rs`):
     /// set for a plan with a shortcut or a [`Plan::rewrite_then_goal`] one.
     pub(crate) kept_goal: Option<Goal>,
+    /// The first plan relevant to the kept goal's event (`+!count(I)` itself for `!count(I +
+    /// 1)`, `+!g_8` for `!g_8`), one more than its index: an event the kept goal posts is
+    /// tried on it first, without looking its plans up (if it applies, it is the first
+    /// candidate that does).
+    pub(crate) goal_first: Option<std::num::NonZeroU32>,
     /// The plan compiled to run straight from its event, if it has the shape
     /// (`crate::shortcut`).
     pub(crate) shortcut: Option<Shortcut>,
@@ -343,7 +348,30 @@ impl Program {
             let relevant = Relevant::new(&program.plans, &by_key[&key], &mut program.lists);
             program.index.insert(key.2.0, key, relevant);
         }
+        for id in 0..program.plans.len() {
+            program.plans[id].goal_first = program.goal_first(id);
+        }
         program
+    }
+
+    /// What [`Plan::goal_first`] says for plan `id`: the first candidate for a goal of
+    /// constants (`!h(5)` among `+!h(0)` .. `+!h(999)`: `+!h(5)`); for a goal built from the
+    /// event, the first relevant plan when none is keyed by a constant first argument (else
+    /// which comes first depends on the argument).
+    fn goal_first(&self, id: usize) -> Option<std::num::NonZeroU32> {
+        let goal = self.plans[id].kept_goal.as_ref()?;
+        let key = (TriggerOp::Add, TriggerKind::Achieve, (goal.functor(), goal.arity() as u32));
+        let first = match goal {
+            Goal::Constant { args, .. } => self.candidates(&key, args.first()).next(self)?,
+            _ => {
+                let relevant = self.relevant_of(&key)?;
+                if !relevant.by_first.is_empty() {
+                    return None;
+                }
+                *self.lists.get(relevant.all.start)?
+            }
+        };
+        std::num::NonZeroU32::new(first + 1)
     }
 
     /// Takes the kept goal from every plan `forget` names, and with it the shortcut, the
@@ -352,7 +380,7 @@ impl Program {
         for (id, plan) in self.plans.iter_mut().enumerate() {
             if plan.kept_goal.is_some() && forget(id) {
                 (plan.kept_goal, plan.shortcut, plan.counter) = (None, None, None);
-                plan.rewrite_then_goal = false;
+                (plan.rewrite_then_goal, plan.goal_first) = (false, None);
             }
         }
         self.has_shortcuts = self.plans.iter().any(|plan| plan.shortcut.is_some());
@@ -505,6 +533,7 @@ impl Compiler<'_> {
             atomic,
             source: plan.to_source(agent),
             kept_goal: None,
+            goal_first: None,
             shortcut: None,
             belief_context: None,
             rewrite_then_goal: false,

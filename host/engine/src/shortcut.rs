@@ -240,7 +240,8 @@ impl Goal {
         true
     }
 
-    fn functor(&self) -> Sym {
+    /// The goal's functor.
+    pub(crate) fn functor(&self) -> Sym {
         match self {
             Goal::Template { template, .. } => template.functor(),
             Goal::Step { functor, .. } => *functor,

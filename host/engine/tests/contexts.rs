@@ -714,6 +714,42 @@ fn a_goal_over_the_size_quota_is_left_to_the_general_path_which_reports_it() {
     assert!(fault.contains("limit of 2 nodes in one term"), "{fault}");
 }
 
+/// Goals whose first plan, known at load, does not apply: by its context (`+!a`), by its
+/// constant (`+!h(1)` for `!h(2)`), by a belief (`+!churn`), or for want of a shortcut
+/// (`+!h(1)`'s body is no goal). Alone, then taking turns with a loop of two steps.
+const FIRST_PLANS: &str = r#"
+c(0).
+!a(0).
+!h(0).
+!churn.
++!a(N) : N < 3 <- !a(N + 1).
++!a(N) <- .print(a(N)).
++!h(0) <- !h(1).
++!h(1) : 1 > 2 <- .print(never).
++!h(1) <- !h(2).
++!h(X) <- .print(h(X)).
++!churn : c(C) & C < 3 <- -+c(C + 1); !churn.
++!churn : c(C) <- .print(churned(C)).
+"#;
+
+#[test]
+fn an_event_tried_first_on_the_plan_its_goal_knew_is_selected_as_the_general_cycle_does() {
+    let busy = "!b(0).\n+!b(N) : N < 9 <- X = N; !b(X + 1).\n+!b(N).\n";
+    for source in [FIRST_PLANS.to_string(), format!("{busy}{FIRST_PLANS}")] {
+        let (fast, fault) = untraced_both_ways(&source, Quotas::default());
+        assert_eq!(fault, None);
+        let printed = printed_in(&fast);
+        for line in ["a(3)", "h(2)", "churned(3)"] {
+            assert!(printed.contains(&line), "{line} in {printed:?}");
+        }
+        // The last `!churn` tries `c(C)` twice, once for each plan, as the general cycle
+        // counts it: not once for the plan tried first and again in the lookup.
+        let quotas = Quotas { matches_per_cycle: 1, ..Quotas::default() };
+        let fault = untraced_both_ways(&source, quotas).1.expect("over the quota");
+        assert!(fault.contains("(2 in the context of `+!churn : c(C) <-"), "{fault}");
+    }
+}
+
 #[test]
 fn a_trigger_constant_that_is_an_equal_number_of_another_sign_leaves_the_general_path_to_decide() {
     // `+!z(0.0)` takes an event `z(-0.0)` (equal numbers): the frame shows the plan's own

@@ -45,6 +45,21 @@ impl Agent {
     /// candidate before it decided by its counter step or its shortcut (`crate::shortcut`)
     /// not to apply. `None` in every other case, which the general path decides.
     fn counter_for(&self, event: &Event) -> Option<u32> {
+        // The first plan relevant to the event, as the goal that posted it knew: no need to
+        // look them up. (When
+        // it does not hold, the beliefs it tried are not counted twice.)
+        if let Some(plan_id) = event.first_plan()
+            && event.links.is_empty()
+            && let Some(step) = &self.program.plans[plan_id as usize].counter
+        {
+            let (args, tried) = (&event.atom.args[..], self.matches.get());
+            if step.trigger.matches(args) == Some(true)
+                && self.counter_holds(step, args) == Some(true)
+            {
+                return Some(plan_id);
+            }
+            self.matches.set(tried);
+        }
         let (args, mut candidates) = super::events::ground_candidates(&self.program, event)?;
         loop {
             let plan_id = candidates.next(&self.program)?;

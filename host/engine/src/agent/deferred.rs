@@ -128,6 +128,7 @@ impl Agent {
             event.result = trigger;
         }
         (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
+        event.first_plan = self.program.plans[plan as usize].goal_first;
         intention.state = State::AwaitingPlan;
         if self.detailed || !self.waiters.is_empty() {
             let atom = self.events.at(&place).atom.clone();

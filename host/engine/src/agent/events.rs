@@ -69,6 +69,7 @@ impl Agent {
                 intention: intention.and_then(NonZeroU64::new),
                 result: None,
                 annots: Some(annots),
+                first_plan: None,
             };
             self.events.push_back(event);
         }
@@ -312,7 +313,8 @@ impl Agent {
                 Box::new([]) as Box<[u32]>,
                 NonZeroU64::new(id),
             );
-            let event = Event { op, kind, atom, links, intention, result, annots: None };
+            let event =
+                Event { op, kind, atom, links, intention, result, annots: None, first_plan: None };
             let event = self.events.keep(event);
             self.keep_after_rewrite(id, plan, event);
             self.spare.keep(env);
@@ -359,6 +361,7 @@ impl Agent {
             intention: NonZeroU64::new(id),
             result,
             annots: None,
+            first_plan: self.program.plans[plan_id as usize].goal_first,
         };
         self.announce_goal(event.kind, &event.atom);
         self.events.push_back(event);
@@ -390,6 +393,7 @@ impl Agent {
             event.result = trigger;
         }
         (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
+        event.first_plan = self.program.plans[plan_id as usize].goal_first;
         intention.state = State::AwaitingPlan;
         self.events.rotate_front_to_back();
         self.check_depth(id, depth, plan_id);
@@ -490,7 +494,16 @@ impl Agent {
         self.announce_goal(kind, &atom);
         let intention = NonZeroU64::new(id);
         let op = TriggerOp::Add;
-        self.events.push_back(Event { op, kind, atom, links, intention, result, annots });
+        self.events.push_back(Event {
+            op,
+            kind,
+            atom,
+            links,
+            intention,
+            result,
+            annots,
+            first_plan: None,
+        });
     }
 
     /// Traces a goal an intention posts, and shows it to the intentions waiting for one
@@ -513,6 +526,15 @@ impl Agent {
 /// then moved, made count 1.5 times slower on the wall clock for 10 fewer instructions.)
 #[inline]
 pub(super) fn shortcut_for(program: &Program, event: &Event) -> Option<u32> {
+    // The first plan relevant to the event, as the goal that posted it knew: no need to
+    // look them up.
+    if let Some(plan_id) = event.first_plan()
+        && event.links.is_empty()
+        && let Some(shortcut) = &program.plans[plan_id as usize].shortcut
+        && shortcut.applies(&event.atom.args) == Some(true)
+    {
+        return Some(plan_id);
+    }
     let (args, mut candidates) = ground_candidates(program, event)?;
     loop {
         let plan_id = candidates.next(program)?;

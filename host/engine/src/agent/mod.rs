@@ -54,12 +54,22 @@ struct Event {
     /// trigger may ask for; `None` for the agent's own `[source(self)]`, what most goals
     /// carry.
     annots: Option<Annots>,
+    /// A plan to try first, one more than its index: the first relevant to the event, as the
+    /// kept goal that posted it knew at load ([`Plan::goal_first`](crate::program::Plan)).
+    /// (Four bytes, in what would be the event's padding.)
+    first_plan: Option<std::num::NonZeroU32>,
 }
 
 impl Event {
     /// The intention waiting for the event, if it is internal.
     fn intention(&self) -> Option<u64> {
         self.intention.map(NonZeroU64::get)
+    }
+
+    /// The plan to try first ([`Event::first_plan`]).
+    #[inline(always)]
+    fn first_plan(&self) -> Option<u32> {
+        self.first_plan.map(|plan| plan.get() - 1)
     }
 }
 
@@ -392,7 +402,16 @@ impl Agent {
         self.notify_waiters(op, kind, &atom);
         let atom = formula;
         let links = links.into();
-        let event = Event { op, kind, atom, links, intention: None, result: None, annots };
+        let event = Event {
+            op,
+            kind,
+            atom,
+            links,
+            intention: None,
+            result: None,
+            annots,
+            first_plan: None,
+        };
         self.events.push_back(event);
     }
 

@@ -164,6 +164,7 @@ mod tests {
             intention: NonZeroU64::new(n as u64),
             result: None,
             annots: None,
+            first_plan: None,
         }
     }
 
