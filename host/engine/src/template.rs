@@ -356,16 +356,25 @@ mod tests {
     use crate::symbol::Symbols;
     use crate::unify::instantiate_flat_args;
 
+    /// The functor `f` and the atom `a` of the tests' formulas.
+    fn f_and_a() -> (Sym, Term) {
+        let mut symbols = Symbols::default();
+        (symbols.intern("f"), Term::Atom(symbols.intern("a")))
+    }
+
+    fn plus(x: Term, y: Term) -> Term {
+        Term::structure(op::ADD, vec![x, y])
+    }
+
+    fn modulo(x: Term, y: Term) -> Term {
+        Term::structure(op::MOD, vec![x, y])
+    }
+
     /// Every template's arguments against the general flat instantiation, in bindings that
     /// make each part simple or not.
     #[test]
     fn a_template_builds_what_flat_instantiation_builds() {
-        let mut symbols = Symbols::default();
-        let f = symbols.intern("f");
-        let a = Term::Atom(symbols.intern("a"));
-        let var = Term::Var;
-        let plus = |x: Term, y: Term| Term::structure(op::ADD, vec![x, y]);
-        let modulo = |x: Term, y: Term| Term::structure(op::MOD, vec![x, y]);
+        let ((f, a), var) = (f_and_a(), Term::Var);
         let formulas = [
             Term::structure(f, vec![plus(var(0), Term::Int(1))]),
             Term::structure(f, vec![var(0), plus(var(1), Term::Int(1)), a.clone()]),
@@ -397,12 +406,7 @@ mod tests {
     /// building it anew gives, the arguments left as they were where that gives nothing.
     #[test]
     fn a_lone_change_written_in_place_gives_what_building_gives() {
-        let mut symbols = Symbols::default();
-        let f = symbols.intern("f");
-        let a = Term::Atom(symbols.intern("a"));
-        let var = Term::Var;
-        let plus = |x: Term, y: Term| Term::structure(op::ADD, vec![x, y]);
-        let modulo = |x: Term, y: Term| Term::structure(op::MOD, vec![x, y]);
+        let ((f, a), var) = (f_and_a(), Term::Var);
         let compiled = |args: Vec<Term>| Template::compile(&Term::structure(f, args)).unwrap();
         let lone = [
             (compiled(vec![plus(var(0), Term::Int(1))]), 0),

@@ -372,7 +372,9 @@ fn a_replacement_is_heard_by_a_plan_or_a_waiting_intention() {
 }
 
 /// Each cycle's trace and intentions after it, and the fault that stopped the run.
-type Untraced = (Vec<(Vec<Trace>, Vec<profeta_engine::IntentionView>)>, Option<String>);
+/// What a cycle printed or warned, and the intentions after it.
+type Cycle = (Vec<Trace>, Vec<profeta_engine::IntentionView>);
+type Untraced = (Vec<Cycle>, Option<String>);
 
 /// Every cycle of `source` run without a detailed trace: what it printed or warned, and its
 /// intentions after the cycle; and the fault that stopped it, if any. With Jason's selection
@@ -404,6 +406,24 @@ fn untraced_both_ways(source: &str, quotas: Quotas) -> Untraced {
     let fast = untraced(source, quotas.clone(), false);
     assert_eq!(fast, untraced(source, quotas, true), "the fast paths against the general cycle");
     fast
+}
+
+/// The cycles of [`untraced_both_ways`] within the default quotas, checked to end without a
+/// fault having printed each of `lines`, and every line printed.
+fn printing_both_ways(source: &str, lines: &[&str]) -> (Vec<Cycle>, Vec<String>) {
+    let (fast, fault) = untraced_both_ways(source, Quotas::default());
+    assert_eq!(fault, None);
+    let printed: Vec<String> = printed_in(&fast).into_iter().map(String::from).collect();
+    for line in lines {
+        assert!(printed.iter().any(|p| p == line), "{line} in {printed:?}");
+    }
+    (fast, printed)
+}
+
+/// The fault that stops [`untraced_both_ways`] under `quotas`; `what` says which quota.
+fn fault_both_ways(source: &str, quotas: Quotas, what: &str) -> String {
+    let (_, fault) = untraced_both_ways(source, quotas);
+    fault.unwrap_or_else(|| panic!("over the {what} quota"))
 }
 
 /// Every line the cycles of an [`untraced`] run printed, in order.
@@ -478,8 +498,7 @@ fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
     assert!(fast.iter().any(kept), "{fast:?}");
     // It counts on its intention's stack: `+!w` above `+!go` is two.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (_, fault) = untraced_both_ways(KEPT_AFTER_REWRITES, quotas);
-    let fault = fault.expect("over the stack quota");
+    let fault = fault_both_ways(KEPT_AFTER_REWRITES, quotas, "stack");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
 }
 
@@ -571,12 +590,10 @@ fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
     // other kind against a trigger's constant, a belief event, a next goal with no value
     // (`1 mod 0`): each cycle prints, warns and leaves the intentions as with the shortcuts
     // off.
-    let (fast, fault) = untraced_both_ways(SHORTCUTS, Quotas::default());
-    assert_eq!(fault, None);
-    let printed = printed_in(&fast);
-    for line in ["counted(5)", "hopped(a)", "back", "fl(2.5)", "k(2)", "saw(4)"] {
-        assert!(printed.contains(&line), "{line} in {printed:?}");
-    }
+    let (_, printed) = printing_both_ways(
+        SHORTCUTS,
+        &["counted(5)", "hopped(a)", "back", "fl(2.5)", "k(2)", "saw(4)"],
+    );
     assert!(printed.iter().any(|line| line.starts_with("m(1 mod 0")), "{printed:?}");
     // Past the largest integer, the sum is the general path's (a float).
     assert!(printed.iter().any(|line| line.starts_with("ov(9.2")), "{printed:?}");
@@ -586,8 +603,7 @@ fn a_plan_run_straight_from_its_event_reasons_as_the_general_cycle_does() {
 fn a_plan_run_straight_from_its_event_meets_the_stack_quota_as_a_pushed_plan_does() {
     // `+!inner` runs on `+!caller`'s intention: two plans on its stack.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (_, fault) = untraced_both_ways(SHORTCUTS, quotas);
-    let fault = fault.expect("over the stack quota");
+    let fault = fault_both_ways(SHORTCUTS, quotas, "stack");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
     assert!(fault.contains("+!inner(N) : N < 3"), "{fault}");
 }
@@ -626,12 +642,10 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     // not pushed); the watcher finds those goals (`.intend`, `.desire`) and ends, fails and
     // drops them while they wait: the same output and intentions, cycle by cycle, as with the
     // shortcuts off.
-    let (fast, fault) = untraced_both_ways(TAKING_TURNS, Quotas::default());
-    assert_eq!(fault, None);
-    let printed = printed_in(&fast);
-    for line in ["intends(a)", "desires(b)", "dropped(c)", "watched(10)", "back(1)", "back(2)"] {
-        assert!(printed.contains(&line), "{line} in {printed:?}");
-    }
+    let (fast, printed) = printing_both_ways(
+        TAKING_TURNS,
+        &["intends(a)", "desires(b)", "dropped(c)", "watched(10)", "back(1)", "back(2)"],
+    );
     assert!(printed.iter().any(|l| l.starts_with("b_failed(")), "{printed:?}");
     assert!(!printed.iter().any(|l| l.ends_with("_done(40)")), "{printed:?}");
     let waiting = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
@@ -640,8 +654,7 @@ fn a_plan_kept_for_its_turn_is_seen_and_acted_on_as_its_frame_would_be() {
     assert!(fast.iter().any(waiting), "the loops' plans show while they wait");
     // A kept plan counts on its intention's stack: `+!inner` above `+!caller` is two.
     let quotas = Quotas { stack_depth: 1, ..Quotas::default() };
-    let (_, fault) = untraced_both_ways(TAKING_TURNS, quotas);
-    let fault = fault.expect("over the stack quota");
+    let fault = fault_both_ways(TAKING_TURNS, quotas, "stack");
     assert!(fault.contains("plans on an intention's stack (2 in intention"), "{fault}");
 }
 
@@ -669,12 +682,7 @@ const KEPT_UNBUILT: &str = r#"
 
 #[test]
 fn a_kept_goal_that_is_not_all_constants_is_posted_as_the_general_path_posts_it() {
-    let (fast, fault) = untraced_both_ways(KEPT_UNBUILT, Quotas::default());
-    assert_eq!(fault, None);
-    let printed = printed_in(&fast);
-    for line in ["p(f(a),3)", "b(9)"] {
-        assert!(printed.contains(&line), "{line} in {printed:?}");
-    }
+    let (fast, printed) = printing_both_ways(KEPT_UNBUILT, &["p(f(a),3)", "b(9)"]);
     assert!(printed.iter().any(|line| line.starts_with("q(1 mod 0")), "{printed:?}");
     assert!(printed.iter().any(|line| line.starts_with("ov(9.2")), "{printed:?}");
     let kept = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
@@ -702,15 +710,10 @@ c(0).
 
 #[test]
 fn a_goal_over_the_size_quota_is_left_to_the_general_path_which_reports_it() {
-    let (fast, fault) = untraced_both_ways(TWO_ARGUMENTS, Quotas::default());
-    assert_eq!(fault, None);
-    for line in ["cnt(2,5)", "churned"] {
-        assert!(printed_in(&fast).contains(&line), "{line} in {:?}", printed_in(&fast));
-    }
+    printing_both_ways(TWO_ARGUMENTS, &["cnt(2,5)", "churned"]);
     // Two nodes a term at most: none of those goals fits.
     let quotas = Quotas { term_nodes: 2, ..Quotas::default() };
-    let (_, fault) = untraced_both_ways(TWO_ARGUMENTS, quotas);
-    let fault = fault.expect("over the size quota");
+    let fault = fault_both_ways(TWO_ARGUMENTS, quotas, "size");
     assert!(fault.contains("limit of 2 nodes in one term"), "{fault}");
 }
 
@@ -736,16 +739,11 @@ c(0).
 fn an_event_tried_first_on_the_plan_its_goal_knew_is_selected_as_the_general_cycle_does() {
     let busy = "!b(0).\n+!b(N) : N < 9 <- X = N; !b(X + 1).\n+!b(N).\n";
     for source in [FIRST_PLANS.to_string(), format!("{busy}{FIRST_PLANS}")] {
-        let (fast, fault) = untraced_both_ways(&source, Quotas::default());
-        assert_eq!(fault, None);
-        let printed = printed_in(&fast);
-        for line in ["a(3)", "h(2)", "churned(3)"] {
-            assert!(printed.contains(&line), "{line} in {printed:?}");
-        }
+        printing_both_ways(&source, &["a(3)", "h(2)", "churned(3)"]);
         // The last `!churn` tries `c(C)` twice, once for each plan, as the general cycle
         // counts it: not once for the plan tried first and again in the lookup.
         let quotas = Quotas { matches_per_cycle: 1, ..Quotas::default() };
-        let fault = untraced_both_ways(&source, quotas).1.expect("over the quota");
+        let fault = fault_both_ways(&source, quotas, "beliefs tried");
         assert!(fault.contains("(2 in the context of `+!churn : c(C) <-"), "{fault}");
     }
 }
