@@ -25,7 +25,7 @@ use crate::program::Program;
 use crate::term::Term;
 
 /// A plan selected and not yet run, kept on its intention in place of its frame.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub(super) struct Deferred {
     pub plan: u32,
     /// The step the plan is at: its goal's.

@@ -159,7 +159,7 @@ pub struct Clock {
     pub nanos: i64,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 struct Intention {
     frames: Vec<Frame>,
     state: State,

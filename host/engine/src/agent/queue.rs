@@ -21,8 +21,9 @@ pub(super) struct Events {
 }
 
 /// The slot of an event taken off the queue and kept ([`Events::take_front`]), until it is
-/// queued again ([`Events::requeue`]) or released ([`Events::release`]).
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// queued again ([`Events::requeue`]) or released ([`Events::release`]). Not `Clone`: one
+/// owner, the kept plan, for each kept slot.
+#[derive(Debug)]
 pub(super) struct Place(u32);
 
 impl Events {
