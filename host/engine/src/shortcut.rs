@@ -8,7 +8,7 @@
 //! a frame (`agent/deferred.rs`). No bindings, no frame pushed and popped.
 //!
 //! Everything here is compiled with the plan's variables renumbered to the positions of the
-//! trigger's arguments, and read from the event's arguments through [`Values`] for `[Term]`.
+//! trigger's arguments, and read from the event's arguments through [`Values`](crate::template::Values) for `[Term]`.
 
 use crate::program::{Literal, Plan, Step};
 use crate::symbol::{Sym, op};

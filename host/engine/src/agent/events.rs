@@ -301,7 +301,7 @@ impl Agent {
 
     /// Leaves intention `id` at the second step of `frame`, whose first was made
     /// ([`Agent::first_step_rewritten`]), queued: the plan kept with its goal built when the
-    /// goal is all that is left ([`Deferred::after_first_step`]), else the frame pushed.
+    /// goal is all that is left ([`Deferred::after_first_step`](super::deferred::Deferred::after_first_step)), else the frame pushed.
     /// `atom` is the formula of the event the plan was selected for.
     fn after_first_step(&mut self, id: u64, mut frame: Frame, atom: Formula) {
         let plan = &self.program.plans[frame.plan as usize];
