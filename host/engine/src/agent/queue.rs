@@ -199,4 +199,78 @@ mod tests {
         assert_eq!(events.release(kept).atom.functor.0, 5);
         assert_eq!((events.len(), events.front().map(|e| e.atom.functor.0)), (3, Some(6)));
     }
+
+    /// Ten thousand operations drawn by a seeded generator, against a plain queue of events
+    /// (a kept event is out of the queue until it is queued again, last): the same events in
+    /// the same order after each, and never more slots than events at the peak.
+    #[test]
+    fn events_behave_as_a_plain_queue_under_any_sequence() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut draw = |n: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % n
+        };
+        let (mut events, mut model) = (Events::default(), std::collections::VecDeque::new());
+        let mut kept: Vec<(Place, u32)> = Vec::new();
+        let (mut next, mut peak) = (0, 0);
+        for _ in 0..10_000 {
+            match draw(8) {
+                0..=2 => {
+                    next += 1;
+                    events.push_back(event(next));
+                    model.push_back(next);
+                }
+                3 => assert_eq!(events.pop_front().map(|e| e.atom.functor.0), model.pop_front()),
+                4 => {
+                    if let Some(place) = events.take_front() {
+                        let n = model.pop_front().expect("the same length");
+                        assert_eq!(events.at(&place).atom.functor.0, n);
+                        kept.push((place, n));
+                    }
+                }
+                5 if !kept.is_empty() => {
+                    let (place, n) = kept.swap_remove(draw(kept.len() as u64) as usize);
+                    if draw(2) == 0 {
+                        events.requeue(place);
+                        model.push_back(n);
+                    } else {
+                        assert_eq!(events.release(place).atom.functor.0, n);
+                    }
+                }
+                6 if !model.is_empty() => {
+                    let i = draw(model.len() as u64) as usize;
+                    events.move_to_front(i);
+                    let n = model.remove(i).expect("in range");
+                    model.push_front(n);
+                }
+                7 => {
+                    let odd = draw(2) == 0;
+                    events.retain_mut(|e| {
+                        (e.atom.functor.0 % 2 == 1) == odd || e.atom.functor.0 % 3 == 0
+                    });
+                    model.retain(|n| (n % 2 == 1) == odd || n % 3 == 0);
+                }
+                _ => {
+                    events.rotate_front_to_back();
+                    model.rotate_left(model.len().min(1));
+                }
+            }
+            assert_eq!(functors(&events), Vec::from(model.clone()));
+            assert_eq!(events.len(), model.len());
+            peak = peak.max(model.len() + kept.len());
+            assert!(
+                events.slots.len() <= peak,
+                "{} slots for at most {peak} events",
+                events.slots.len()
+            );
+            let free = events.free.len();
+            assert_eq!(
+                events.slots.len(),
+                model.len() + kept.len() + free,
+                "every slot accounted for"
+            );
+        }
+    }
 }
