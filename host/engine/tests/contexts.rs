@@ -14,7 +14,8 @@
 //! over its trigger's variables, run straight from its event when nothing is traced, or kept
 //! on an intention that waits its turn in place of its frame, must leave every cycle's output
 //! and intentions as the general cycle does, also when other intentions look for its goal or
-//! end, fail or drop it.
+//! end, fail or drop it. Last, 200 programs drawn from loops of those kinds by a seeded
+//! generator are run both ways, within the default quotas and small ones.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
@@ -371,9 +372,9 @@ fn a_replacement_is_heard_by_a_plan_or_a_waiting_intention() {
     assert!(printed.contains(&"four".to_string()), "{printed:?}");
 }
 
-/// Each cycle's trace and intentions after it, and the fault that stopped the run.
 /// What a cycle printed or warned, and the intentions after it.
 type Cycle = (Vec<Trace>, Vec<profeta_engine::IntentionView>);
+/// Each cycle's trace and intentions after it, and the fault that stopped the run.
 type Untraced = (Vec<Cycle>, Option<String>);
 
 /// Every cycle of `source` run without a detailed trace: what it printed or warned, and its
@@ -803,4 +804,125 @@ fn a_belief_change_made_by_an_intention_dropped_before_its_plan_runs_is_still_re
     let (fast, fault) = untraced_both_ways(source, Quotas::default());
     assert_eq!(fault, None);
     assert_eq!(printed_in(&fast), ["dropped", "seen(1)"]);
+}
+
+/// A generator of small programs for [`fast_paths_decide_what_the_general_cycle_decides`]:
+/// xorshift with a fixed seed, so that every run draws the same programs.
+struct Draw(u64);
+
+impl Draw {
+    fn below(&mut self, n: u64) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0 % n
+    }
+
+    fn pick<'a>(&mut self, choices: &[&'a str]) -> &'a str {
+        choices[self.below(choices.len() as u64) as usize]
+    }
+}
+
+/// One loop of the kinds the fast paths take, its plans named by `n`, and how it is started:
+/// steps over one or two integers (up, down, by more than one; from a float too, which the
+/// fast paths leave to the general one, and past a float that stays and is compared), chains of constant goals,
+/// plans of one functor keyed by their first argument, counter loops over a belief, loops of
+/// two steps that keep their intention runnable, and callers waiting for a loop's result.
+fn drawn_loop(draw: &mut Draw, n: usize) -> (String, String) {
+    let bound = 2 + draw.below(10);
+    let by = draw.pick(&["1", "2", "3"]);
+    match draw.below(8) {
+        0 => (
+            format!("+!p{n}(K) : K < {bound} <- !p{n}(K + {by}).\n+!p{n}(K) <- .print(p{n}(K)).\n"),
+            format!("!p{n}({})", draw.pick(&["0", "0.5", "-1"])),
+        ),
+        1 => (
+            format!(
+                "+!q{n}(I, K) : K > 0 <- !q{n}(I, K - {by}).\n+!q{n}(I, K) <- .print(q{n}(I, K)).\n"
+            ),
+            format!("!q{n}({n}, {bound})"),
+        ),
+        2 => {
+            let chain: String =
+                (0..bound).map(|i| format!("+!g{n}_{i} <- !g{n}_{}.\n", i + 1)).collect();
+            (format!("{chain}+!g{n}_{bound} <- .print(g{n}).\n"), format!("!g{n}_0"))
+        }
+        3 => (
+            format!(
+                "+!h{n}(0) <- !h{n}(1).\n+!h{n}(1) : {bound} < 3 <- .print(h{n}(one)).\n\
+                 +!h{n}(1) <- !h{n}(2).\n+!h{n}(X) : X < {bound} <- !h{n}(X + 1).\n\
+                 +!h{n}(X) <- .print(h{n}(X)).\n"
+            ),
+            format!("!h{n}(0)"),
+        ),
+        4 => (
+            format!(
+                "c{n}(0).\n+!c{n} : c{n}(C) & C < {bound} <- -+c{n}(C + 1); !c{n}.\n\
+                 +!c{n} : c{n}(C) <- .print(c{n}(C)).\n"
+            ),
+            format!("!c{n}"),
+        ),
+        5 => (
+            format!(
+                "+!b{n}(N) : N < {bound} <- X = N; !b{n}(X + {by}).\n+!b{n}(N) <- .print(b{n}(N)).\n"
+            ),
+            format!("!b{n}(0)"),
+        ),
+        6 => (
+            format!(
+                "+!m{n}(X, K) : X < 3 & K < {bound} <- !m{n}(X, K + 1).\n\
+                 +!m{n}(X, K) <- .print(m{n}(X, K)).\n"
+            ),
+            format!("!m{n}({}, 0)", draw.pick(&["1", "0.5"])),
+        ),
+        _ => (
+            format!(
+                "+!k{n} <- !r{n}(0); .print(back{n}).\n+!r{n}(K) : K < {bound} <- !r{n}(K + 1).\n\
+                 +!r{n}(K).\n"
+            ),
+            format!("!k{n}"),
+        ),
+    }
+}
+
+/// Programs of two to five such loops, each started as an initial goal, as a new intention
+/// (`!!`) or as a subgoal of a starter, run within the default quotas and within small ones:
+/// the fast paths (shortcuts, kept plans, counter steps, first plans known at load) must give
+/// every cycle's output, intentions and fault as the general cycle does.
+#[test]
+fn fast_paths_decide_what_the_general_cycle_decides() {
+    let mut draw = Draw(0x2545_f491_4f6c_dd1d);
+    let (mut cycles, mut faults) = (0, 0);
+    for program in 0..200 {
+        let (mut source, mut starts) = (String::new(), Vec::new());
+        for n in 0..2 + draw.below(4) as usize {
+            let (plans, start) = drawn_loop(&mut draw, n);
+            source.push_str(&plans);
+            starts.push(start);
+        }
+        let mut starter = Vec::new();
+        for start in &starts {
+            match draw.below(3) {
+                0 => source.push_str(&format!("{start}.\n")),
+                1 => starter.push(format!("!{start}")),
+                _ => starter.push(start.clone()),
+            }
+        }
+        if !starter.is_empty() {
+            source.push_str(&format!("!start.\n+!start <- {}.\n", starter.join("; ")));
+        }
+        let quotas = match draw.below(4) {
+            0 => Quotas { matches_per_cycle: 1 + draw.below(3) as usize, ..Quotas::default() },
+            1 => Quotas { stack_depth: 1 + draw.below(3) as usize, ..Quotas::default() },
+            2 => Quotas { term_nodes: 2 + draw.below(2) as usize, ..Quotas::default() },
+            _ => Quotas::default(),
+        };
+        let (run, fault) = std::panic::catch_unwind(|| untraced_both_ways(&source, quotas.clone()))
+            .unwrap_or_else(|_| panic!("program {program} ({quotas:?}):\n{source}"));
+        cycles += run.len();
+        faults += usize::from(fault.is_some());
+    }
+    // Most run to their end, some meet a quota on the way.
+    assert!(cycles > 5_000, "the programs ran: {cycles} cycles");
+    assert!((20..=150).contains(&faults), "{faults} of 200 stopped by a quota");
 }

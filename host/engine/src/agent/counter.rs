@@ -46,8 +46,7 @@ impl Agent {
     /// not to apply. `None` in every other case, which the general path decides.
     fn counter_for(&self, event: &Event) -> Option<u32> {
         // The first plan relevant to the event, as the goal that posted it knew: no need to
-        // look them up. (When
-        // it does not hold, the beliefs it tried are not counted twice.)
+        // look them up. (When it does not hold, the beliefs it tried are not counted twice.)
         if let Some(plan_id) = event.first_plan()
             && event.links.is_empty()
             && let Some(step) = &self.program.plans[plan_id as usize].counter
