@@ -15,7 +15,8 @@
 //! on an intention that waits its turn in place of its frame, must leave every cycle's output
 //! and intentions as the general cycle does, also when other intentions look for its goal or
 //! end, fail or drop it. Last, 200 programs drawn from loops of those kinds by a seeded
-//! generator are run both ways, within the default quotas and small ones.
+//! generator, some with a watcher that drops, ends or fails another loop's goal, are run both
+//! ways, within the default quotas and small ones.
 
 use profeta_engine::{
     ActionRequest, Agent, Environment, Fault, JasonSelection, Knowledge, Outcome, Quotas, Term,
@@ -885,44 +886,80 @@ fn drawn_loop(draw: &mut Draw, n: usize) -> (String, String) {
     }
 }
 
-/// Programs of two to five such loops, each started as an initial goal, as a new intention
-/// (`!!`) or as a subgoal of a starter, run within the default quotas and within small ones:
-/// the fast paths (shortcuts, kept plans, counter steps, first plans known at load) must give
-/// every cycle's output, intentions and fault as the general cycle does.
+/// A loop named `n` that, at a step of its own, looks for the goal `target` (a loop's start,
+/// `!p0(0)`, read as `p0(_)`) with `.intend` and drops, ends or fails it: the kept plans of
+/// every intention are settled into frames first, and a dropped intention's events leave the
+/// queue.
+fn drawn_watcher(draw: &mut Draw, n: usize, target: &str) -> (String, String) {
+    let name = target.trim_start_matches('!');
+    let functor = name.split('(').next().expect("a name");
+    let arity = name.matches(',').count() + usize::from(name.contains('('));
+    let args = vec!["_"; arity].join(", ");
+    let goal = if arity == 0 { functor.to_string() } else { format!("{functor}({args})") };
+    let act = draw.pick(&[".drop_intention", ".succeed_goal", ".fail_goal"]);
+    let (at, bound) = (draw.below(6), 6 + draw.below(6));
+    let plans = format!(
+        "+!w{n}(K) : K == {at} & .intend({goal}) <- .print(intends({functor})); {act}({goal}); \
+         !w{n}(K + 1).\n+!w{n}(K) : K < {bound} <- !w{n}(K + 1).\n+!w{n}(K) <- .print(w{n}).\n"
+    );
+    (plans, format!("!w{n}(0)"))
+}
+
+/// A program of two to five drawn loops, half the time with a watcher of one of them, each
+/// started as an initial goal, as a new intention (`!!`) or as a subgoal of a starter; and
+/// the quotas to run it within: the default ones, or a small beliefs-tried, stack or term
+/// quota.
+fn drawn_program(draw: &mut Draw) -> (String, Quotas) {
+    let (mut source, mut starts) = (String::new(), Vec::new());
+    let loops = 2 + draw.below(4) as usize;
+    for n in 0..loops {
+        let (plans, start) = drawn_loop(draw, n);
+        source.push_str(&plans);
+        starts.push(start);
+    }
+    if draw.below(2) == 0 {
+        let target = starts[draw.below(loops as u64) as usize].clone();
+        let (plans, start) = drawn_watcher(draw, loops, &target);
+        source.push_str(&plans);
+        starts.push(start);
+    }
+    let mut starter = Vec::new();
+    for start in &starts {
+        match draw.below(3) {
+            0 => source.push_str(&format!("{start}.\n")),
+            1 => starter.push(format!("!{start}")),
+            _ => starter.push(start.clone()),
+        }
+    }
+    if !starter.is_empty() {
+        source.push_str(&format!("!start.\n+!start <- {}.\n", starter.join("; ")));
+    }
+    let quotas = match draw.below(4) {
+        0 => Quotas { matches_per_cycle: 1 + draw.below(3) as usize, ..Quotas::default() },
+        1 => Quotas { stack_depth: 1 + draw.below(3) as usize, ..Quotas::default() },
+        2 => Quotas { term_nodes: 2 + draw.below(2) as usize, ..Quotas::default() },
+        _ => Quotas::default(),
+    };
+    (source, quotas)
+}
+
+/// 200 drawn programs ([`drawn_program`]): the fast paths (shortcuts, kept plans, counter
+/// steps, first plans known at load) must give every cycle's output, intentions and fault as
+/// the general cycle does.
 #[test]
 fn fast_paths_decide_what_the_general_cycle_decides() {
     let mut draw = Draw(0x2545_f491_4f6c_dd1d);
-    let (mut cycles, mut faults) = (0, 0);
+    let (mut cycles, mut faults, mut watched) = (0, 0, 0);
     for program in 0..200 {
-        let (mut source, mut starts) = (String::new(), Vec::new());
-        for n in 0..2 + draw.below(4) as usize {
-            let (plans, start) = drawn_loop(&mut draw, n);
-            source.push_str(&plans);
-            starts.push(start);
-        }
-        let mut starter = Vec::new();
-        for start in &starts {
-            match draw.below(3) {
-                0 => source.push_str(&format!("{start}.\n")),
-                1 => starter.push(format!("!{start}")),
-                _ => starter.push(start.clone()),
-            }
-        }
-        if !starter.is_empty() {
-            source.push_str(&format!("!start.\n+!start <- {}.\n", starter.join("; ")));
-        }
-        let quotas = match draw.below(4) {
-            0 => Quotas { matches_per_cycle: 1 + draw.below(3) as usize, ..Quotas::default() },
-            1 => Quotas { stack_depth: 1 + draw.below(3) as usize, ..Quotas::default() },
-            2 => Quotas { term_nodes: 2 + draw.below(2) as usize, ..Quotas::default() },
-            _ => Quotas::default(),
-        };
+        let (source, quotas) = drawn_program(&mut draw);
         let (run, fault) = std::panic::catch_unwind(|| untraced_both_ways(&source, quotas.clone()))
             .unwrap_or_else(|_| panic!("program {program} ({quotas:?}):\n{source}"));
         cycles += run.len();
         faults += usize::from(fault.is_some());
+        watched += usize::from(printed_in(&run).iter().any(|l| l.starts_with("intends(")));
     }
     // Most run to their end, some meet a quota on the way.
     assert!(cycles > 5_000, "the programs ran: {cycles} cycles");
     assert!((20..=150).contains(&faults), "{faults} of 200 stopped by a quota");
+    assert!(watched >= 10, "{watched} programs looked for another loop's goal");
 }
