@@ -192,7 +192,7 @@ pub struct Plan {
     pub(crate) belief_context: Option<BeliefContext>,
     /// Whether the body is a `-+b` with a template, then one goal over the trigger's
     /// variables (`-+counter(C + 1); !churn`), the trigger distinct variables: once the first
-    /// step is made, the goal can be built and kept on the intention in place of the frame
+    /// step is made, the plan can be kept on the intention in place of the frame
     /// (`agent/deferred.rs`).
     pub(crate) rewrite_then_goal: bool,
     /// The plan compiled to make its first step straight from its event, if it is a counter

@@ -1,10 +1,10 @@
 //! The first step of a counter loop (`crate::counter`) made straight from its event, when the
 //! cycle would handle the event and make that step at once: what `handle` leaves after
-//! selecting the plan, making its `-+` in place and keeping it on its intention with its goal
-//! built ([`Agent::after_first_step`]), without the bindings and the frame it goes through.
+//! selecting the plan, making its `-+` in place and keeping it on its intention
+//! ([`Agent::after_first_step`]), without the bindings and the frame it goes through.
 
 use super::deferred::Deferred;
-use super::{Agent, Event, State};
+use super::{Agent, Event};
 use crate::counter::CounterStep;
 
 impl Agent {
@@ -37,7 +37,7 @@ impl Agent {
             return false;
         }
         let event = self.events.take_front().expect("checked");
-        self.keep_after_rewrite(id, plan_id, event);
+        self.keep_plan(id, Deferred::after_first_step(plan_id, event));
         true
     }
 
@@ -91,18 +91,5 @@ impl Agent {
             }
         }
         Some(false)
-    }
-
-    /// Intention `id` left as [`Agent::after_first_step`] leaves it when the plan is kept:
-    /// plan `plan_id`, chosen for the event kept at `event`, kept, queued to run.
-    #[inline(always)]
-    pub(super) fn keep_after_rewrite(&mut self, id: u64, plan_id: u32, event: super::queue::Place) {
-        let intention = self.intentions.get_mut(&id).expect("the poster is live");
-        // The push would have checked the stack's depth with the frame on it.
-        let depth = intention.frames.len() + 1;
-        super::deferred::keep(&mut intention.deferred, Deferred::after_first_step(plan_id, event));
-        intention.state = State::Runnable;
-        self.runnable.push_back(id);
-        self.check_depth(id, depth, plan_id);
     }
 }

@@ -95,14 +95,21 @@ impl Agent {
         let Some(id) = event.intention() else { return false };
         let Some(plan) = super::events::shortcut_for(&self.program, event) else { return false };
         let event = self.events.take_front().expect("checked");
+        self.keep_plan(id, Deferred { plan, pc: 0, event });
+        true
+    }
+
+    /// Keeps `kept` on intention `id` in place of its frame, the intention queued to run.
+    #[inline(always)]
+    pub(super) fn keep_plan(&mut self, id: u64, kept: Deferred) {
+        let plan = kept.plan;
         let intention = self.intentions.get_mut(&id).expect("the poster is live");
         // The push would have checked the stack's depth with the frame on it.
         let depth = intention.frames.len() + 1;
-        keep(&mut intention.deferred, Deferred { plan, pc: 0, event });
+        keep(&mut intention.deferred, kept);
         intention.state = State::Runnable;
         self.runnable.push_back(id);
         self.check_depth(id, depth, plan);
-        true
     }
 
     /// Runs intention `id`'s kept plan, the intention at position `at`: its goal posted as
@@ -130,7 +137,8 @@ impl Agent {
         (event.op, event.kind, event.annots) = (TriggerOp::Add, TriggerKind::Achieve, None);
         event.first_plan = self.program.plans[plan as usize].goal_first;
         intention.state = State::AwaitingPlan;
-        if self.detailed || !self.waiters.is_empty() {
+        if self.announces() {
+            // (A copy: announcing reads the agent, which holds the event.)
             let atom = self.events.at(&place).atom.clone();
             self.announce_goal(TriggerKind::Achieve, &atom);
         }

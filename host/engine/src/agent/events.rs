@@ -300,7 +300,7 @@ impl Agent {
     }
 
     /// Leaves intention `id` at the second step of `frame`, whose first was made
-    /// ([`Agent::first_step_rewritten`]), queued: the plan kept with its goal built when the
+    /// ([`Agent::first_step_rewritten`]), queued: the plan kept, its event in place, when the
     /// goal is all that is left ([`Deferred::after_first_step`](super::deferred::Deferred::after_first_step)), else the frame pushed.
     /// `atom` is the formula of the event the plan was selected for.
     fn after_first_step(&mut self, id: u64, mut frame: Frame, atom: Formula) {
@@ -316,7 +316,7 @@ impl Agent {
             let event =
                 Event { op, kind, atom, links, intention, result, annots: None, first_plan: None };
             let event = self.events.keep(event);
-            self.keep_after_rewrite(id, plan, event);
+            self.keep_plan(id, super::deferred::Deferred::after_first_step(plan, event));
             self.spare.keep(env);
             return;
         }
@@ -442,7 +442,7 @@ impl Agent {
 
     /// Whether a flat goal is within the size quota (it is, unless the quota is tiny).
     #[inline]
-    pub(super) fn within_flat_quota(&self, atom: &Formula) -> bool {
+    fn within_flat_quota(&self, atom: &Formula) -> bool {
         self.flat_fits(atom.args.len())
     }
 
@@ -504,6 +504,13 @@ impl Agent {
             annots,
             first_plan: None,
         });
+    }
+
+    /// Whether [`Agent::announce_goal`] has anything to do: a detailed trace, or an
+    /// intention waiting for an event.
+    #[inline(always)]
+    pub(super) fn announces(&self) -> bool {
+        self.detailed || !self.waiters.is_empty()
     }
 
     /// Traces a goal an intention posts, and shows it to the intentions waiting for one
