@@ -3,7 +3,7 @@
 //! one belief the plan binds then integer comparisons, and a body of a `-+b` and one goal
 //! built from them (`+!churn : counter(C) & C < N <- -+counter(C + 1); !churn.`). The general
 //! cycle, when such a plan's intention runs next, selects it with bindings, makes the `-+` in
-//! place and keeps the plan on its intention with its goal built (`agent/deferred.rs`); here
+//! place and keeps the plan on its intention (`agent/deferred.rs`); here
 //! the same is done from the event's and the belief's arguments, read by position, with no
 //! bindings, no trail and no frame (`Agent::handle_by_counter`).
 //!
@@ -125,13 +125,13 @@ impl CounterStep {
             let Some(value) = self.rewrite.arg(0, &Joined { event, belief: args }) else {
                 return false;
             };
-            args[0] = value;
+            crate::term::overwrite(&mut args[0], value);
             return true;
         }
         match self.rewrite.args(&Joined { event, belief: args }) {
             Some(new) if new.len() == args.len() => {
                 for (arg, value) in args.iter_mut().zip(new) {
-                    *arg = value;
+                    crate::term::overwrite(arg, value);
                 }
                 true
             }

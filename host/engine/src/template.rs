@@ -95,7 +95,7 @@ impl Template {
             // The usual counter, `-+counter(C + 1)`: nothing built, one term written.
             ([part], [arg]) => match part.value(env) {
                 Some(value) => {
-                    *arg = value;
+                    overwrite(arg, value);
                     true
                 }
                 None => false,

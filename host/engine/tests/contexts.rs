@@ -489,10 +489,8 @@ third(0).
 
 #[test]
 fn a_plan_kept_after_its_first_step_reasons_as_its_frame_would() {
-    let (fast, fault) = untraced_both_ways(KEPT_AFTER_REWRITES, Quotas::default());
-    assert_eq!(fault, None);
-    let expected = ["w(4)", "v2(0)", "v2(1)", "v2(2)", "v_done", "end"];
-    assert_eq!(printed_in(&fast), expected);
+    let (fast, printed) = printing_both_ways(KEPT_AFTER_REWRITES, &[]);
+    assert_eq!(printed, ["w(4)", "v2(0)", "v2(1)", "v2(2)", "v_done", "end"]);
     // The kept plan shows as its frame at its second step.
     let kept = |(_, views): &(Vec<Trace>, Vec<profeta_engine::IntentionView>)| {
         views.iter().any(|v| v.stack.iter().any(|f| f.event == "+!w(2)" && f.step == 1))
@@ -536,10 +534,9 @@ mixed(1.0, 0).
 
 #[test]
 fn a_counter_step_made_from_its_event_reasons_as_the_general_cycle_does() {
-    let (fast, fault) = untraced_both_ways(COUNTERS, Quotas::default());
-    assert_eq!(fault, None);
+    let (_, printed) = printing_both_ways(COUNTERS, &[]);
     let expected = ["a(3)", "b(3)", "c(2)", "d(1)", "counted", "counted", "e", "f(1,12)", "end"];
-    assert_eq!(printed_in(&fast), expected);
+    assert_eq!(printed, expected);
     // The beliefs tried count towards their quota as the solver counts them, and the kept
     // plan on its intention's stack.
     for quotas in [
