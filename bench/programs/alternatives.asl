@@ -6,7 +6,7 @@
 kind(h).
 !start.
 +!start <- .nano_time(T0); +t0(T0); !run(0, 0).
-+!run(I, A) : I < 500000 <- !alt(I, X); !run(I + 1, A + X).
++!run(I, A) : I < 800000 <- !alt(I, X); !run(I + 1, A + X).
 +!run(I, A) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .print(done(alternatives, I, A)); .stopMAS.
 +!alt(I, X) : kind(a) <- X = 10.
 +!alt(I, X) : kind(b) & I >= 0 <- X = 20.

@@ -4,7 +4,7 @@
 // done(belief_chain, N, C, D): C = 1 (only e(N) is left), D = 0 (no f/1 left).
 !start.
 +!start <- .nano_time(T0); +t0(T0); +e(0).
-+e(N) : N < 15000 <- -e(N); !relay(N).
++e(N) : N < 18000 <- -e(N); !relay(N).
 +e(N) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .count(e(_), C); .count(f(_), D); .print(done(belief_chain, N, C, D)); .stopMAS.
 +!relay(N) <- +f(N).
 +f(N) <- -f(N); +e(N + 1).

@@ -7,7 +7,7 @@
 // recovered from .fail (ceil(N/3)), G = rounds recovered from no applicable plan.
 !start.
 +!start <- +fails(0, 0); .nano_time(T0); +t0(T0); !run(0, 0).
-+!run(R, A) : R < 100000 <- !top(R, A, B); !run(R + 1, B).
++!run(R, A) : R < 200000 <- !top(R, A, B); !run(R + 1, B).
 +!run(R, A) : fails(F, G) & t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .print(done(failure, R, A, F, G)); .stopMAS.
 +!top(R, A, B) <- !mid(R); B = A + 1.
 +!mid(R) <- !low(R).

@@ -12,7 +12,7 @@ pick(K) :- heavy(K) & K mod 2 == 0.
 +!start <- !mk(0); .nano_time(T0); +t0(T0); !run(0, 0).
 +!mk(K) : K < 300 <- +item(K, (7 * K) mod 100); !mk(K + 1).
 +!mk(K).
-+!run(R, S) : R < 2000 <- .findall(K, heavy(K), L); .count(light(_), C); .count(pick(_), P); !walk(L, 0, W); .length(L, N); !run(R + 1, S + W + N + C + P).
++!run(R, S) : R < 3000 <- .findall(K, heavy(K), L); .count(light(_), C); .count(pick(_), P); !walk(L, 0, W); .length(L, N); !run(R + 1, S + W + N + C + P).
 +!run(R, S) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .print(done(findall_rules, R, S)); .stopMAS.
 +!walk([K | T], A, W) <- !walk(T, A + K, W).
 +!walk([], A, W) <- W = A.

@@ -16,7 +16,7 @@ nb(X, Y, X, Y2) :- Y > 0 & Y2 = Y - 1.
 +!start <- !walls(0); .nano_time(T0); +t0(T0); !run(0, 0).
 +!walls(K) : K < 400 <- X = K mod 20; Y = K div 20; if (wall_at(X, Y)) { +wall(X, Y) }; !walls(K + 1).
 +!walls(K).
-+!run(R, A) : R < 40 <- .abolish(visited(_, _)); +visited(0, 0); !bfs([c(0, 0)], 0, D); !run(R + 1, A + D).
++!run(R, A) : R < 80 <- .abolish(visited(_, _)); +visited(0, 0); !bfs([c(0, 0)], 0, D); !run(R + 1, A + D).
 +!run(R, A) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .count(visited(_, _), V); .print(done(grid, R, A, A div R, V)); .stopMAS.
 +!bfs(F, D, Len) : .member(c(19, 19), F) <- Len = D.
 +!bfs([], D, Len) <- Len = -1.

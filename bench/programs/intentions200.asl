@@ -8,7 +8,7 @@
 +!spawn(I) : I < 200 <- !!w(I); !spawn(I + 1).
 +!spawn(I).
 +!w(I) <- !cnt(I, 0).
-+!cnt(I, K) : K < 25000 <- !cnt(I, K + 1).
++!cnt(I, K) : K < 35000 <- !cnt(I, K + 1).
 +!cnt(I, K) <- +finished(I, K); !check.
 @check[atomic] +!check : .count(finished(_, _), 200) & not reported & t0(T0) <- +reported; .nano_time(T1); .print(elapsed_ns(T1 - T0)); .findall(K, finished(_, K), L); .length(L, N); .min(L, Min); .max(L, Max); .print(done(intentions200, N, Min, Max)); .stopMAS.
 +!check.

@@ -6,7 +6,7 @@
 // the sum of the squares below 40, the first and the last element.
 !start.
 +!start <- +total(0); .nano_time(T0); +t0(T0); !run(0).
-+!run(R) : R < 3000 <-
++!run(R) : R < 6000 <-
     -+acc([]); -+i(0);
     while (i(I) & I < 40) { ?acc(L); .concat(L, [I * I], L2); -+acc(L2); -+i(I + 1) };
     ?acc(L);

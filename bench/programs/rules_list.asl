@@ -15,5 +15,5 @@ mem(X, [Y | _]) :- X = Y.
 mem(X, [_ | T]) :- mem(X, T).
 !start.
 +!start <- .nano_time(T0); +t0(T0); !run(0, 0).
-+!run(R, A) : R < 6000 & digits(L) & len(L, N) & sum(L, S) & last(L, X) & mem(7, L) & not mem(0, L) <- !run(R + 1, A + N + S + X).
++!run(R, A) : R < 10000 & digits(L) & len(L, N) & sum(L, S) & last(L, X) & mem(7, L) & not mem(0, L) <- !run(R + 1, A + N + S + X).
 +!run(R, A) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .print(done(rules_list, R, A)); .stopMAS.

@@ -7,6 +7,6 @@ val(3).
 twice(X, Y) :- Y = 2 * X.
 !start.
 +!start <- .nano_time(T0); +t0(T0); !run(0, 0).
-+!run(R, A) : R < 400000 <- ?val(V); ?twice(V, W); ?derived(R, D); !run(R + 1, A + V + W + D).
++!run(R, A) : R < 800000 <- ?val(V); ?twice(V, W); ?derived(R, D); !run(R + 1, A + V + W + D).
 +!run(R, A) : t0(T0) <- .nano_time(T1); .print(elapsed_ns(T1 - T0)); .print(done(testgoals, R, A)); .stopMAS.
 +?derived(R, D) <- D = R mod 7.
