@@ -224,7 +224,10 @@ def check_programs(programs_dir):
         say("warning: %s does not exist, so its copies of the programs cannot be checked" % copies)
         return
     theirs = {p.name for p in programs_dir.glob("*.asl")}
-    ours = {p.name for p in copies.glob("*.asl")}
+    # bench/programs also holds programs of its own (programs/expected.md), which have no
+    # original: only the reference programs' copies are checked.
+    reference = {program.name + ".asl" for program in PROGRAMS}
+    ours = {p.name for p in copies.glob("*.asl")} & (reference | theirs)
     for name in sorted(theirs | ours):
         if name not in ours:
             say("warning: %s is not copied in %s" % (programs_dir / name, copies))
