@@ -9,7 +9,8 @@ prog=jason.sh
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 jason_dir=${PROFETA_JASON_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/profeta/jason}
-json_jars="/usr/share/java/javax.json-api.jar /usr/share/java/javax.json.jar"
+# The JSON API Jason compiles and runs against (Debian's libjsonp-java); a space-separated list.
+json_jars=${PROFETA_JSON_JARS:-/usr/share/java/javax.json-api.jar /usr/share/java/javax.json.jar}
 default_timeout=300
 cleanup=""  # a directory removed on exit
 
@@ -37,6 +38,8 @@ build JASON_SRC
     javac, jar, java >= 17   openjdk-17-jdk-headless (or any newer JDK)
     javacc                   javacc
     /usr/share/java/javax.json{,-api}.jar   libjsonp-java
+                             (elsewhere: \$PROFETA_JSON_JARS, the JSON API and an
+                             implementation, e.g. javax.json 1.1, space-separated)
 
 run FILE.asl [JASON_ARG]...
   Runs the program in FILE.asl (or '-' for standard input) as the only agent of a MAS, with the
