@@ -1,6 +1,6 @@
-//! The reference AgentSpeak benchmark programs (`bench/programs`, copies of
-//! `../shared/bench`), at any size, with the `done(...)` line each must print and the work it
-//! does; and a runner for the engine alone.
+//! The benchmark programs (`bench/programs`: the six reference ones, copies of
+//! `../shared/bench`, and programs of other shapes), at any size, with the `done(...)` line
+//! each must print and the work it does; and a runner for the engine alone.
 //!
 //! A program's size is the bound of its measured loop (`I < 100000` in count.asl): [`Bench::
 //! source`] rewrites that one number, nothing else.
@@ -11,7 +11,7 @@ pub mod counting;
 
 use profeta_engine::{ActionRequest, Agent, Environment, Fault, Knowledge, Outcome, Term};
 
-/// One reference program.
+/// One benchmark program.
 #[derive(Clone, Copy, Debug)]
 pub struct Bench {
     /// File name without `.asl`.
@@ -20,64 +20,172 @@ pub struct Bench {
     pub text: &'static str,
     /// The comparison that bounds the measured loop, up to the number (`"I < "`).
     knob: &'static str,
-    /// The size it comes with.
+    /// The size the engine benchmark runs it at.
     pub default_size: u64,
     /// The size CI checks it at.
     pub small_size: u64,
     /// What one unit of its work is.
     pub unit: &'static str,
+    /// Units of work per step of the knob.
+    per_step: u64,
+    /// Whether it is one of the six reference programs (a copy of `../shared/bench`).
+    pub reference: bool,
 }
 
-/// The six programs, in the order of `../shared/bench/README.md`.
-pub const ALL: [Bench; 6] = [
-    Bench {
-        name: "count",
-        text: include_str!("../programs/count.asl"),
-        knob: "I < ",
-        default_size: 100_000,
-        small_size: 1_000,
-        unit: "plan executions",
-    },
-    Bench {
-        name: "churn",
-        text: include_str!("../programs/churn.asl"),
-        knob: "C < ",
-        default_size: 200_000,
-        small_size: 1_000,
-        unit: "iterations",
-    },
-    Bench {
-        name: "query",
-        text: include_str!("../programs/query.asl"),
-        knob: "C < ",
-        default_size: 30_000,
-        small_size: 12_000,
-        unit: "iterations",
-    },
-    Bench {
-        name: "plans",
-        text: include_str!("../programs/plans.asl"),
-        knob: "R < ",
-        default_size: 300,
-        small_size: 3,
-        unit: "plan executions",
-    },
-    Bench {
-        name: "plans_same",
-        text: include_str!("../programs/plans_same.asl"),
-        knob: "R < ",
-        default_size: 30,
-        small_size: 2,
-        unit: "plan executions",
-    },
-    Bench {
-        name: "concurrent",
-        text: include_str!("../programs/concurrent.asl"),
-        knob: "K < ",
-        default_size: 10_000,
-        small_size: 100,
-        unit: "plan executions",
-    },
+/// A program of `bench/programs`.
+const fn program(
+    name: &'static str,
+    text: &'static str,
+    knob: &'static str,
+    sizes: (u64, u64),
+    unit: &'static str,
+    per_step: u64,
+    reference: bool,
+) -> Bench {
+    let (default_size, small_size) = sizes;
+    Bench { name, text, knob, default_size, small_size, unit, per_step, reference }
+}
+
+/// Every program: the six reference ones in the order of `../shared/bench/README.md`, then
+/// the programs of other shapes (`bench/programs/expected.md`).
+pub const ALL: [Bench; 17] = [
+    program(
+        "count",
+        include_str!("../programs/count.asl"),
+        "I < ",
+        (100_000, 1_000),
+        "plan executions",
+        1,
+        true,
+    ),
+    program(
+        "churn",
+        include_str!("../programs/churn.asl"),
+        "C < ",
+        (200_000, 1_000),
+        "iterations",
+        1,
+        true,
+    ),
+    program(
+        "query",
+        include_str!("../programs/query.asl"),
+        "C < ",
+        (30_000, 12_000),
+        "iterations",
+        1,
+        true,
+    ),
+    program(
+        "plans",
+        include_str!("../programs/plans.asl"),
+        "R < ",
+        (300, 3),
+        "plan executions",
+        1000,
+        true,
+    ),
+    program(
+        "plans_same",
+        include_str!("../programs/plans_same.asl"),
+        "R < ",
+        (30, 2),
+        "plan executions",
+        1000,
+        true,
+    ),
+    program(
+        "concurrent",
+        include_str!("../programs/concurrent.asl"),
+        "K < ",
+        (10_000, 100),
+        "plan executions",
+        10,
+        true,
+    ),
+    program(
+        "findall_rules",
+        include_str!("../programs/findall_rules.asl"),
+        "R < ",
+        (300, 3),
+        "rounds",
+        1,
+        false,
+    ),
+    program(
+        "fib",
+        include_str!("../programs/fib.asl"),
+        "R < ",
+        (200, 2),
+        "plan executions",
+        1973,
+        false,
+    ),
+    program(
+        "failure",
+        include_str!("../programs/failure.asl"),
+        "R < ",
+        (20_000, 30),
+        "rounds",
+        1,
+        false,
+    ),
+    program(
+        "rules_list",
+        include_str!("../programs/rules_list.asl"),
+        "R < ",
+        (2_000, 10),
+        "rounds",
+        1,
+        false,
+    ),
+    program(
+        "belief_chain",
+        include_str!("../programs/belief_chain.asl"),
+        "N < ",
+        (3_000, 100),
+        "links",
+        1,
+        false,
+    ),
+    program(
+        "alternatives",
+        include_str!("../programs/alternatives.asl"),
+        "I < ",
+        (100_000, 100),
+        "calls",
+        1,
+        false,
+    ),
+    program(
+        "intentions200",
+        include_str!("../programs/intentions200.asl"),
+        "K < ",
+        (2_000, 5),
+        "plan executions",
+        200,
+        false,
+    ),
+    program("grid", include_str!("../programs/grid.asl"), "R < ", (20, 2), "rounds", 1, false),
+    program("loops", include_str!("../programs/loops.asl"), "R < ", (1_000, 3), "rounds", 1, false),
+    program(
+        "testgoals",
+        include_str!("../programs/testgoals.asl"),
+        "R < ",
+        (100_000, 100),
+        "rounds",
+        1,
+        false,
+    ),
+    program(
+        "strings",
+        include_str!("../programs/strings.asl"),
+        "R < ",
+        (10_000, 20),
+        "rounds",
+        1,
+        false,
+    ),
 ];
 
 impl Bench {
@@ -97,25 +205,39 @@ impl Bench {
 
     /// Units of work a run at `size` does.
     pub fn work(&self, size: u64) -> u64 {
-        match self.name {
-            "plans" | "plans_same" => size * 1000,
-            "concurrent" => size * 10,
-            _ => size,
-        }
+        size * self.per_step
     }
 
-    /// The `done(...)` line a correct run at `size` prints, as Jason writes terms.
+    /// The `done(...)` line a correct run at `size` prints, as Jason writes terms: what each
+    /// program's header says its values are (checked against the lines Jason 3.2.2 printed,
+    /// `bench/programs/expected.md`).
     pub fn expected_done(&self, size: u64) -> String {
+        let n = size;
         match self.name {
             "query" => {
-                let sum: u64 = (0..size).map(|c| 3 * (c % 10_000)).sum();
-                format!("done(query,{size},{sum})")
+                let sum: u64 = (0..n).map(|c| 3 * (c % 10_000)).sum();
+                format!("done(query,{n},{sum})")
             }
             "concurrent" => {
-                let each = vec![size.to_string(); 10].join(",");
+                let each = vec![n.to_string(); 10].join(",");
                 format!("done(concurrent,[{each}])")
             }
-            name => format!("done({name},{size})"),
+            "findall_rules" => format!("done(findall_rules,{n},{})", n * 23_400),
+            "fib" => format!("done(fib,{n},{})", n * 610),
+            "failure" => format!("done(failure,{n},{n},{},{})", n.div_ceil(3), (n + 1) / 3),
+            "rules_list" => format!("done(rules_list,{n},{})", n * 178),
+            "belief_chain" => format!("done(belief_chain,{n},1,0)"),
+            "alternatives" => {
+                format!("done(alternatives,{n},{})", (0..n).map(|i| i % 8).sum::<u64>())
+            }
+            "intentions200" => format!("done(intentions200,200,{n},{n})"),
+            "grid" => format!("done(grid,{n},{},114,270)", n * 114),
+            "loops" => format!("done(loops,{n},{})", n * 22_101),
+            "testgoals" => {
+                format!("done(testgoals,{n},{})", (0..n).map(|r| 9 + r % 7).sum::<u64>())
+            }
+            "strings" => format!("done(strings,{n},{},\"{}\")", n * 45, "abc".repeat(15)),
+            name => format!("done({name},{n})"),
         }
     }
 }
@@ -203,9 +325,55 @@ pub fn bench_args() -> (Vec<String>, Option<u64>) {
     }
     if let Some(unknown) = names.iter().find(|n| Bench::named(n).is_none()) {
         eprintln!(
-            "unknown program `{unknown}`: the programs are count, churn, query, plans, plans_same, concurrent"
+            "unknown program `{unknown}`: the programs are {}",
+            ALL.iter().map(|b| b.name).collect::<Vec<_>>().join(", ")
         );
         std::process::exit(2);
     }
     (names, size)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The done lines Jason 3.2.2 printed (`bench/programs/expected.md`), at the CI size and
+    /// at Jason's benchmark size, are what `expected_done` says.
+    #[test]
+    fn expected_done_lines_are_jasons() {
+        let jason = [
+            ("findall_rules", 3000, "done(findall_rules,3000,70200000)"),
+            ("fib", 1600, "done(fib,1600,976000)"),
+            ("failure", 200_000, "done(failure,200000,200000,66667,66667)"),
+            ("rules_list", 10_000, "done(rules_list,10000,1780000)"),
+            ("belief_chain", 18_000, "done(belief_chain,18000,1,0)"),
+            ("alternatives", 800_000, "done(alternatives,800000,2800000)"),
+            ("intentions200", 35_000, "done(intentions200,200,35000,35000)"),
+            ("grid", 80, "done(grid,80,9120,114,270)"),
+            ("loops", 6000, "done(loops,6000,132606000)"),
+            ("testgoals", 800_000, "done(testgoals,800000,9599995)"),
+            ("query", 10_000, "done(query,10000,149985000)"),
+        ];
+        for (name, size, line) in jason {
+            assert_eq!(Bench::named(name).expect(name).expected_done(size), line);
+        }
+        let small = [
+            ("findall_rules", "done(findall_rules,3,70200)"),
+            ("fib", "done(fib,2,1220)"),
+            ("failure", "done(failure,30,30,10,10)"),
+            ("rules_list", "done(rules_list,10,1780)"),
+            ("belief_chain", "done(belief_chain,100,1,0)"),
+            ("alternatives", "done(alternatives,100,342)"),
+            ("intentions200", "done(intentions200,200,5,5)"),
+            ("grid", "done(grid,2,228,114,270)"),
+            ("loops", "done(loops,3,66303)"),
+            ("testgoals", "done(testgoals,100,1195)"),
+            ("strings", "done(strings,20,900,\"abcabcabcabcabcabcabcabcabcabcabcabcabcabcabc\")"),
+            ("query", "done(query,12000,155982000)"),
+        ];
+        for (name, line) in small {
+            let bench = Bench::named(name).expect(name);
+            assert_eq!(bench.expected_done(bench.small_size), line);
+        }
+    }
 }

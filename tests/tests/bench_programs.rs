@@ -27,7 +27,7 @@ fn the_copies_match_the_reference_programs_when_those_are_there() {
     if !shared.is_dir() {
         return; // A machine without ../shared: the copies are all there is.
     }
-    for bench in ALL {
+    for bench in ALL.iter().filter(|b| b.reference) {
         let original = std::fs::read_to_string(shared.join(format!("{}.asl", bench.name)));
         assert_eq!(original.ok().as_deref(), Some(bench.text), "{} differs", bench.name);
     }

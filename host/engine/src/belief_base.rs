@@ -2,14 +2,13 @@
 //! annotations (`source(self)`, `source(percept)`, ...) kept beside it.
 
 use std::collections::BTreeMap;
-use std::hash::{Hash, Hasher};
 use std::ops::Bound;
 use std::sync::Arc;
 
-use rustc_hash::{FxHashMap as HashMap, FxHasher};
+use rustc_hash::FxHashMap as HashMap;
 
 use crate::symbol::{BySymbol, Sym, Symbols};
-use crate::term::{ArgKey, Args, Term};
+use crate::term::{ArgKey, Term, term_hash};
 use crate::unify::{Bindings, deref, undo, unify, unify_annots};
 
 /// Functor and arity: the index key of beliefs and plans.
@@ -57,24 +56,6 @@ pub struct BeliefBase {
 
 /// Where a belief sits in its group: smaller comes first.
 pub type Place = i64;
-
-/// The beliefs [`BeliefBase::candidates_for`] gives.
-pub(crate) struct CandidatesFor<'a> {
-    group: Option<&'a Group>,
-    first: Option<ArgKey>,
-    after: Option<Place>,
-}
-
-impl<'a> Iterator for CandidatesFor<'a> {
-    type Item = &'a Belief;
-
-    #[inline]
-    fn next(&mut self) -> Option<&'a Belief> {
-        let (place, belief) = self.group?.next(self.first, self.after)?;
-        self.after = Some(place);
-        Some(belief)
-    }
-}
 
 /// A group's beliefs by place, in order: a short sorted vector while the group is small (a
 /// counter churned by `-+` holds one belief, and a B-tree would allocate and rebalance a node
@@ -207,44 +188,6 @@ struct Group {
     back: Place,
 }
 
-/// The arguments of `held`'s formula, to write over in place, when nothing else holds the
-/// formula.
-#[inline(always)]
-fn own_args(held: &mut Belief) -> Option<&mut Args> {
-    let Term::Struct(formula) = &mut held.term else { return None };
-    Some(&mut Arc::get_mut(formula)?.args)
-}
-
-/// Gives `held` the annotations `annots`: the usual loop rewrites a belief with the ones it
-/// has, and then no count is touched.
-#[inline(always)]
-fn annotate(held: &mut Belief, annots: &Annots) {
-    if !Arc::ptr_eq(&held.annots, annots) {
-        held.annots = annots.clone();
-    }
-}
-
-/// A hash of a ground formula, consistent with `==` on terms.
-fn term_hash(term: &Term) -> u64 {
-    fn feed(t: &Term, h: &mut FxHasher) {
-        std::mem::discriminant(t).hash(h);
-        match t {
-            Term::Atom(a) => a.hash(h),
-            Term::Int(i) => i.hash(h),
-            // (Equal terms hash alike: -0.0 is 0.0.)
-            Term::Float(f) => crate::term::number_bits(*f).hash(h),
-            Term::Str(s) => s.hash(h),
-            Term::Var(v) => v.hash(h),
-            Term::Struct(s) => s.functor.hash(h),
-            _ => {}
-        }
-        t.children().for_each(|c| feed(c, h));
-    }
-    let mut h = FxHasher::default();
-    feed(term, &mut h);
-    h.finish()
-}
-
 /// The beliefs under one index key, by place, each a handle to the group's own (so a lookup
 /// goes straight to the belief): almost always a single one, kept without allocating.
 #[derive(Debug, Clone)]
@@ -329,7 +272,7 @@ macro_rules! place_index {
         }
     };
 }
-place_index!(HashMap, Hash + Eq);
+place_index!(HashMap, std::hash::Hash + Eq);
 place_index!(BTreeMap, Ord);
 
 /// Adds `belief` at `place` under `key` in `index`.
@@ -540,6 +483,20 @@ impl BeliefBase {
         group.next(first, after).map(|(place, belief)| (place, belief.clone()))
     }
 
+    /// The next belief of signature `sig` after place `after` (from the first if `None`) that
+    /// could match a pattern whose first argument has key `first` (any when `None`), in
+    /// belief-base order, and its place.
+    #[inline]
+    pub(crate) fn next_of(
+        &self,
+        sig: Signature,
+        first: Option<ArgKey>,
+        after: Option<Place>,
+    ) -> Option<(Place, &Belief)> {
+        let group = &self.groups[self.group_of(sig)?];
+        group.next(first, after).map(|(place, belief)| (place, &**belief))
+    }
+
     /// Like [`BeliefBase::next_candidate`], but matches the candidate against `pattern` in
     /// place (binding `env` when it matches, as [`Belief::matches`]): its place, and whether
     /// it matched.
@@ -554,19 +511,6 @@ impl BeliefBase {
             belief.matches(pattern, env, trail)
         };
         self.next_match_by(pattern, env, trail, after, matches)
-    }
-
-    /// The candidates for a pattern of signature `sig` whose first argument is `first` (as
-    /// far as it is bound), in belief-base order: what [`BeliefBase::next_match`] tries one
-    /// after the other, the group found once.
-    #[inline]
-    pub(crate) fn candidates_for(
-        &self,
-        sig: Signature,
-        first: Option<ArgKey>,
-    ) -> CandidatesFor<'_> {
-        let group = self.group_of(sig).map(|g| &self.groups[g]);
-        CandidatesFor { group, first, after: None }
     }
 
     /// [`BeliefBase::next_match`], the candidate matched by `matches` (a compiled pattern
@@ -599,47 +543,6 @@ impl BeliefBase {
         let group = &mut self.groups[group];
         self.len -= 1;
         Some(group.remove(place))
-    }
-
-    /// [`BeliefBase::replace_first`] for a belief of the first one's functor with `args`:
-    /// written into the first belief's own formula, with `annots`, when that is the same as
-    /// replacing it and nothing else holds the formula. The old arguments, or the new ones
-    /// given back, with nothing changed, when it cannot be done so.
-    pub fn replace_first_args(
-        &mut self,
-        sig: Signature,
-        args: Args,
-        annots: &Annots,
-    ) -> Result<Args, Args> {
-        let Some(held) = self.first_to_replace(sig, |b| b.term.args() == &args[..]) else {
-            return Err(args);
-        };
-        let Some(own) = own_args(held) else { return Err(args) };
-        let old = std::mem::replace(own, args);
-        annotate(held, annots);
-        Ok(old)
-    }
-
-    /// `-+b` in place for the lone belief of signature `sig`: `write` writes the new arguments
-    /// over its formula's, which takes `annots`. False, with nothing changed, when the group
-    /// holds more than that belief, something else holds it or its formula, or `write` does
-    /// not write. (Alone in its group, the new belief takes the old one's place, as removing
-    /// it and adding the new one first would.)
-    #[inline(always)]
-    pub fn rewrite_lone(
-        &mut self,
-        sig: Signature,
-        annots: &Annots,
-        write: impl FnOnce(&mut [Term]) -> bool,
-    ) -> bool {
-        // (Any belief after the first is one the new arguments, not known yet, could be.)
-        let Some(held) = self.first_to_replace(sig, |_| true) else { return false };
-        let Some(own) = own_args(held) else { return false };
-        if !write(own) {
-            return false;
-        }
-        annotate(held, annots);
-        true
     }
 
     /// The first belief of signature `sig`, to be replaced in place, when that is the same as

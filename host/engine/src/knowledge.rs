@@ -135,15 +135,24 @@ impl Knowledge {
     /// a `-b` event; the removed belief, if any. A pattern with annotations (`-b[source(self)]`)
     /// removes just those, and the belief only when it has none left.
     pub fn remove_matching(&mut self, pattern: &Term, env: &mut Bindings) -> Option<Term> {
-        let mut trail = Vec::new();
+        self.remove_matching_with(pattern, env, &mut Vec::new())
+    }
+
+    /// [`Knowledge::remove_matching`], recording the bindings it makes on `trail`.
+    pub fn remove_matching_with(
+        &mut self,
+        pattern: &Term,
+        env: &mut Bindings,
+        trail: &mut Vec<u32>,
+    ) -> Option<Term> {
         let (_, wanted) = pattern.split_annots();
         if wanted.is_empty() {
-            let removed = self.beliefs.take_matching(pattern, env, &mut trail)?;
+            let removed = self.beliefs.take_matching(pattern, env, trail)?;
             let found = removed.term.clone();
             self.record_removal(removed);
             return Some(found);
         }
-        let found = self.beliefs.query(pattern, env, &mut trail)?;
+        let found = self.beliefs.query(pattern, env, trail)?;
         let removed = {
             let wanted: Vec<Term> = wanted.iter().map(|a| instantiate(a, env)).collect();
             self.beliefs.remove_annots(&found, &wanted)
@@ -193,34 +202,6 @@ impl Knowledge {
         let removed = self.beliefs.replace_first(sig, belief, annots)?;
         self.added += 1;
         Ok(removed)
-    }
-
-    /// [`Knowledge::replace_first_unheard`] for the lone belief of signature `sig`, its new
-    /// arguments written over its own by `write`, annotated `[source(self)]`
-    /// ([`BeliefBase::rewrite_lone`]). False, with nothing changed, when it cannot be done so.
-    #[inline]
-    pub(crate) fn rewrite_lone_unheard(
-        &mut self,
-        sig: crate::belief_base::Signature,
-        write: impl FnOnce(&mut [Term]) -> bool,
-    ) -> bool {
-        let rewritten = self.beliefs.rewrite_lone(sig, &self.self_annots, write);
-        self.added += usize::from(rewritten);
-        rewritten
-    }
-
-    /// [`Knowledge::replace_first_unheard`] for the first belief's functor with `args`,
-    /// written into its formula ([`BeliefBase::replace_first_args`]), annotated
-    /// `[source(self)]`. The arguments given back when it cannot be done in place.
-    pub(crate) fn replace_first_args_unheard(
-        &mut self,
-        sig: crate::belief_base::Signature,
-        args: crate::term::Args,
-    ) -> Result<(), crate::term::Args> {
-        let old = self.beliefs.replace_first_args(sig, args, &self.self_annots)?;
-        crate::term::discard(old);
-        self.added += 1;
-        Ok(())
     }
 
     fn record_addition(&mut self, belief: Term, annots: Annots) {
@@ -275,48 +256,4 @@ impl Knowledge {
 /// `source(of)`.
 pub(crate) fn source_annot(of: crate::Sym) -> Term {
     Term::structure(op::SOURCE, vec![Term::Atom(of)])
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::term::Args;
-
-    /// `-+counter(1)` in place: the formula takes the new arguments, the addition is counted,
-    /// and a formula something else still holds is left alone.
-    #[test]
-    fn a_replacement_in_place_counts_and_leaves_shared_formulas_alone() {
-        let mut knowledge = Knowledge::default();
-        let counter = knowledge.symbols.intern("counter");
-        let fresh = |i| Term::structure(counter, vec![Term::Int(i)]);
-        knowledge.add_from(fresh(0), Source::Agent);
-        // Raised: the change record no longer holds the formula.
-        drop(knowledge.take_changes());
-        knowledge.added = 0;
-        let sig = (counter, 1);
-        let one = Args::from_vec(vec![Term::Int(1)]);
-        assert!(knowledge.replace_first_args_unheard(sig, one).is_ok());
-        assert_eq!(knowledge.added, 1, "the addition counts towards the cycle's quota");
-        let held = knowledge.beliefs.to_strings(&knowledge.symbols);
-        assert_eq!(held, ["counter(1)"]);
-        // Something else holds the formula now: it is not changed under it.
-        let shared = knowledge.beliefs.beliefs(sig).next().expect("one belief").term.clone();
-        let two = Args::from_vec(vec![Term::Int(2)]);
-        assert!(knowledge.replace_first_args_unheard(sig, two).is_err());
-        assert_eq!(shared, fresh(1));
-        assert_eq!(knowledge.beliefs.to_strings(&knowledge.symbols), ["counter(1)"]);
-        assert_eq!(knowledge.added, 1);
-        drop(shared);
-        // A belief the group holds further on: replacing the first with it would hold it
-        // twice, so it is not done in place.
-        knowledge.add_from(fresh(5), Source::Agent);
-        drop(knowledge.take_changes());
-        let before = knowledge.beliefs.to_strings(&knowledge.symbols);
-        let first = knowledge.beliefs.beliefs(sig).next().expect("two beliefs").term.clone();
-        let later = if first == fresh(5) { 1 } else { 5 };
-        drop(first);
-        let again = Args::from_vec(vec![Term::Int(later)]);
-        assert!(knowledge.replace_first_args_unheard(sig, again).is_err());
-        assert_eq!(knowledge.beliefs.to_strings(&knowledge.symbols), before);
-    }
 }

@@ -12,13 +12,11 @@
 
 mod agent;
 pub mod belief_base;
-mod context;
-mod counter;
 mod knowledge;
 pub mod program;
-mod shortcut;
+#[cfg(feature = "reference")]
+pub mod reference;
 pub mod symbol;
-pub mod template;
 pub mod term;
 pub mod unify;
 mod unsupported;
@@ -32,12 +30,3 @@ pub use knowledge::{Knowledge, Source};
 pub use program::Program;
 pub use symbol::{Sym, Symbols};
 pub use term::Term;
-
-/// Which plans of the agent `source` makes have what `has` looks for, in source order (for the
-/// unit tests of what is compiled at load).
-#[cfg(test)]
-pub(crate) fn plans_having<T>(source: &str, has: impl Fn(&program::Plan) -> T) -> Vec<T> {
-    let program = profeta_syntax::parse_agent(source).expect("parses");
-    let agent = Agent::new(&program).expect("a valid program");
-    agent.program().plans.iter().map(has).collect()
-}

@@ -1,89 +1,319 @@
-//! Unification, instantiation and expression evaluation over one frame's bindings.
+//! Unification, instantiation, arithmetic and the order of terms, over cells.
+//!
+//! Variables live in cells: `cells[i]` is the value of variable `i`, if bound. A term is read
+//! at a *base*: inside it, `Var(v)` is cell `base + v`. Values stored in cells are absolute
+//! (base 0); a compiled pattern is read at its frame's base. So one routine unifies a plan's
+//! trigger with an event, a context's pattern with a belief, and two runtime values.
+//!
+//! Every walk here uses an explicit stack and reports the nodes it visits to a work meter,
+//! so that a term's depth is never the host's stack depth and a strategy pays for the work
+//! its terms cause.
 
+use std::cmp::Ordering;
 use std::sync::Arc;
 
 use crate::symbol::{Sym, Symbols, op};
-use crate::term::{Args, Struct, Term};
+use crate::term::{Args, List, Term, rebuild};
 
-/// A frame's variable slots: `bindings[i]` is the value of `Term::Var(i)`, if bound.
+/// Variable cells: `bindings[i]` is the value of `Term::Var(i)`, if bound.
 pub type Bindings = Vec<Option<Term>>;
 
-/// Follows variable bindings at the top of `term` until reaching a non-variable or an unbound
-/// variable.
-pub fn deref<'a>(mut term: &'a Term, env: &'a Bindings) -> &'a Term {
+/// Annotation patterns nested deeper than this inside annotations do not match: the search
+/// for each annotation's partner is the one recursion here, and it stays shallow.
+const ANNOTATION_NESTING: u32 = 32;
+
+/// Follows variable bindings at the top of `term` (read at `base`) until reaching a
+/// non-variable or an unbound variable: the term found, and the base to read it at.
+#[inline(always)]
+pub(crate) fn deref_at<'a>(
+    mut term: &'a Term,
+    mut base: u32,
+    cells: &'a [Option<Term>],
+) -> (&'a Term, u32) {
     while let Term::Var(v) = term {
-        match env.get(*v as usize) {
-            Some(Some(value)) => term = value,
+        match cells.get((base + v) as usize) {
+            Some(Some(value)) => {
+                term = value;
+                base = 0;
+            }
             _ => break,
         }
     }
-    term
+    (term, base)
 }
 
-/// Unifies `a` and `b` (both in `env`'s variable space), recording every new binding in
-/// `trail` so that a caller can [`undo`] a failed attempt.
+/// Follows variable bindings at the top of `term`, whose variables are `env`'s cells.
+pub fn deref<'a>(term: &'a Term, env: &'a Bindings) -> &'a Term {
+    deref_at(term, 0, env).0
+}
+
+/// `term` read at `base`, as a value: its variables renumbered to the cells they stand for
+/// (ground parts shared).
+#[inline]
+pub(crate) fn materialize(term: &Term, base: u32) -> Term {
+    if base == 0 || term.meta().ground {
+        return term.clone();
+    }
+    if let Term::Var(v) = term {
+        return Term::Var(base + v);
+    }
+    term.map_vars(&mut |v| Term::Var(base + v))
+}
+
+/// Binds cell `cell` to `value`, recording it on `trail`.
+#[inline(always)]
+fn bind(cell: u32, value: Term, cells: &mut Bindings, trail: &mut Vec<u32>) {
+    let slot = cell as usize;
+    if slot >= cells.len() {
+        cells.resize(slot + 1, None);
+    }
+    cells[slot] = Some(value);
+    trail.push(cell);
+}
+
+/// Unbinds everything bound since the trail had length `mark`.
+#[inline]
+pub fn undo(env: &mut Bindings, trail: &mut Vec<u32>, mark: usize) {
+    for var in trail.drain(mark..) {
+        if let Some(cell) = env.get_mut(var as usize) {
+            *cell = None;
+        }
+    }
+}
+
+/// Unifies `a` and `b`, whose variables are both `env`'s cells, recording every new binding
+/// in `trail` so that a caller can [`undo`] a failed attempt.
 #[inline]
 pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    // Two formulas given as they are (not reached through a binding) can be walked without
-    // holding on to them: `env` does not own them.
-    if let (Term::Struct(s), Term::Struct(t)) = (a, b) {
-        return s.functor == t.functor
-            && s.args.len() == t.args.len()
-            && (Arc::ptr_eq(s, t)
-                || s.args.iter().zip(t.args.iter()).all(|(x, y)| unify_terms(x, y, env, trail)));
-    }
-    unify_terms(a, b, env, trail)
+    unify_at(a, 0, b, 0, env, trail, &mut 0)
 }
 
-/// [`unify`] past two formulas given directly.
-fn unify_terms(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    let (da, db) = (deref(a, env), deref(b, env));
-    // The common cases first, without copying anything but what gets bound.
-    match (da, db) {
-        (Term::Var(x), Term::Var(y)) if x == y => return true,
-        (Term::Var(x), _) => {
-            let (x, value) = (*x, db.clone());
-            return bind(x, value, env, trail);
+/// What one pair of terms asks for, once both are dereferenced.
+enum Pair {
+    Same,
+    Differ,
+    Bind(u32, Term),
+    Children,
+}
+
+/// Unifies `a` read at `ab` with `b` read at `bb`. Every binding goes on `trail`; `work`
+/// counts the nodes visited. On failure, some bindings may have been made: the caller undoes
+/// them from its mark.
+pub(crate) fn unify_at(
+    a: &Term,
+    ab: u32,
+    b: &Term,
+    bb: u32,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+) -> bool {
+    unify_nested(a, ab, b, bb, cells, trail, work, 0)
+}
+
+/// [`unify_at`] inside `nesting` annotated patterns.
+#[allow(clippy::too_many_arguments)]
+fn unify_nested(
+    a: &Term,
+    ab: u32,
+    b: &Term,
+    bb: u32,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+    nesting: u32,
+) -> bool {
+    // Two formulas with the same functor, the usual call (a trigger and an event, a pattern
+    // and a belief): their arguments are walked without putting the pair on the stack.
+    if let (Term::Struct(s), Term::Struct(t)) = (a, b) {
+        if s.functor != t.functor || s.args().len() != t.args().len() {
+            return false;
         }
-        (_, Term::Var(y)) => {
-            let (y, value) = (*y, da.clone());
-            return bind(y, value, env, trail);
-        }
-        (Term::Int(x), Term::Int(y)) => return x == y,
-        (Term::Atom(x), Term::Atom(y)) => return x == y,
-        (Term::Struct(s), Term::Struct(t)) => {
-            if s.functor != t.functor || s.args.len() != t.args.len() {
+        let mut stack: Vec<(Term, u32, Term, u32)> = Vec::new();
+        for (x, y) in s.args().iter().zip(t.args()) {
+            if !unify_pair(x, ab, y, bb, cells, trail, work, &mut stack, nesting) {
                 return false;
             }
-            if Arc::ptr_eq(s, t) {
-                return true;
+        }
+        return stack.is_empty() || unify_stack(stack, cells, trail, work, nesting);
+    }
+    let mut stack = Vec::new();
+    unify_pair(a, ab, b, bb, cells, trail, work, &mut stack, nesting)
+        && (stack.is_empty() || unify_stack(stack, cells, trail, work, nesting))
+}
+
+/// The pairs left on `stack`, until none is left or one fails.
+fn unify_stack(
+    mut stack: Vec<(Term, u32, Term, u32)>,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+    nesting: u32,
+) -> bool {
+    while let Some((x, xb, y, yb)) = stack.pop() {
+        if !unify_pair(&x, xb, &y, yb, cells, trail, work, &mut stack, nesting) {
+            return false;
+        }
+    }
+    true
+}
+
+/// One pair: decided here when it can be (constants, variables), else its children go on
+/// `stack`.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn unify_pair(
+    a: &Term,
+    ab: u32,
+    b: &Term,
+    bb: u32,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+    stack: &mut Vec<(Term, u32, Term, u32)>,
+    nesting: u32,
+) -> bool {
+    *work += 1;
+    let pair = {
+        let (da, dab) = deref_at(a, ab, cells);
+        let (db, dbb) = deref_at(b, bb, cells);
+        match (da, db) {
+            (Term::Var(x), Term::Var(y)) => {
+                let (x, y) = (dab + x, dbb + y);
+                match x.cmp(&y) {
+                    Ordering::Equal => Pair::Same,
+                    // The younger cell points to the older, so that an older cell never
+                    // holds a younger one's variable.
+                    Ordering::Greater => Pair::Bind(x, Term::Var(y)),
+                    Ordering::Less => Pair::Bind(y, Term::Var(x)),
+                }
             }
-            // Shared handles, so the bindings can change while the arguments are walked.
-            let (s, t) = (s.clone(), t.clone());
-            return s.args.iter().zip(t.args.iter()).all(|(x, y)| unify(x, y, env, trail));
+            (Term::Var(x), _) => Pair::Bind(dab + x, materialize(db, dbb)),
+            (_, Term::Var(y)) => Pair::Bind(dbb + y, materialize(da, dab)),
+            (Term::Int(x), Term::Int(y)) => same(x == y),
+            (Term::Atom(x), Term::Atom(y)) => same(x == y),
+            (Term::Struct(s), Term::Struct(t)) => {
+                if s.functor != t.functor || s.args().len() != t.args().len() {
+                    Pair::Differ
+                } else if Arc::ptr_eq(s, t) && dab == dbb {
+                    Pair::Same
+                } else {
+                    for (x, y) in s.args().iter().zip(t.args()).rev() {
+                        stack.push((x.clone(), dab, y.clone(), dbb));
+                    }
+                    Pair::Children
+                }
+            }
+            (Term::List { .. }, Term::List { .. }) => {
+                let (x, y) = (da.as_list().expect("a list"), db.as_list().expect("a list"));
+                if unify_lists(x, dab, y, dbb, stack) { Pair::Children } else { Pair::Differ }
+            }
+            (Term::Annotated(x), _) => {
+                let (term, annots) = db.split_annots();
+                let (term, annots, x) = (term.clone(), annots.to_vec(), x.clone());
+                // The formula first, then each annotation the pattern asks for among the
+                // other's (the first that unifies).
+                if nesting >= ANNOTATION_NESTING
+                    || !unify_nested(&x.term, dab, &term, dbb, cells, trail, work, nesting + 1)
+                {
+                    return false;
+                }
+                let nested = nesting + 1;
+                return unify_annots_at(&x.annots, dab, &annots, dbb, cells, trail, work, nested);
+            }
+            (_, Term::Annotated(y)) => {
+                stack.push((da.clone(), dab, y.term.clone(), dbb));
+                Pair::Children
+            }
+            _ => same(same_constant(da, db)),
         }
-        _ => {}
+    };
+    match pair {
+        Pair::Same | Pair::Children => true,
+        Pair::Differ => false,
+        // The occurs check: `X = f(X)` has no finite solution, and every later walk of `X`
+        // would go on forever. Only the parts of a value that are not ground are looked at.
+        Pair::Bind(cell, value) if !value.meta().ground && !matches!(value, Term::Var(_)) => {
+            if occurs_at(cell, &value, 0, cells) {
+                return false;
+            }
+            bind(cell, value, cells, trail);
+            true
+        }
+        Pair::Bind(cell, value) => {
+            bind(cell, value, cells, trail);
+            true
+        }
     }
-    let (a, b) = (da.clone(), db.clone());
-    match (&a, &b) {
-        (Term::List(s), Term::List(t)) => {
-            s.len() == t.len() && s.iter().zip(t.iter()).all(|(x, y)| unify(x, y, env, trail))
-        }
-        (Term::Cons(_), Term::List(_) | Term::Cons(_)) | (Term::List(_), Term::Cons(_)) => {
-            unify_lists(&a, &b, env, trail)
-        }
-        // Annotations are a pattern's: `a`'s must be among `b`'s.
-        (Term::Annotated(x), _) => {
-            let (term, annots) = b.split_annots();
-            unify(&x.term, term, env, trail) && unify_annots(&x.annots, annots, env, trail)
-        }
-        (_, Term::Annotated(y)) => unify(&a, &y.term, env, trail),
-        _ => same_constant(&a, &b),
+}
+
+fn same(equal: bool) -> Pair {
+    if equal { Pair::Same } else { Pair::Differ }
+}
+
+/// Two lists, item by item while both have items, then what remains of one with the other's
+/// tail: the pairs pushed, or false when their lengths cannot agree.
+fn unify_lists(
+    x: List<'_>,
+    xb: u32,
+    y: List<'_>,
+    yb: u32,
+    stack: &mut Vec<(Term, u32, Term, u32)>,
+) -> bool {
+    let (xs, ys) = (x.items(), y.items());
+    // A list whose first segment has no items is `[]` (views past their node's items are
+    // its tail instead).
+    if xs.is_empty() || ys.is_empty() {
+        return xs.is_empty() && ys.is_empty();
     }
+    let n = xs.len().min(ys.len());
+    // What follows the common part of each side: the rest of its items, or its tail.
+    let rest = |list: List<'_>, items: &[Term]| -> Option<Term> {
+        if items.len() > n { Some(list.rest_after(n)) } else { list.tail().cloned() }
+    };
+    match (rest(x, xs), rest(y, ys)) {
+        (None, None) => {}
+        (Some(p), Some(q)) => stack.push((p, xb, q, yb)),
+        // One ended (`[]`) where the other goes on.
+        (Some(p), None) => stack.push((p, xb, Term::empty_list(), 0)),
+        (None, Some(q)) => stack.push((Term::empty_list(), 0, q, yb)),
+    }
+    for (p, q) in xs[..n].iter().zip(&ys[..n]).rev() {
+        stack.push((p.clone(), xb, q.clone(), yb));
+    }
+    true
+}
+
+/// Whether every annotation in `wanted` (read at `wb`) unifies with one in `held` (read at
+/// `hb`), the first that does, in order, binding variables as it goes.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn unify_annots_at(
+    wanted: &[Term],
+    wb: u32,
+    held: &[Term],
+    hb: u32,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+    nesting: u32,
+) -> bool {
+    if nesting > ANNOTATION_NESTING {
+        return false;
+    }
+    wanted.iter().all(|w| {
+        held.iter().any(|h| {
+            let mark = trail.len();
+            let ok = unify_nested(w, wb, h, hb, cells, trail, work, nesting);
+            if !ok {
+                undo(cells, trail, mark);
+            }
+            ok
+        })
+    })
 }
 
 /// Whether every annotation in `wanted` unifies with one in `held` (the first that does, in
-/// order), binding variables as it goes.
+/// order), binding variables as it goes; both in `env`.
 #[inline]
 pub fn unify_annots(
     wanted: &[Term],
@@ -91,77 +321,7 @@ pub fn unify_annots(
     env: &mut Bindings,
     trail: &mut Vec<u32>,
 ) -> bool {
-    if wanted.is_empty() {
-        return true;
-    }
-    wanted.iter().all(|w| {
-        held.iter().any(|h| {
-            let mark = trail.len();
-            let ok = unify(w, h, env, trail);
-            if !ok {
-                undo(env, trail, mark);
-            }
-            ok
-        })
-    })
-}
-
-/// Unifies two lists at least one of which has a tail: item by item while both have items,
-/// then what remains of one with the other's tail.
-fn unify_lists(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    let split = |t: &Term| -> (Vec<Term>, Term) {
-        match t {
-            Term::Cons(c) => (c.items.to_vec(), c.tail.clone()),
-            Term::List(items) => (items.to_vec(), Term::list(Vec::new())),
-            _ => unreachable!("lists only"),
-        }
-    };
-    let ((xs, x_tail), (ys, y_tail)) = (split(a), split(b));
-    let n = xs.len().min(ys.len());
-    if n == 0 {
-        // The empty list against a list with at least one item.
-        return false;
-    }
-    if !xs.iter().zip(&ys).all(|(x, y)| unify(x, y, env, trail)) {
-        return false;
-    }
-    let rest = |items: &[Term], tail: Term| Term::cons(items.to_vec(), tail);
-    unify(&rest(&xs[n..], x_tail), &rest(&ys[n..], y_tail), env, trail)
-}
-
-fn bind(var: u32, value: Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    // The occurs check: `X = f(X)` has no finite solution, and would make every later
-    // instantiation recurse forever. (A constant, the usual value, holds no variable.)
-    if !value.is_constant() && occurs(var, &value, env) {
-        return false;
-    }
-    let slot = var as usize;
-    if slot >= env.len() {
-        env.resize(slot + 1, None);
-    }
-    env[slot] = Some(value);
-    trail.push(var);
-    true
-}
-
-/// Whether variable `var` occurs in `term` (following bindings).
-fn occurs(var: u32, term: &Term, env: &Bindings) -> bool {
-    match deref(term, env) {
-        Term::Var(v) => *v == var,
-        Term::Struct(s) => s.args.iter().any(|a| occurs(var, a, env)),
-        t @ (Term::List(_) | Term::Cons(_) | Term::Annotated(_)) => {
-            t.children().any(|a| occurs(var, a, env))
-        }
-        _ => false,
-    }
-}
-
-/// Unbinds everything bound since the trail had length `mark`.
-#[inline]
-pub fn undo(env: &mut Bindings, trail: &mut Vec<u32>, mark: usize) {
-    for var in trail.drain(mark..) {
-        env[var as usize] = None;
-    }
+    wanted.is_empty() || unify_annots_at(wanted, 0, held, 0, env, trail, &mut 0, 0)
 }
 
 /// Equality of constants; numbers compare by value (`1 == 1.0`), as in Jason.
@@ -177,7 +337,7 @@ fn same_constant(a: &Term, b: &Term) -> bool {
     }
 }
 
-fn number(t: &Term) -> Option<f64> {
+pub(crate) fn number(t: &Term) -> Option<f64> {
     match t {
         Term::Int(i) => Some(*i as f64),
         Term::Float(x) => Some(*x),
@@ -188,139 +348,142 @@ fn number(t: &Term) -> Option<f64> {
 /// `term` with every bound variable replaced by its value and every arithmetic expression over
 /// numbers evaluated (`N + 1` with `N = 2` gives `3`). Unbound variables stay.
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
-    if let Term::Struct(s) = term
-        && !op::is_arithmetic(s.functor)
-        && let Some(flat) = instantiate_flat(s, term, env)
-    {
-        return flat;
-    }
-    instantiate_deep(term, env)
+    instantiate_at(term, 0, env, &mut 0)
 }
 
-/// The usual goal, belief or query, `count(I + 1)`, `fact(K mod 10, V)`: a formula whose
-/// arguments are constants, variables, or integer arithmetic over bound ones, built in one
-/// loop. `None` for anything else (the general walk handles it).
-fn instantiate_flat(s: &Struct, term: &Term, env: &Bindings) -> Option<Term> {
-    Some(match flat_args(s, env, true)? {
-        Some(args) => Term::compound(s.functor, args),
-        // Nothing substituted: the term itself, shared.
-        None => term.clone(),
-    })
-}
-
-/// The arguments of a formula of constants, variables bound to constants and integer
-/// arithmetic over those, instantiated (so the formula is ground): `Some(None)` when nothing
-/// is substituted, `None` when they are not all that simple.
-pub(crate) fn instantiate_flat_args(s: &Struct, env: &Bindings) -> Option<Option<Args>> {
-    flat_args(s, env, false)
-}
-
-/// [`instantiate_flat_args`], and unbound variables kept as they are if `keep_unbound`.
-fn flat_args(s: &Struct, env: &Bindings, keep_unbound: bool) -> Option<Option<Args>> {
-    let value = |arg: &Term| -> Option<(Term, bool)> {
-        match arg {
-            Term::Var(_) => match deref(arg, env) {
-                c if c.is_constant() => Some((c.clone(), true)),
-                // The end of the chain of bindings, as the general walk leaves it.
-                unbound @ Term::Var(_) if keep_unbound => Some((unbound.clone(), unbound != arg)),
+/// [`instantiate`] for `term` read at `base`: unbound variables become the cells they stand
+/// for. Parts with nothing to substitute or evaluate are shared; `work` counts the nodes
+/// rebuilt.
+pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+    match term {
+        Term::Var(_) => {
+            let (value, at) = deref_at(term, base, cells);
+            match value {
+                Term::Var(v) => Term::Var(at + v),
+                value if value.meta().ground && !value.meta().arith => value.clone(),
+                value => instantiate_deep(value, at, cells, work),
+            }
+        }
+        t if t.meta().ground && !t.meta().arith => t.clone(),
+        Term::Struct(s) if s.args().len() <= 2 && op::is_arithmetic(s.functor) => {
+            // `I + 1`: evaluated from its operands, nothing built when they are numbers.
+            *work += 1;
+            let x = deref_at(&s.args()[0], base, cells).0;
+            let y = s.args().get(1).map(|y| deref_at(y, base, cells).0);
+            let value = match y {
+                Some(y) if number(x).is_some() && number(y).is_some() => {
+                    arithmetic(s.functor, &[x.clone(), y.clone()])
+                }
+                None if number(x).is_some() => arithmetic(s.functor, std::slice::from_ref(x)),
                 _ => None,
-            },
-            Term::Struct(e) if e.args.len() == 2 && op::is_arithmetic(e.functor) => {
-                let (Term::Int(x), Term::Int(y)) = (deref(&e.args[0], env), deref(&e.args[1], env))
-                else {
-                    return None;
-                };
-                Some((int_arithmetic(e.functor, *x, *y)?, true))
-            }
-            c if c.is_constant() => Some((c.clone(), false)),
-            _ => None,
-        }
-    };
-    let mut args = Args::new();
-    let mut changed = false;
-    for arg in &s.args {
-        let (v, new) = value(arg)?;
-        changed |= new;
-        args.push(v);
-    }
-    Some(changed.then_some(args))
-}
-
-fn instantiate_deep(term: &Term, env: &Bindings) -> Term {
-    // Parts with nothing to substitute are shared, not copied: most of a ground term is.
-    match deref(term, env) {
-        // An expression is evaluated from its operands on the stack: `I + 1` allocates
-        // nothing when `I` is a number.
-        Term::Struct(s) if op::is_arithmetic(s.functor) && s.args.len() <= 2 => {
-            let operands: [Term; 2] = match &s.args[..] {
-                [x, y] => [instantiate(x, env), instantiate(y, env)],
-                [x] => [instantiate(x, env), Term::Var(u32::MAX)],
-                _ => unreachable!("one or two operands"),
             };
-            let used = &operands[..s.args.len()];
-            arithmetic(s.functor, used).unwrap_or_else(|| Term::compound(s.functor, used.into()))
+            value.unwrap_or_else(|| instantiate_deep(term, base, cells, work))
         }
-        Term::Struct(s) => {
-            let args = instantiate_all(&s.args, env);
-            let shown = args.as_deref().unwrap_or(&s.args);
-            arithmetic(s.functor, shown).unwrap_or_else(|| match args {
-                Some(args) => Term::compound(s.functor, args),
-                None => Term::Struct(s.clone()),
-            })
+        Term::Struct(s) if s.meta().depth <= 2 => {
+            // The usual formula, `count(I)`: its arguments in one loop, when each is a
+            // constant, or a variable bound to one or unbound.
+            *work += 1 + s.args().len() as u64;
+            let mut args = Args::new();
+            for arg in s.args() {
+                match deref_at(arg, base, cells) {
+                    (Term::Var(v), at) => args.push(Term::Var(at + v)),
+                    (c, _) if c.is_constant() => args.push(c.clone()),
+                    _ => return instantiate_deep(term, base, cells, work),
+                }
+            }
+            Term::compound(s.functor, args)
         }
-        Term::List(items) => match instantiate_all(items, env) {
-            Some(items) => Term::list(items.into_vec()),
-            None => Term::List(items.clone()),
-        },
-        Term::Cons(c) => {
-            let items = c.items.iter().map(|a| instantiate(a, env)).collect();
-            Term::cons(items, instantiate(&c.tail, env))
-        }
-        Term::Annotated(a) => {
-            let annots = a.annots.iter().map(|t| instantiate(t, env)).collect();
-            Term::annotated(instantiate(&a.term, env), annots)
-        }
-        other => other.clone(),
+        t => instantiate_deep(t, base, cells, work),
     }
 }
 
-/// `items` instantiated, or `None` when every one of them stays as it is.
-fn instantiate_all(items: &[Term], env: &Bindings) -> Option<Args> {
-    for (i, item) in items.iter().enumerate() {
-        let new = instantiate(item, env);
-        if !same(&new, item) {
-            let mut out = Args::with_capacity(items.len());
-            for item in &items[..i] {
-                out.push(item.clone());
+/// [`instantiate_at`] for a term of several levels, bottom-up with an explicit stack.
+fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+    // Bound variables whose values hold variables of their own are followed at their own
+    // base (0: values are absolute).
+    enum Task<'a> {
+        Visit(&'a Term, u32),
+        Struct(Sym, usize),
+        List(usize, bool),
+        Annotated(usize),
+    }
+    let mut todo = vec![Task::Visit(term, base)];
+    let mut done: Vec<Term> = Vec::new();
+    while let Some(task) = todo.pop() {
+        *work += 1;
+        match task {
+            Task::Visit(t, at) => match t {
+                Term::Var(_) => {
+                    let (value, vat) = deref_at(t, at, cells);
+                    match value {
+                        Term::Var(v) => done.push(Term::Var(vat + v)),
+                        value if value.meta().ground && !value.meta().arith => {
+                            done.push(value.clone())
+                        }
+                        value => todo.push(Task::Visit(value, vat)),
+                    }
+                }
+                t if t.meta().ground && !t.meta().arith => done.push(t.clone()),
+                Term::Struct(s) => {
+                    todo.push(Task::Struct(s.functor, s.args().len()));
+                    todo.extend(s.args().iter().rev().map(|a| Task::Visit(a, at)));
+                }
+                Term::List { .. } => {
+                    let l = t.as_list().expect("a list");
+                    todo.push(Task::List(l.items().len(), l.tail().is_some()));
+                    todo.extend(l.tail().map(|t| Task::Visit(t, at)));
+                    todo.extend(l.items().iter().rev().map(|a| Task::Visit(a, at)));
+                }
+                Term::Annotated(a) => {
+                    todo.push(Task::Annotated(a.annots.len()));
+                    todo.extend(a.annots.iter().rev().map(|t| Task::Visit(t, at)));
+                    todo.push(Task::Visit(&a.term, at));
+                }
+                other => done.push(other.clone()),
+            },
+            Task::Struct(functor, n) => {
+                let args: Args = done.drain(done.len() - n..).collect();
+                let value = if args.len() <= 2 && op::is_arithmetic(functor) {
+                    arithmetic(functor, &args)
+                } else {
+                    None
+                };
+                done.push(value.unwrap_or_else(|| Term::compound(functor, args)));
             }
-            out.push(new);
-            for item in &items[i + 1..] {
-                out.push(instantiate(item, env));
+            Task::List(n, has_tail) => {
+                let tail = if has_tail { done.pop() } else { None };
+                let items: Vec<Term> = done.drain(done.len() - n..).collect();
+                done.push(match tail {
+                    Some(tail) => Term::cons(items, tail),
+                    None => Term::list(items),
+                });
             }
-            return Some(out);
+            Task::Annotated(n) => {
+                let annots: Vec<Term> = done.drain(done.len() - n..).collect();
+                let term = done.pop().expect("the annotated formula");
+                done.push(Term::annotated(term, annots));
+            }
         }
     }
-    None
+    done.pop().expect("one term")
 }
 
-/// Whether `a` is `b` itself (the same shared node, or the same scalar).
-fn same(a: &Term, b: &Term) -> bool {
-    match (a, b) {
-        (Term::Atom(x), Term::Atom(y)) => x == y,
-        (Term::Int(x), Term::Int(y)) => x == y,
-        (Term::Float(x), Term::Float(y)) => x.to_bits() == y.to_bits(),
-        (Term::Var(x), Term::Var(y)) => x == y,
-        (Term::Str(x), Term::Str(y)) => Arc::ptr_eq(x, y),
-        (Term::Struct(x), Term::Struct(y)) => Arc::ptr_eq(x, y),
-        (Term::List(x), Term::List(y)) => Arc::ptr_eq(x, y),
-        (Term::Cons(x), Term::Cons(y)) => Arc::ptr_eq(x, y),
-        (Term::Annotated(x), Term::Annotated(y)) => Arc::ptr_eq(x, y),
-        _ => false,
+/// Whether variable cell `cell` occurs in `term` read at `base`, bindings followed.
+pub(crate) fn occurs_at(cell: u32, term: &Term, base: u32, cells: &Bindings) -> bool {
+    let mut stack: Vec<(&Term, u32)> = vec![(term, base)];
+    while let Some((t, at)) = stack.pop() {
+        let (t, at) = deref_at(t, at, cells);
+        match t {
+            Term::Var(v) if at + v == cell => return true,
+            t if t.meta().ground => {}
+            t => stack.extend(t.children().map(|c| (c, at))),
+        }
     }
+    false
 }
 
 /// Evaluates `functor(args)` if it is arithmetic over numbers.
-fn arithmetic(functor: Sym, args: &[Term]) -> Option<Term> {
+pub(crate) fn arithmetic(functor: Sym, args: &[Term]) -> Option<Term> {
     match args {
         [Term::Int(x), Term::Int(y)] => int_arithmetic(functor, *x, *y),
         [x, y] => {
@@ -366,7 +529,6 @@ pub(crate) fn int_arithmetic(functor: Sym, x: i64, y: i64) -> Option<Term> {
 /// Evaluates a relational expression, binding variables for `=`. `None` means the term is not
 /// a relation the engine knows, or an operand is still an unbound variable. Like Jason, the
 /// ordering covers every term ([`order`]), so `b > a` and `"x" < f(1)` have answers.
-#[inline]
 pub fn relation(
     expr: &Term,
     env: &mut Bindings,
@@ -374,11 +536,29 @@ pub fn relation(
     symbols: &Symbols,
 ) -> Option<bool> {
     let Term::Struct(s) = expr else { return None };
-    let [lhs, rhs] = &s.args[..] else { return None };
-    // Two integers, the usual loop bound, compare as they are (inlined where it is asked).
-    if let (Term::Int(x), Term::Int(y)) = (deref(lhs, env), deref(rhs, env)) {
+    let [lhs, rhs] = s.args() else { return None };
+    relation_at(s.functor, lhs, rhs, 0, env, trail, symbols, &mut 0)
+}
+
+/// [`relation`] of `lhs` and `rhs` read at `base`.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn relation_at(
+    functor: Sym,
+    lhs: &Term,
+    rhs: &Term,
+    base: u32,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    symbols: &Symbols,
+    work: &mut u64,
+) -> Option<bool> {
+    // Two integers, the usual loop bound, compare as they are.
+    if let (Term::Int(x), Term::Int(y)) =
+        (deref_at(lhs, base, cells).0, deref_at(rhs, base, cells).0)
+    {
         let (x, y) = (*x, *y);
-        match s.functor {
+        match functor {
             op::LT => return Some(x < y),
             op::LE => return Some(x <= y),
             op::GT => return Some(x > y),
@@ -388,26 +568,14 @@ pub fn relation(
             _ => {}
         }
     }
-    relation_of_terms(s.functor, lhs, rhs, env, trail, symbols)
-}
-
-/// [`relation`] beyond two integers.
-fn relation_of_terms(
-    functor: Sym,
-    lhs: &Term,
-    rhs: &Term,
-    env: &mut Bindings,
-    trail: &mut Vec<u32>,
-    symbols: &Symbols,
-) -> Option<bool> {
-    let (l, r) = (instantiate(lhs, env), instantiate(rhs, env));
+    let (l, r) = (instantiate_at(lhs, base, cells, work), instantiate_at(rhs, base, cells, work));
     if functor == op::UNIFY {
-        return Some(unify(&l, &r, env, trail));
+        return Some(unify_at(&l, 0, &r, 0, cells, trail, work));
     }
     if !l.is_ground() || !r.is_ground() {
         return None;
     }
-    let order = order(&l, &r, symbols);
+    let order = order_counted(&l, &r, symbols, work);
     use std::cmp::Ordering::*;
     Some(match functor {
         op::EQ => order == Equal,
@@ -423,38 +591,85 @@ fn relation_of_terms(
 /// A total order on ground terms, in Jason's spirit: numbers (by value, so `1 == 1.0`) before
 /// atoms (by name) before strings before lists before compound terms (by arity, then name,
 /// then arguments left to right).
-pub fn order(a: &Term, b: &Term, symbols: &Symbols) -> std::cmp::Ordering {
+pub fn order(a: &Term, b: &Term, symbols: &Symbols) -> Ordering {
+    order_counted(a, b, symbols, &mut 0)
+}
+
+/// [`order`], counting the pairs compared in `work`.
+pub(crate) fn order_counted(a: &Term, b: &Term, symbols: &Symbols, work: &mut u64) -> Ordering {
     fn rank(t: &Term) -> u8 {
         match t {
             Term::Int(_) | Term::Float(_) => 0,
             Term::Atom(_) => 1,
             Term::Str(_) => 2,
-            Term::List(_) | Term::Cons(_) => 3,
+            Term::List { .. } => 3,
             Term::Struct(_) | Term::Annotated(_) => 4,
             Term::Var(_) => 5,
         }
     }
-    let by_args = |x: &[Term], y: &[Term]| {
-        let mut pairs = x.iter().zip(y).map(|(p, q)| order(p, q, symbols));
-        pairs.find(|o| o.is_ne()).unwrap_or(x.len().cmp(&y.len()))
-    };
-    match (a, b) {
-        (Term::Int(x), Term::Int(y)) => x.cmp(y),
-        (Term::Atom(x), Term::Atom(y)) => symbols.name(*x).cmp(symbols.name(*y)),
-        (Term::Str(x), Term::Str(y)) => x.cmp(y),
-        (Term::List(x), Term::List(y)) => by_args(x, y),
-        (Term::Struct(x), Term::Struct(y)) => x
-            .args
-            .len()
-            .cmp(&y.args.len())
-            .then_with(|| symbols.name(x.functor).cmp(symbols.name(y.functor)))
-            .then_with(|| by_args(&x.args, &y.args)),
-        (Term::Var(x), Term::Var(y)) => x.cmp(y),
-        _ => match (number(a), number(b)) {
-            (Some(x), Some(y)) => x.total_cmp(&y),
-            _ => rank(a).cmp(&rank(b)),
-        },
+    enum Task<'a> {
+        Pair(&'a Term, &'a Term),
+        /// After the items of two lists: the shorter first.
+        Lengths(usize, usize),
     }
+    let mut stack = vec![Task::Pair(a, b)];
+    while let Some(task) = stack.pop() {
+        *work += 1;
+        let (a, b) = match task {
+            Task::Lengths(x, y) => match x.cmp(&y) {
+                Ordering::Equal => continue,
+                other => return other,
+            },
+            Task::Pair(a, b) => (a, b),
+        };
+        let here = match (a, b) {
+            (Term::Int(x), Term::Int(y)) => x.cmp(y),
+            (Term::Atom(x), Term::Atom(y)) => symbols.name(*x).cmp(symbols.name(*y)),
+            (Term::Str(x), Term::Str(y)) => x.cmp(y),
+            (Term::List { .. }, Term::List { .. }) => {
+                let xs: Vec<&Term> = a.list_items().collect();
+                let ys: Vec<&Term> = b.list_items().collect();
+                stack.push(Task::Lengths(xs.len(), ys.len()));
+                for (p, q) in xs.iter().zip(&ys).rev() {
+                    stack.push(Task::Pair(p, q));
+                }
+                continue;
+            }
+            (Term::Struct(x), Term::Struct(y)) => {
+                let first = x
+                    .args()
+                    .len()
+                    .cmp(&y.args().len())
+                    .then_with(|| symbols.name(x.functor).cmp(symbols.name(y.functor)));
+                if first.is_eq() {
+                    for (p, q) in x.args().iter().zip(y.args()).rev() {
+                        stack.push(Task::Pair(p, q));
+                    }
+                    continue;
+                }
+                first
+            }
+            (Term::Var(x), Term::Var(y)) => x.cmp(y),
+            _ => match (number(a), number(b)) {
+                (Some(x), Some(y)) => x.total_cmp(&y),
+                _ => rank(a).cmp(&rank(b)),
+            },
+        };
+        if here.is_ne() {
+            return here;
+        }
+    }
+    Ordering::Equal
+}
+
+/// `term` with `rename` applied to each variable, shared where nothing changes (a helper for
+/// events and queries that renumber their variables).
+pub(crate) fn renumber(term: &Term, rename: &mut impl FnMut(u32) -> u32) -> Term {
+    rebuild(term, &mut |t| match t {
+        Term::Var(v) => Some(Term::Var(rename(*v))),
+        t if t.meta().ground => Some(t.clone()),
+        _ => None,
+    })
 }
 
 #[cfg(test)]
@@ -495,6 +710,23 @@ mod tests {
         assert!(unify(&Term::Int(1), &Term::Float(1.0), &mut env, &mut trail));
     }
 
+    /// A pattern read at a base binds the cells above it; values are absolute.
+    #[test]
+    fn patterns_are_read_at_their_base() {
+        let mut s = Symbols::default();
+        let pattern = f(&mut s, "g", vec![Term::Var(0), Term::Var(1)]);
+        // Cells 0-1 belong to a caller; the pattern's variables are cells 2 and 3.
+        let value = f(&mut s, "g", vec![Term::Int(5), Term::Var(0)]);
+        let (mut cells, mut trail) = (vec![None; 4], Vec::new());
+        assert!(unify_at(&pattern, 2, &value, 0, &mut cells, &mut trail, &mut 0));
+        assert_eq!(cells[2], Some(Term::Int(5)));
+        // The younger cell points at the older.
+        assert_eq!(cells[3], Some(Term::Var(0)));
+        assert_eq!(cells[0], None);
+        let built = instantiate_at(&pattern, 2, &cells, &mut 0);
+        assert_eq!(built, f(&mut s, "g", vec![Term::Int(5), Term::Var(0)]));
+    }
+
     #[test]
     fn arithmetic_and_relations_follow_bindings() {
         let mut s = Symbols::default();
@@ -515,7 +747,6 @@ mod tests {
         );
         assert_eq!(relation(&bind, &mut env3, &mut Vec::new(), &s), Some(true));
         assert_eq!(env3[0], Some(Term::Int(6)));
-        // Every ground term is ordered: atoms after numbers, by name among themselves.
         let (a, b) = (f(&mut s, "a", vec![]), f(&mut s, "b", vec![]));
         let cmp = Term::structure(op::GT, vec![a.clone(), Term::Int(1)]);
         assert_eq!(relation(&cmp, &mut env3, &mut Vec::new(), &s), Some(true));
@@ -525,25 +756,21 @@ mod tests {
         let p1f = f(&mut s, "p", vec![Term::Float(1.0)]);
         let eq = Term::structure(op::EQ, vec![p1, p1f]);
         assert_eq!(relation(&eq, &mut env3, &mut Vec::new(), &s), Some(true));
-        // An unbound operand has no order.
         let open = Term::structure(op::LT, vec![Term::Var(5), Term::Int(1)]);
         assert_eq!(relation(&open, &mut vec![None; 6], &mut Vec::new(), &s), None);
     }
 
     #[test]
-    fn flat_formulas_instantiate_as_the_general_walk_does() {
+    fn instantiating_evaluates_and_shares() {
         let mut s = Symbols::default();
         let x_plus_1 = Term::structure(op::ADD, vec![Term::Var(0), Term::Int(1)]);
         let goal = f(&mut s, "g", vec![x_plus_1, Term::Var(1)]);
-        // Bound: evaluated in the flat loop.
         let env = vec![Some(Term::Int(4)), Some(Term::Int(7))];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Int(7)]));
-        // An unbound variable stays; one bound to another gives the end of the chain.
         let env = vec![Some(Term::Int(4)), None];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(1)]));
         let env = vec![Some(Term::Int(4)), Some(Term::Var(2)), None];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(2)]));
-        assert_eq!(instantiate(&goal, &env), instantiate_deep(&goal, &env));
         // `mod` by zero has no value: the expression stays.
         let by_zero = Term::structure(op::MOD, vec![Term::Var(0), Term::Int(0)]);
         let goal = f(&mut s, "g", vec![by_zero]);
@@ -563,7 +790,6 @@ mod tests {
     fn lists_with_tails_unify_item_by_item() {
         let list = |items: &[i64]| Term::list(items.iter().map(|i| Term::Int(*i)).collect());
         let (mut env, mut trail) = (vec![None; 3], Vec::new());
-        // [X | T] = [1, 2, 3]
         let head_tail = Term::cons(vec![Term::Var(0)], Term::Var(1));
         assert!(unify(&head_tail, &list(&[1, 2, 3]), &mut env, &mut trail));
         assert_eq!(
@@ -572,14 +798,37 @@ mod tests {
         );
         undo(&mut env, &mut trail, 0);
         assert!(!unify(&head_tail, &list(&[]), &mut env, &mut trail), "[] has no head");
-        // [1, 2 | T] = [1 | U] binds U to [2 | T]
         let long = Term::cons(vec![Term::Int(1), Term::Int(2)], Term::Var(1));
         let short = Term::cons(vec![Term::Int(1)], Term::Var(2));
         assert!(unify(&long, &short, &mut env, &mut trail));
         let u = instantiate(&Term::Var(2), &env);
         assert_eq!(u, Term::cons(vec![Term::Int(2)], Term::Var(1)));
-        // Binding the tail turns the whole into a plain list.
         env[1] = Some(list(&[3]));
         assert_eq!(instantiate(&long, &env), list(&[1, 2, 3]));
+        // [X, Y] against [1]: lengths cannot agree.
+        let two = Term::list(vec![Term::Var(0), Term::Var(1)]);
+        let mut fresh = vec![None; 3];
+        assert!(!unify(&two, &list(&[1]), &mut fresh, &mut Vec::new()));
+    }
+
+    /// Unifying two terms a million levels deep takes no native stack, and counts its work.
+    #[test]
+    fn deep_unification_uses_an_explicit_stack() {
+        let mut s = Symbols::default();
+        let g = s.intern("g");
+        let deep = |leaf: Term| {
+            let mut t = leaf;
+            for _ in 0..1_000_000 {
+                t = Term::structure(g, vec![t, Term::Int(1)]);
+            }
+            t
+        };
+        let (a, b) = (deep(Term::Var(0)), deep(Term::Int(9)));
+        let mut env = vec![None];
+        let mut work = 0;
+        assert!(unify_at(&a, 0, &b, 0, &mut env, &mut Vec::new(), &mut work));
+        assert_eq!(env[0], Some(Term::Int(9)));
+        assert!(work >= 2_000_000);
+        assert_eq!(order(&b, &b, &s), Ordering::Equal);
     }
 }

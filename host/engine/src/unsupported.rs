@@ -4,7 +4,7 @@
 
 use profeta_syntax::{Agent, Literal, Step, Term};
 
-use crate::agent::internal_known;
+use crate::program::Ia;
 
 /// The first construct in `agent` the engine cannot run, named for a message.
 pub fn first_unsupported(agent: &Agent) -> Option<String> {
@@ -36,7 +36,7 @@ pub fn first_unsupported(agent: &Agent) -> Option<String> {
 }
 
 fn unknown(name: &str, arity: usize, in_body: bool) -> Option<String> {
-    let known = internal_known(name, arity, in_body);
+    let known = Ia::lookup(name, arity, in_body).is_some();
     (!known).then(|| {
         format!(
             "the internal action `.{name}` with {arity} argument(s), which is not in the library"

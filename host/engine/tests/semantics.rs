@@ -623,7 +623,7 @@ fn a_term_that_doubles_every_cycle_hits_the_size_quota() {
             Err(fault) => break fault,
         }
     };
-    assert!(fault.0.starts_with("strategy `doubler` exceeded its limit of 1000 nodes in one term (1001 in `+cur(X) <- -cur(X); +cur(f(X,X)).`)"), "{fault}");
+    assert!(fault.0.starts_with("strategy `doubler` exceeded its limit of 1000 nodes in one term (1024 in `+cur(X) <- -cur(X); +cur(f(X,X)).`)"), "{fault}");
 }
 
 #[test]

@@ -4,13 +4,20 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::events::compact;
-use super::{Agent, Environment, Failed, Fault, Frame, Trace, export};
+use super::trace::show_event;
+use super::{Agent, Environment, Event, Fault, Trace};
 use crate::belief_base::signature;
 use crate::knowledge::source_annot;
 use crate::symbol::op;
 use crate::term::Term;
-use crate::unify::instantiate;
+use crate::unify::instantiate_at;
+
+/// A goal that failed: what to look for a failure plan for. Its variables are its
+/// intention's cells.
+pub(super) struct Failed {
+    pub kind: TriggerKind,
+    pub goal: Term,
+}
 
 impl Agent {
     /// Handles a failure in intention `id`; `pending` is a goal just posted that found no
@@ -26,6 +33,7 @@ impl Agent {
         pending: Option<Failed>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
+        let program = self.program.clone();
         let mut failed = pending;
         let mut reason = reason;
         // Jason's warning names the last goal it looked at for a failure plan, and says
@@ -38,41 +46,29 @@ impl Agent {
                 let key = (TriggerOp::Del, f.kind, sig);
                 // As Jason: the nearest goal with a *relevant* failure plan handles the
                 // failure; if none of its failure plans applies, the intention is dropped.
-                let relevant = !self.program.relevant(&key).is_empty();
-                let (atom, links) = compact(&f.goal);
-                let annots = self.failure_annots(&reason);
-                if relevant
-                    && let Some((plan, bindings)) =
-                        self.select(key, atom.args(), &links, Some(&annots), env)?
-                {
-                    let frame = super::Frame::fresh(plan, bindings, links.into(), f.result);
-                    let shown = self.show_event(TriggerOp::Add, f.kind, &f.goal);
-                    self.trace.push(Trace::GoalFailed { goal: shown, reason: reason.clone() });
-                    let event = self.show_event(TriggerOp::Del, f.kind, &f.goal);
-                    self.trace.push(Trace::Event(event.clone()));
-                    let plan = frame.plan as usize;
-                    self.trace.push(Trace::PlanSelected { event, plan, intention: id });
-                    self.push_frame(id, frame, true);
-                    return Ok(());
-                }
-                if relevant {
-                    let shown = self.show_event(TriggerOp::Del, f.kind, &f.goal);
+                if program.has_relevant(&key) {
+                    if self.recover(id, &f, &reason, env)? {
+                        return Ok(());
+                    }
+                    let shown = self.show_goal(TriggerOp::Del, f.kind, &f.goal);
                     reason = format!("{reason}; no failure plan for {shown} applies");
-                    self.trace.push(Trace::Event(shown));
+                    self.record(Trace::Event(shown));
                     break;
                 }
             }
-            let intention = self.intentions.get_mut(&id).expect("live intention");
+            let intention = self.intention(id);
             let Some(frame) = intention.frames.pop() else {
                 if let Some((kind, goal)) = looked_at.take() {
-                    let annots = Term::List(self.failure_annots(&reason).into());
-                    let trigger = self.show_event(TriggerOp::Add, kind, &goal);
-                    let annots = annots.show(&self.knowledge.symbols).to_string();
+                    let annots = Term::list(self.failure_annots(&reason));
+                    let trigger = self.show_goal(TriggerOp::Add, kind, &goal);
+                    let annots = self.show(&annots);
                     jason = Some(format!("No failure event was generated for {trigger}{annots}"));
                 }
                 break;
             };
-            let plan = &self.program.plans[frame.plan as usize];
+            intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+            let plan = &program.plans[frame.plan as usize];
+            let len = intention.stack.cells.len() as u32;
             if plan.op == TriggerOp::Del && plan.kind != TriggerKind::Belief {
                 // A failure plan failed: as in Jason, nothing handles that.
                 reason = format!("{reason}, inside the failure plan `{}`", plan.source);
@@ -80,30 +76,72 @@ impl Agent {
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
-                let mut scratch = Frame {
-                    plan: 0,
-                    pc: 0,
-                    env: Vec::new(),
-                    links: Box::new([]),
-                    result: None,
-                    loops: None,
-                };
-                let caller = intention.frames.last_mut().unwrap_or(&mut scratch);
-                let goal = export(&plan.trigger, plan.vars, &frame.links, &frame.env, caller);
-                looked_at = Some((plan.kind, instantiate(&goal, &caller.env)));
-                failed = Some(Failed { kind: plan.kind, goal, result: frame.result });
+                let goal =
+                    instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
+                let mut held = [goal];
+                intention.release_with(frame.base, len, &mut held);
+                let [goal] = held;
+                looked_at = Some((plan.kind, goal.clone()));
+                failed = Some(Failed { kind: plan.kind, goal });
+            } else {
+                intention.release(frame.base, len);
             }
         }
-        self.intentions.remove(&id);
+        self.intentions.remove(id);
         self.forget_pending(id);
         let ours = format!("intention {id} dropped: {reason}");
         let message = match jason {
             Some(jason) => format!("{jason} ({ours})"),
             None => ours,
         };
-        self.trace.push(Trace::Warning(message.clone()));
-        self.trace.push(Trace::IntentionDropped { intention: id, reason });
+        self.record(Trace::Warning(message));
+        self.record(Trace::IntentionDropped { intention: id, reason });
         Ok(())
+    }
+
+    /// Runs the first applicable failure plan for `failed` on intention `id`, if there is
+    /// one: true if it was pushed.
+    fn recover(
+        &mut self,
+        id: u64,
+        failed: &Failed,
+        reason: &str,
+        env: &mut dyn Environment,
+    ) -> Result<bool, Fault> {
+        let (functor, args) = match &failed.goal {
+            Term::Atom(a) => (*a, Default::default()),
+            Term::Struct(s) => (s.functor, s.args().iter().cloned().collect()),
+            _ => unreachable!("goals are atomic"),
+        };
+        let annots = self.failure_annots(reason).into();
+        let event = Event {
+            op: TriggerOp::Del,
+            kind: failed.kind,
+            functor,
+            args,
+            locals: 0,
+            intention: std::num::NonZeroU64::new(id),
+            annots: Some(annots),
+        };
+        let key = (TriggerOp::Del, failed.kind, (functor, event.args.len() as u32));
+        let mut stack = std::mem::take(&mut self.intention(id).stack);
+        let mark = stack.trail.len();
+        let selected = self.select(&event, key, &mut stack, Some(id), env);
+        self.intention(id).stack = stack;
+        let Some((plan, base)) = selected? else { return Ok(false) };
+        self.intention(id).commit(mark, base);
+        let goal = self.show_goal(TriggerOp::Add, failed.kind, &failed.goal);
+        self.record(Trace::GoalFailed { goal, reason: reason.to_string() });
+        let shown = self.show_goal(TriggerOp::Del, failed.kind, &failed.goal);
+        self.record(Trace::Event(shown.clone()));
+        self.record(Trace::PlanSelected { event: shown, plan: plan as usize, intention: id });
+        self.push_plan(id, plan, base);
+        Ok(true)
+    }
+
+    fn show_goal(&self, op: TriggerOp, kind: TriggerKind, goal: &Term) -> String {
+        let (functor, _) = goal.signature().expect("goals are atomic");
+        show_event(&self.knowledge.symbols, op, kind, functor, goal.args())
     }
 
     /// Forgets what intention `id` was waiting for, now that it is dropped or its plans are

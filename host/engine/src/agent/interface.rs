@@ -197,10 +197,19 @@ pub struct Quotas {
     /// Beliefs tried against context literals in one reasoning cycle: the engine's own work,
     /// which no fuel counts (a context of k literals over n beliefs can cost n^k).
     pub matches_per_cycle: usize,
-    /// Nodes in one term a plan adds as a belief, posts as a goal or passes to an action.
+    /// Nodes in one term a plan adds as a belief, posts as a goal, passes to an action or
+    /// builds in a query (`.concat`, `.findall`).
     pub term_nodes: usize,
-    /// Nesting depth of such a term (the engine recurses over terms: this bounds its stack).
+    /// Nesting depth of such a term.
     pub term_depth: usize,
+    /// Bytes in such a term: 16 a node, and the text of its strings.
+    pub term_bytes: usize,
+    /// Rule calls nested in one search (a rule whose body calls a rule, and so on).
+    pub rule_depth: usize,
+    /// Work the engine does for the agent in one reasoning cycle, in units: one per
+    /// instruction run, per belief or rule tried, per node unified, copied or compared. It
+    /// stops a runaway deterministically, at the same cycle whatever the machine's speed.
+    pub work_per_cycle: u64,
 }
 
 impl Default for Quotas {
@@ -215,6 +224,9 @@ impl Default for Quotas {
             matches_per_cycle: 10_000_000,
             term_nodes: 10_000,
             term_depth: 100,
+            term_bytes: 1 << 20,
+            rule_depth: 10_000,
+            work_per_cycle: 50_000_000,
         }
     }
 }

@@ -1,85 +1,55 @@
-//! Jason's standard library of internal actions (`.print`, `.findall`, `.member`, ...): the
-//! ones that answer a question (usable in contexts and bodies) and the ones that act on the
-//! agent (bodies only).
+//! Jason's standard library of internal actions (`.print`, `.member`, `.wait`, ...): the ones
+//! that answer a question (in contexts and bodies; `.findall` and `.count` are the solver's
+//! own `Op::Collect`) and the ones that act on the agent (bodies only).
 
-use super::solve::{Search, formula};
-use super::{Agent, Environment, Fault};
-use crate::program::Literal;
+use profeta_syntax::{TriggerKind, TriggerOp};
+
+use super::intention::{Stack, State};
+use super::solve::Where;
+use super::{Agent, Environment, Fault, Trace};
+use crate::program::Ia;
 use crate::term::Term;
-use crate::unify::{Bindings, instantiate, order};
+use crate::unify::{instantiate_at, order, unify};
 
-/// One solution of a query: pairs of terms to unify.
-pub(super) type Solution = Vec<(Term, Term)>;
-
-/// Internal actions that only make sense in a plan body: they act on the agent.
-pub const ACTING: &[(&str, &[usize])] = &[
-    ("print", &[]),
-    ("println", &[]),
-    ("stopMAS", &[0]),
-    ("wait", &[1, 2, 3]),
-    ("fail", &[0]),
-    ("drop_intention", &[0, 1]),
-    ("succeed_goal", &[1]),
-    ("fail_goal", &[1]),
-    ("abolish", &[1]),
-];
-
-/// Internal actions that answer a question, with the numbers of arguments each takes.
-pub const QUERIES: &[(&str, &[usize])] = &[
-    ("member", &[2]),
-    ("length", &[2]),
-    ("concat", &[]),
-    ("nth", &[3]),
-    ("min", &[2]),
-    ("max", &[2]),
-    ("sort", &[2]),
-    ("count", &[2]),
-    ("findall", &[3]),
-    ("my_name", &[1]),
-    ("random", &[1]),
-    ("time", &[3, 4]),
-    ("nano_time", &[1]),
-    ("intend", &[1]),
-    ("desire", &[1]),
-];
-
-/// Whether `.name` with `arity` arguments is in the library (an empty list of arities means
-/// any number; `print` and `concat` take any).
-pub fn known(name: &str, arity: usize, in_body: bool) -> bool {
-    let table = QUERIES.iter().chain(if in_body { ACTING } else { &[] });
-    table.clone().any(|(n, arities)| *n == name && (arities.is_empty() || arities.contains(&arity)))
-}
+/// The answers of a question: each a list of pairs of terms to unify.
+pub(super) type Answers = Vec<Vec<(Term, Term)>>;
 
 impl Agent {
-    /// Runs a query internal action on instantiated `args`: its solutions, or why it could not
-    /// run (wrong arguments).
-    pub(super) fn query_internal(
+    /// Runs a question internal action on instantiated `args` (their variables cells of
+    /// `stack`, the cells of intention `current` if there is one): its answers, or why it
+    /// could not run (wrong arguments). A term it builds over the quotas is a fault.
+    pub(super) fn query(
         &mut self,
-        name: &str,
+        ia: Ia,
         args: &[Term],
-        env: &mut Bindings,
+        current: Option<u64>,
         world: &mut dyn Environment,
-        search: &mut Search<'_>,
-    ) -> Result<Result<Vec<Solution>, String>, Fault> {
+        stack: &mut Stack,
+        at: Where,
+    ) -> Result<Result<Answers, String>, Fault> {
         let one = |a: &Term, b: Term| Ok(vec![vec![(a.clone(), b)]]);
-        Ok(match (name, args) {
-            ("member", [x, list]) => match list {
-                Term::List(items) => {
-                    Ok(items.iter().map(|i| vec![(x.clone(), i.clone())]).collect())
-                }
-                _ => Err(format!("{} is not a list", self.show(list))),
+        let built =
+            |me: &Self, term: &Term| me.check_term(term, &format!(" in {}", me.describe(at)));
+        Ok(match (ia, args) {
+            (Ia::Member, [x, list]) => match list.proper_list() {
+                Some(items) => Ok(items.into_iter().map(|i| vec![(x.clone(), i)]).collect()),
+                None => Err(format!("{} is not a list", self.show(list))),
             },
-            ("length", [list, n]) => match list {
-                Term::List(items) => one(n, Term::Int(items.len() as i64)),
-                Term::Str(s) => one(n, Term::Int(s.chars().count() as i64)),
+            (Ia::Length, [list, n]) => match (list, list.proper_list()) {
+                (_, Some(items)) => one(n, Term::Int(items.len() as i64)),
+                (Term::Str(s), None) => one(n, Term::Int(s.chars().count() as i64)),
                 _ => Err(format!("{} is not a list or a string", self.show(list))),
             },
-            ("concat", [parts @ .., result]) if !parts.is_empty() => match concat(parts) {
-                Some(joined) => one(result, joined),
+            (Ia::Concat, [parts @ .., result]) if !parts.is_empty() => match concat(parts) {
+                Some(joined) => {
+                    self.work += joined.meta().nodes as u64 + joined.meta().bytes as u64 / 64;
+                    built(self, &joined)?;
+                    one(result, joined)
+                }
                 None => Err("concat takes lists, or strings".into()),
             },
-            ("nth", [i, list, x]) => match (i, list) {
-                (Term::Int(i), Term::List(items)) => {
+            (Ia::Nth, [i, list, x]) => match (i, list.proper_list()) {
+                (Term::Int(i), Some(items)) => {
                     match usize::try_from(*i).ok().and_then(|i| items.get(i)) {
                         Some(item) => one(x, item.clone()),
                         None => Ok(Vec::new()),
@@ -87,42 +57,34 @@ impl Agent {
                 }
                 _ => Err("nth takes an index and a list".into()),
             },
-            ("min" | "max", [list, x]) => match list {
-                Term::List(items) => {
+            (Ia::Min | Ia::Max, [list, x]) => match list.proper_list() {
+                Some(items) => {
                     let symbols = &self.knowledge.symbols;
                     let pick = items.iter().reduce(|a, b| {
                         let less = order(b, a, symbols).is_lt();
-                        if less == (name == "min") { b } else { a }
+                        if less == (ia == Ia::Min) { b } else { a }
                     });
                     Ok(pick.map(|p| vec![(x.clone(), p.clone())]).into_iter().collect())
                 }
-                _ => Err(format!("{} is not a list", self.show(list))),
+                None => Err(format!("{} is not a list", self.show(list))),
             },
-            ("sort", [list, sorted]) => match list {
-                Term::List(items) => {
-                    let mut items = items.to_vec();
+            (Ia::Sort, [list, sorted]) => match list.proper_list() {
+                Some(mut items) => {
+                    self.work += items.len() as u64 * (1 + items.len().ilog2() as u64);
                     items.sort_by(|a, b| order(a, b, &self.knowledge.symbols));
-                    one(sorted, Term::List(items.into()))
+                    one(sorted, Term::list(items))
                 }
-                _ => Err(format!("{} is not a list", self.show(list))),
+                None => Err(format!("{} is not a list", self.show(list))),
             },
-            ("count", [query, n]) => {
-                let found = self.all_answers(&Term::Int(0), query, env, world, search)?;
-                one(n, Term::Int(found.len() as i64))
-            }
-            ("findall", [template, query, list]) => {
-                let found = self.all_answers(template, query, env, world, search)?;
-                one(list, Term::List(found.into()))
-            }
-            ("my_name", [n]) => {
+            (Ia::MyName, [n]) => {
                 let me = Term::Atom(self.knowledge.symbols.intern(&self.name));
                 one(n, me)
             }
-            ("random", [r]) => {
+            (Ia::Random, [r]) => {
                 let value = self.next_random();
                 one(r, Term::Float(value))
             }
-            ("time", [h, m, s, rest @ ..]) => {
+            (Ia::Time, [h, m, s, rest @ ..]) => {
                 let ms = self.clock.ms as i64;
                 let mut pairs = vec![
                     (h.clone(), Term::Int(ms / 3_600_000)),
@@ -132,67 +94,188 @@ impl Agent {
                 pairs.extend(rest.first().map(|x| (x.clone(), Term::Int(ms % 1_000))));
                 Ok(vec![pairs])
             }
-            ("nano_time", [t]) => one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos))),
-            ("intend", [goal]) => Ok(self.intended(goal, false)),
-            ("desire", [goal]) => Ok(self.intended(goal, true)),
-            _ => Err(format!("no internal action .{name} with {} argument(s)", args.len())),
+            (Ia::NanoTime, [t]) => one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos))),
+            (Ia::Intend, [goal]) => Ok(self.intended(goal, false, current, stack)),
+            (Ia::Desire, [goal]) => Ok(self.intended(goal, true, current, stack)),
+            _ => Err(format!("no internal action .{} with {} argument(s)", ia.name(), args.len())),
         })
     }
 
-    /// `template` instantiated by every solution of `query`, in order.
-    fn all_answers(
-        &mut self,
-        template: &Term,
-        query: &Term,
-        env: &mut Bindings,
-        world: &mut dyn Environment,
-        search: &mut Search<'_>,
-    ) -> Result<Vec<Term>, Fault> {
-        let literals = formula(query, &self.knowledge.symbols)
-            .unwrap_or_else(|| vec![Literal::Belief(query.clone())]);
-        let mut answers = Vec::new();
-        let mut trail = Vec::new();
-        let size = env.len();
-        let goals = super::solve::Goals::of(&literals);
-        let mut found = |_: &mut Agent, env: &mut Bindings| {
-            answers.push(instantiate(template, env));
-            Ok(false)
-        };
-        let mut query =
-            super::solve::Query { env, trail: &mut trail, world, search, found: &mut found };
-        self.solve(goals, &mut query)?;
-        crate::unify::undo(query.env, query.trail, 0);
-        query.env.truncate(size);
-        Ok(answers)
-    }
-
-    /// Solutions binding `goal` to each goal an intention pursues (and, for `desire`, each
-    /// achievement goal still waiting in the event queue).
-    fn intended(&self, goal: &Term, desire: bool) -> Vec<Solution> {
-        use profeta_syntax::{TriggerKind, TriggerOp};
+    /// Answers binding `goal` to each goal an intention pursues (and, for `desire`, each
+    /// achievement goal still waiting in the event queue). Another intention's variables get
+    /// fresh cells in `stack`, so they are not mistaken for its own.
+    fn intended(
+        &self,
+        goal: &Term,
+        desire: bool,
+        current: Option<u64>,
+        stack: &mut Stack,
+    ) -> Answers {
         let mut goals = Vec::new();
-        for intention in self.intentions.values() {
+        let foreign = |term: Term, stack: &mut Stack| -> Term {
+            let (renamed, n) = super::events::own_variables(&term);
+            let base = stack.cells.len() as u32;
+            stack.cells.resize(stack.cells.len() + n as usize, None);
+            crate::unify::renumber(&renamed, &mut |v| base + v)
+        };
+        for (id, intention) in self.intentions.iter() {
+            let own = current == Some(id);
+            let cells = if own { &stack.cells } else { &intention.stack.cells };
+            let mut pursued = Vec::new();
             for frame in &intention.frames {
                 let plan = &self.program.plans[frame.plan as usize];
                 if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
-                    goals.push(instantiate(&plan.trigger, &frame.env));
+                    pursued.push(instantiate_at(&plan.trigger, frame.base, cells, &mut 0));
                 }
             }
-            if let Some(kept) = &intention.deferred {
-                let plan = &self.program.plans[kept.plan as usize];
-                if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
-                    goals.push(kept.trigger(&self.events));
-                }
+            for term in pursued {
+                goals.push(if own { term } else { foreign(term, stack) });
             }
         }
         if desire {
-            let waiting = self
+            let waiting: Vec<(Term, bool)> = self
                 .events
                 .iter()
-                .filter(|e| (e.op, e.kind) == (TriggerOp::Add, TriggerKind::Achieve));
-            goals.extend(waiting.map(|e| e.atom.to_term()));
+                .filter(|e| (e.op, e.kind) == (TriggerOp::Add, TriggerKind::Achieve))
+                .map(|e| (e.atom(), e.intention().is_some() && e.intention() == current))
+                .collect();
+            for (term, own) in waiting {
+                goals.push(if own { term } else { foreign(term, stack) });
+            }
         }
         goals.into_iter().map(|g| vec![(goal.clone(), g)]).collect()
+    }
+
+    /// The internal actions that act on the agent rather than answer a question.
+    pub(super) fn act_internally(
+        &mut self,
+        id: u64,
+        ia: Ia,
+        args: &[Term],
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        match (ia, args) {
+            (Ia::Print | Ia::Println, _) => {
+                let text = self.print_text(args);
+                self.record(Trace::Print(text));
+                self.advance(id, env)
+            }
+            (Ia::StopMas, _) => {
+                self.stopped = true;
+                self.record(Trace::Stopped);
+                self.advance(id, env)
+            }
+            (Ia::Fail, _) => self.fail(id, ".fail".into(), None, env),
+            (Ia::Wait, [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 2 => {
+                // `.wait({+e}, ms, Elapsed)` does not fail on the timeout: it tells how long
+                // it waited.
+                let elapsed = rest.get(1).cloned();
+                let timeout = match rest.first() {
+                    Some(Term::Int(ms)) if *ms >= 0 => Some(*ms as u64),
+                    None => None,
+                    _ => {
+                        let reason = ".wait: the timeout is not a number of ms".into();
+                        return self.fail(id, reason, None, env);
+                    }
+                };
+                if self.wait_for_event(id, trigger, timeout, elapsed) {
+                    Ok(())
+                } else {
+                    let reason =
+                        format!(".wait: {} is not an event such as {{+b}}", self.show(trigger));
+                    self.fail(id, reason, None, env)
+                }
+            }
+            (Ia::Wait, [Term::Int(ms)]) if *ms >= 0 => {
+                let until = self.clock.ms.saturating_add(*ms as u64);
+                self.intention(id).state = State::AwaitingTime(until);
+                self.sleepers.insert((until, id));
+                Ok(())
+            }
+            (Ia::Abolish, [pattern]) => {
+                while self.knowledge.remove_matching(pattern, &mut Vec::new()).is_some() {
+                    self.work += 1;
+                }
+                if !self.raise_belief_events_in(Some(id)) {
+                    self.advance(id, env)?;
+                }
+                Ok(())
+            }
+            (Ia::DropIntention, []) => {
+                self.drop(id, ".drop_intention".into());
+                Ok(())
+            }
+            (Ia::DropIntention | Ia::SucceedGoal | Ia::FailGoal, [goal]) => {
+                self.goal_action(id, ia, goal, env)
+            }
+            _ => self.fail(id, format!(".{}: wrong arguments", ia.name()), None, env),
+        }
+    }
+
+    /// `.drop_intention(g)`, `.succeed_goal(g)`, `.fail_goal(g)`: on every intention pursuing
+    /// a goal that unifies with `goal` (the lowest such plan in each), then the current one
+    /// goes on if it is still there.
+    fn goal_action(
+        &mut self,
+        id: u64,
+        ia: Ia,
+        goal: &Term,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let mut targets = Vec::new();
+        for (i, intention) in self.intentions.iter() {
+            let position = intention.frames.iter().position(|frame| {
+                let plan = &self.program.plans[frame.plan as usize];
+                let pursued =
+                    instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
+                // Each side in its own variables: a fresh space for the other intention's.
+                let (pursued, _) = super::events::own_variables(&pursued);
+                let (wanted, n) = super::events::own_variables(goal);
+                let pursued = crate::unify::renumber(&pursued, &mut |v| v + n);
+                (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve)
+                    && unify(&wanted, &pursued, &mut Vec::new(), &mut Vec::new())
+            });
+            targets.extend(position.map(|p| (i, p)));
+        }
+        let current_hit = targets.iter().any(|(i, _)| *i == id);
+        let program = self.program.clone();
+        for (i, position) in targets {
+            self.forget_pending(i);
+            let intention = self.intention(i);
+            while intention.frames.len() > position + 1 {
+                let frame = intention.frames.pop().expect("counted");
+                intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+                let len = intention.stack.cells.len() as u32;
+                intention.release(frame.base, len);
+            }
+            intention.state = State::Runnable;
+            match ia {
+                Ia::DropIntention => {
+                    let reason = format!(".drop_intention({})", self.show(goal));
+                    self.drop(i, reason)
+                }
+                Ia::FailGoal => {
+                    let reason = format!(".fail_goal({})", self.show(goal));
+                    self.fail(i, reason, None, env)?
+                }
+                _ => {
+                    let intention = self.intention(i);
+                    let end = program.plans[intention.top().plan as usize].body.len() as u32;
+                    self.go_to(i, end, env)?;
+                }
+            }
+        }
+        if !current_hit {
+            self.advance(id, env)?;
+        }
+        Ok(())
+    }
+
+    /// Removes intention `id` for `reason`.
+    fn drop(&mut self, id: u64, reason: String) {
+        self.intentions.remove(id);
+        self.forget_pending(id);
+        self.record(Trace::IntentionDropped { intention: id, reason });
     }
 
     /// The next number of the agent's own seeded generator, in [0, 1).
@@ -224,29 +307,28 @@ impl Agent {
     }
 }
 
-/// `.concat` of lists (one list) or of strings and other terms (one string).
+/// `.concat` of lists (one list) or of strings (one string).
 fn concat(parts: &[Term]) -> Option<Term> {
-    if parts.iter().all(|p| matches!(p, Term::List(_))) {
-        let items: Vec<Term> = parts.iter().flat_map(|p| p.list_items().to_vec()).collect();
-        return Some(Term::List(items.into()));
+    if parts.iter().all(|p| matches!(p, Term::List { .. })) {
+        let mut items = Vec::new();
+        for part in parts {
+            items.extend(part.proper_list()?);
+        }
+        return Some(Term::list(items));
     }
-    let text: Option<String> = parts
-        .iter()
-        .map(|p| match p {
-            Term::Str(s) => Some(s.to_string()),
-            Term::Var(_) => None,
-            _ => None,
-        })
-        .collect();
-    text.map(Term::string)
+    let mut text = String::new();
+    for part in parts {
+        let Term::Str(s) = part else { return None };
+        text.push_str(s);
+    }
+    Some(Term::string(text))
 }
 
 /// `term` with every whole float as an integer.
 fn whole_numbers(term: &Term) -> Term {
-    match term {
-        Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Term::Int(*x as i64),
-        Term::Struct(s) => Term::structure(s.functor, s.args.iter().map(whole_numbers).collect()),
-        Term::List(items) => Term::list(items.iter().map(whole_numbers).collect()),
-        other => other.clone(),
-    }
+    crate::term::rebuild(term, &mut |t| match t {
+        Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Some(Term::Int(*x as i64)),
+        t if t.is_constant() || matches!(t, Term::Var(_)) => Some(t.clone()),
+        _ => None,
+    })
 }

@@ -1,657 +1,798 @@
-//! Solving a conjunction against the belief base and the rules, with backtracking: plan
-//! contexts, `if`/`while`/`for` conditions, rule bodies, `.findall` and `.count` queries.
+//! The solver: the one place where logic code runs. Plan contexts, `if`/`while`/`for`
+//! conditions, rule bodies, test goals and the queries of `.findall` and `.count` are blocks
+//! of [`Op`]s, and this machine runs them with backtracking.
 //!
-//! The solver is written with continuations: [`Goals`] is what remains to be solved, and each
-//! solution is handed to a callback that says whether to stop; [`Query`] carries what every
-//! level shares (bindings, trail, world, where, the callback). Bindings live in one frame's
-//! slots; a rule's variables get fresh slots above them for the time the rule is in use.
+//! It keeps all its state in explicit stacks, so the depth of a search is never the host's
+//! stack depth: a *continuation* (where to go when a block returns: a rule's caller, the rest
+//! of a conjunction after `(a | b)`) is an entry in an arena, linked to the next; a *choice*
+//! (a belief not yet tried, the next rule, the other side of `|`) remembers where to resume
+//! and how long the trail, the cells and the arena were, so that backtracking to it undoes
+//! everything since. `not (..)` and `.findall` push a barrier choice and run their block with
+//! a continuation that comes back to the barrier.
+//!
+//! Every instruction, every belief tried and every node unified is counted against the
+//! cycle's quotas, so a runaway search ends in a fault naming where it ran.
 
+use super::intention::{Solution, Stack};
 use super::{Agent, Environment, Fault};
-use crate::belief_base::{Belief, Place, signature};
-use crate::context::BeliefContext;
-use crate::counter::CounterStep;
-use crate::program::{Conjunction, Literal, Program};
-use crate::symbol::{Symbols, op};
-use crate::template::{Comparison, Pattern};
+use crate::belief_base::{Place, Signature};
+use crate::program::compile::Emit;
+use crate::program::{Op, Program, Query};
 use crate::term::{ArgKey, Term};
-use crate::unify::{Bindings, deref, instantiate, relation, undo, unify};
+use crate::unify::{
+    Bindings, deref_at, instantiate_at, order_counted, relation_at, undo, unify_annots_at, unify_at,
+};
 
-/// How deeply rules may call rules: the solver recurses, and the host's stack is finite.
-const MAX_RULE_DEPTH: usize = 1_000;
+use std::sync::Arc;
 
-/// Literals still to solve: these, then the rest.
-#[derive(Clone, Copy)]
-pub(super) struct Goals<'a> {
-    pub literals: &'a [Literal],
-    pub then: Option<&'a Goals<'a>>,
-}
-
-impl<'a> Goals<'a> {
-    /// Just `literals`.
-    pub fn of(literals: &'a [Literal]) -> Goals<'a> {
-        Goals { literals, then: None }
-    }
-}
-
-/// What to do with a solution: `Ok(true)` stops the search (keeping its bindings).
-pub(super) type Found<'f> = dyn FnMut(&mut Agent, &mut Bindings) -> Result<bool, Fault> + 'f;
-
-/// Where a search runs, for messages about quotas; named only when a message needs it (the
-/// search itself must not pay for it).
+/// Where a search runs, for messages about quotas.
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Where<'a> {
+pub(super) enum Where {
     /// Plan `.0`'s context.
     Context(u32),
-    /// Something in plan `.0`'s body, e.g. "an `if` condition" or "`.count`".
-    Body(u32, &'a str),
-    /// A test goal.
-    TestGoal,
+    /// Something in plan `.0`'s body, e.g. "an `if` condition".
+    Body(u32, &'static str),
+    /// A test goal in plan `.0`.
+    TestGoal(u32),
 }
 
-/// A search under way: where, and how deeply rules call rules.
-pub(super) struct Search<'a> {
-    pub at: Where<'a>,
-    depth: usize,
+/// What a search wants.
+pub(super) enum Want<'a> {
+    /// The first solution, its bindings kept.
+    First,
+    /// Every solution, each recorded; the bindings undone.
+    All(&'a mut Vec<Solution>),
 }
 
-impl<'a> Search<'a> {
-    pub fn new(at: Where<'a>) -> Search<'a> {
-        Search { at, depth: 0 }
-    }
+/// A continuation: go on at `pc`, at `base`, then with `next`.
+#[derive(Debug, Clone, Copy)]
+struct Cont {
+    pc: u32,
+    base: u32,
+    next: u32,
+    /// Rule calls under way below it.
+    depth: u32,
 }
 
-/// What the solver's loop carries: the literals (beliefs and comparisons), the plan whose
-/// context they are (for its compiled literals), the frame's bindings and the trail of what
-/// the loop bound, and where it runs.
-struct Loop<'q, 'a> {
-    literals: &'q [Literal],
-    compiled: Option<u32>,
-    env: &'q mut Bindings,
-    trail: &'q mut Vec<u32>,
-    at: Where<'a>,
+/// The end of the continuation chain: the search has a solution.
+const DONE: u32 = u32::MAX;
+/// `pc` of a continuation that closes a `not (..)`: the block has a solution, so the `not`
+/// fails. `next` is the barrier's choice.
+const NOT_SOLVED: u32 = u32::MAX;
+/// `pc` of a continuation that collects a `.findall` or `.count` solution; `next` is the
+/// barrier's choice.
+const COLLECTED: u32 = u32::MAX - 1;
+
+/// What a choice resumes with.
+#[derive(Debug)]
+enum Alt {
+    /// The beliefs after `after` (and then the rules, if any), for the pattern of the op at
+    /// the choice's `pc`, or for `evaluated` when its arguments had to be evaluated.
+    Beliefs { after: Place, evaluated: Option<Term> },
+    /// Rule `next` of those for the literal, and on.
+    Rules { next: u32, evaluated: Option<Term> },
+    /// Alternative `next` of an `Op::Or`.
+    Or { next: u32 },
+    /// The answers of an internal action not yet tried, from `next` on.
+    Answers { answers: Arc<Vec<Vec<(Term, Term)>>>, next: usize },
+    /// A `not (..)` barrier: reached by backtracking, the block had no solution.
+    Not,
+    /// A `.findall`/`.count` barrier, with what was collected.
+    Collect { found: Vec<Term>, count: u64 },
 }
 
-/// What a search carries down every level: the frame's bindings and the trail of what it
-/// bound, the world guards are asked in, where it runs, and what to do with each solution.
-pub(super) struct Query<'q, 'a> {
-    pub env: &'q mut Bindings,
-    pub trail: &'q mut Vec<u32>,
-    pub world: &'q mut dyn Environment,
-    pub search: &'q mut Search<'a>,
-    pub found: &'q mut Found<'q>,
+/// A point to backtrack to.
+#[derive(Debug)]
+struct Choice {
+    alt: Alt,
+    /// The op it belongs to, and where that op runs.
+    pc: u32,
+    base: u32,
+    cont: u32,
+    /// The trail's, the cells' and the arena's lengths when it was made.
+    trail: u32,
+    cells: u32,
+    conts: u32,
+    scratch: u32,
+}
+
+/// The solver's stacks, kept by the agent between searches so that a search allocates
+/// nothing once they have grown.
+#[derive(Debug, Default)]
+pub(super) struct Stacks {
+    choices: Vec<Choice>,
+    conts: Vec<Cont>,
+    /// Ops compiled while searching (a formula a variable stood for); pcs from the program's
+    /// end on.
+    scratch: Vec<crate::program::Op>,
+}
+
+/// A search under way.
+struct Search<'w> {
+    program: Arc<Program>,
+    at: Where,
+    /// The intention whose cells are searched, if it is live (for `.intend`).
+    current: Option<u64>,
+    world: &'w mut dyn Environment,
 }
 
 impl Agent {
-    /// The first solution of `literals` in `env` (bound there); false, with `env` as it was,
-    /// if there is none.
-    pub(super) fn solve_first(
+    /// Solves `block` at `base` in `stack`: the first solution, its bindings kept in the
+    /// stack (`Want::First`), or every solution recorded (`Want::All`), the stack left as it
+    /// was. False, with the stack as it was, when there is none.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn solve(
         &mut self,
-        literals: &[Literal],
-        env: &mut Bindings,
+        block: u32,
+        base: u32,
+        stack: &mut Stack,
+        current: Option<u64>,
+        at: Where,
         world: &mut dyn Environment,
-        at: Where<'_>,
+        want: Want<'_>,
     ) -> Result<bool, Fault> {
-        if let Some(found) = self.solve_beliefs_and_comparisons(literals, env, at) {
-            return found;
-        }
-        // The bindings stay; the record of them is only needed while searching.
-        let mut trail = self.spare.trail();
-        let mut search = Search::new(at);
-        let mut query = Query {
-            env,
-            trail: &mut trail,
-            world,
-            search: &mut search,
-            found: &mut |_, _| Ok(true),
-        };
-        let found = self.solve(Goals::of(literals), &mut query);
-        self.spare.trail = trail;
+        let mut stacks = std::mem::take(&mut self.solver);
+        let mut search = Search { program: self.program.clone(), at, current, world };
+        let found = self.run(&mut search, &mut stacks, block, base, stack, want);
+        stacks.choices.clear();
+        stacks.conts.clear();
+        stacks.scratch.clear();
+        self.solver = stacks;
         found
     }
 
-    /// The usual context, `counter(C) & C < 10 & fact(C, V)`: beliefs that no rule defines,
-    /// and comparisons. Its first solution is found by a loop that backtracks over the
-    /// candidate beliefs exactly as the general search does (same order, same candidates
-    /// counted), without the search's recursion and continuations. `None` when `literals` are
-    /// not of that shape.
-    fn solve_beliefs_and_comparisons(
+    /// The machine's loop.
+    fn run(
         &mut self,
-        literals: &[Literal],
-        env: &mut Bindings,
-        at: Where<'_>,
-    ) -> Option<Result<bool, Fault>> {
-        if !literals.iter().all(|l| loop_literal(&self.program, l)) {
-            return None;
-        }
-        let mut trail = self.spare.trail();
-        let found = self.solve_by_loop(literals, None, env, &mut trail, at);
-        self.spare.trail = trail;
-        Some(found)
-    }
-
-    /// [`Agent::solve_beliefs_and_comparisons`] for literals known to be of its shape (a
-    /// plan's context marked by [`mark_loop_contexts`]); when they are plan `compiled`'s
-    /// context, its comparisons are the compiled ones (`Plan::comparisons`). `trail` comes
-    /// empty. The agent is only read (so the context can be the program's own, not a copy),
-    /// but for the count of beliefs tried.
-    pub(super) fn solve_by_loop(
-        &self,
-        literals: &[Literal],
-        compiled: Option<u32>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        at: Where<'_>,
+        search: &mut Search<'_>,
+        s: &mut Stacks,
+        block: u32,
+        base: u32,
+        stack: &mut Stack,
+        mut want: Want<'_>,
     ) -> Result<bool, Fault> {
-        let one = match literals {
-            [Literal::Belief(pattern), rest @ ..] => {
-                evaluated_pattern(pattern, env).is_none()
-                    && rest.iter().all(|l| matches!(l, Literal::Relation(_)))
-            }
-            _ => false,
-        };
-        let search = Loop { literals, compiled, env: &mut *env, trail: &mut *trail, at };
-        let found = if one { self.one_belief(search) } else { self.backtrack(search) };
-        if found.as_ref().is_ok_and(|found| !found) {
-            undo(env, trail, 0);
-        }
-        found
-    }
-
-    /// The first solution of a plan's context compiled as a [`BeliefContext`] (`literals`
-    /// the context itself), bound in `env`; false, with `env` as it was, if there is none.
-    /// The same candidates in the same order as [`Agent::one_belief`], each counted.
-    pub(super) fn solve_belief_context(
-        &self,
-        context: &BeliefContext,
-        literals: &[Literal],
-        env: &mut Bindings,
-        at: Where<'_>,
-    ) -> Result<bool, Fault> {
-        let (sig, first) = context.candidates();
-        let general =
-            |i: usize, env: &mut Bindings| self.compared(&literals[i], None, env, &mut Vec::new());
-        for belief in self.knowledge.beliefs.candidates_for(sig, first) {
-            let matched = context.bind(belief.term.args(), env);
-            self.count_match(at)?;
-            if matched && context.comparisons_hold(env, general) {
-                return Ok(true);
-            }
-            context.unbind(env);
-        }
-        Ok(false)
-    }
-
-    /// [`Agent::backtrack`] for the usual context of one belief, then comparisons
-    /// (`counter(C) & C < 10`): one choice, so no stack of them. The same candidates in the
-    /// same order, each counted.
-    fn one_belief(&self, q: Loop<'_, '_>) -> Result<bool, Fault> {
-        let Loop { literals, compiled, env, trail, at } = q;
-        let Literal::Belief(pattern) = &literals[0] else { unreachable!("one belief first") };
-        let Some(sig) = signature(pattern) else { return Ok(false) };
-        let plan = compiled.map(|id| &self.program.plans[id as usize]);
-        let matcher = plan.and_then(|plan| plan.patterns.first()?.as_ref());
-        let comparison = |i: usize| plan.and_then(|plan| plan.comparisons.get(i)?.as_ref());
-        // (Bound or not, the first argument is the same for every candidate: a failed one's
-        // bindings are undone.)
-        let first = pattern.args().first().and_then(|a| ArgKey::of(deref(a, env)));
-        let mark = trail.len();
-        for belief in self.knowledge.beliefs.candidates_for(sig, first) {
-            let matched = match matcher {
-                Some(compiled) => compiled.matches(belief.term.args(), env, trail),
-                None => belief.matches(pattern, env, trail),
-            };
-            self.count_match(at)?;
-            let holds = |i: usize| self.compared(&literals[i], comparison(i), env, trail);
-            if matched && (1..literals.len()).all(holds) {
-                return Ok(true);
-            }
-            undo(env, trail, mark);
-        }
-        Ok(false)
-    }
-
-    /// The next candidate for belief literal `pattern` after `after`, and whether it matched:
-    /// by `compiled`, the literal's compiled pattern, if it has one, else by unification.
-    #[inline]
-    fn next_belief(
-        &self,
-        pattern: &Term,
-        compiled: Option<&Pattern>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-        after: Option<Place>,
-    ) -> Option<(Place, bool)> {
-        let beliefs = &self.knowledge.beliefs;
-        match compiled {
-            Some(compiled) => {
-                let matches = |belief: &Belief, env: &mut Bindings, trail: &mut Vec<u32>| {
-                    compiled.matches(belief.term.args(), env, trail)
-                };
-                beliefs.next_match_by(pattern, env, trail, after, matches)
-            }
-            None => beliefs.next_match(pattern, env, trail, after),
-        }
-    }
-
-    /// Whether comparison `literal`, the `i`th of plan `compiled`'s context (if it is one),
-    /// holds: see [`Agent::compared`].
-    #[inline]
-    fn comparison_holds(
-        &self,
-        literal: &Literal,
-        i: usize,
-        compiled: Option<u32>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-    ) -> bool {
-        let comparison = |plan: u32| -> Option<&Comparison> {
-            self.program.plans[plan as usize].comparisons.get(i)?.as_ref()
-        };
-        self.compared(literal, compiled.and_then(comparison), env, trail)
-    }
-
-    /// Whether comparison `literal` holds: two integers by its compiled `comparison`, if it
-    /// has one, anything else by [`relation`].
-    #[inline(always)]
-    pub(super) fn compared(
-        &self,
-        literal: &Literal,
-        comparison: Option<&Comparison>,
-        env: &mut Bindings,
-        trail: &mut Vec<u32>,
-    ) -> bool {
-        if let Some(holds) = comparison.and_then(|c| c.holds(env)) {
-            return holds;
-        }
-        let Literal::Relation(e) = literal else { unreachable!("a comparison") };
-        relation(e, env, trail, &self.knowledge.symbols) == Some(true)
-    }
-
-    /// The loop of [`Agent::solve_beliefs_and_comparisons`].
-    fn backtrack(&self, q: Loop<'_, '_>) -> Result<bool, Fault> {
-        let Loop { literals, compiled, env, trail, at } = q;
-        /// A belief literal being tried: which one, the last candidate tried, the trail before
-        /// it, and its pattern if arguments had to be evaluated first.
-        struct Choice {
-            literal: usize,
-            after: Option<Place>,
-            mark: usize,
-            evaluated: Option<Term>,
-        }
-        // The `i`th literal's compiled pattern, if the literals are a plan's context.
-        let compiled_pattern = |i: usize| -> Option<&Pattern> {
-            self.program.plans[compiled? as usize].patterns.get(i)?.as_ref()
-        };
-        let mut choices: smallvec::SmallVec<[Choice; 4]> = smallvec::SmallVec::new();
-        let mut i = 0;
+        let program = search.program.clone();
+        let Stacks { choices, conts, scratch } = s;
+        let start_trail = stack.trail.len();
+        let start_cells = stack.cells.len();
+        let (mut pc, mut base, mut cont) = (block, base, DONE);
+        let mut any = false;
         loop {
-            // Forward: comparisons are checked, a belief literal opens a choice.
-            let retry = match literals.get(i) {
-                None => return Ok(true),
-                Some(literal @ Literal::Relation(_)) => {
-                    if self.comparison_holds(literal, i, compiled, env, trail) {
-                        i += 1;
-                        continue;
-                    }
-                    false
-                }
-                Some(Literal::Belief(pattern)) => {
-                    // Arguments that are expressions are evaluated when the literal is reached.
-                    let evaluated = evaluated_pattern(pattern, env);
-                    choices.push(Choice { literal: i, after: None, mark: trail.len(), evaluated });
-                    true
-                }
-                Some(_) => unreachable!("checked by loop_literal"),
-            };
-            if !retry && choices.is_empty() {
-                return Ok(false);
+            self.work += 1;
+            if self.work > self.quotas.work_per_cycle {
+                return Err(self.too_much_work(search.at));
             }
-            // The newest choice takes its next candidate; one with none left is dropped and
-            // the one before it tries its next.
-            loop {
-                let Some(choice) = choices.last_mut() else { return Ok(false) };
-                undo(env, trail, choice.mark);
-                let Literal::Belief(pattern) = &literals[choice.literal] else {
-                    unreachable!("choices are belief literals")
-                };
-                // An evaluated pattern is not the compiled one.
-                let (found, matcher) = match &choice.evaluated {
-                    Some(evaluated) => (evaluated, None),
-                    None => (pattern, compiled_pattern(choice.literal)),
-                };
-                match self.next_belief(found, matcher, env, trail, choice.after) {
-                    None => {
-                        choices.pop();
-                    }
-                    Some((place, matched)) => {
-                        choice.after = Some(place);
-                        i = choice.literal + 1;
-                        self.count_match(at)?;
-                        if matched {
-                            break;
+            // `forward` false: backtrack to the newest choice.
+            let forward = match op_at(&program, scratch, pc) {
+                Op::Return => {
+                    if cont == DONE {
+                        any = true;
+                        match &mut want {
+                            Want::First => return Ok(true),
+                            Want::All(solutions) => {
+                                let bindings = stack.trail[start_trail..]
+                                    .iter()
+                                    .filter_map(|&c| {
+                                        let value = stack.cells.get(c as usize)?.as_ref()?;
+                                        Some((c, value.clone()))
+                                    })
+                                    .collect();
+                                let cells = stack.cells.len() as u32;
+                                solutions.push(Solution { cells, bindings });
+                                false
+                            }
+                        }
+                    } else {
+                        let c = conts[cont as usize];
+                        match c.pc {
+                            NOT_SOLVED => {
+                                // The `not`'s block holds: cut back to its barrier, then fail.
+                                let barrier = c.next as usize;
+                                let choice = &choices[barrier];
+                                restore(
+                                    stack,
+                                    conts,
+                                    scratch,
+                                    choice.trail,
+                                    choice.cells,
+                                    choice.conts,
+                                    choice.scratch,
+                                );
+                                choices.truncate(barrier);
+                                false
+                            }
+                            COLLECTED => {
+                                let barrier = c.next as usize;
+                                let (cpc, cbase) = (choices[barrier].pc, choices[barrier].base);
+                                let Op::Collect { template, .. } = op_at(&program, scratch, cpc)
+                                else {
+                                    unreachable!("a collect barrier")
+                                };
+                                let found = template.as_ref().map(|t| {
+                                    instantiate_at(t, cbase, &stack.cells, &mut self.work)
+                                });
+                                self.check_built(found.as_ref(), search.at)?;
+                                if let Alt::Collect { found: all, count } =
+                                    &mut choices[barrier].alt
+                                {
+                                    *count += 1;
+                                    all.extend(found);
+                                }
+                                false
+                            }
+                            _ => {
+                                (pc, base, cont) = (c.pc, c.base, c.next);
+                                continue;
+                            }
                         }
                     }
                 }
-            }
-        }
-    }
-
-    /// Every solution of `literals` in `env`, each as the frame's bindings; `env` is left as
-    /// it was.
-    pub(super) fn solve_all(
-        &mut self,
-        literals: &[Literal],
-        env: &mut Bindings,
-        world: &mut dyn Environment,
-        at: Where<'_>,
-    ) -> Result<Vec<Bindings>, Fault> {
-        let mut solutions = Vec::new();
-        let mut trail = Vec::new();
-        let mut search = Search::new(at);
-        let size = env.len();
-        let mut found = |_: &mut Agent, env: &mut Bindings| {
-            solutions.push(env.clone());
-            Ok(false)
-        };
-        let mut query =
-            Query { env, trail: &mut trail, world, search: &mut search, found: &mut found };
-        self.solve(Goals::of(literals), &mut query)?;
-        undo(query.env, query.trail, 0);
-        query.env.truncate(size);
-        Ok(solutions)
-    }
-
-    /// Solves `goals`, calling `found` on each solution until it says stop; true if it did.
-    pub(super) fn solve(&mut self, goals: Goals<'_>, q: &mut Query<'_, '_>) -> Result<bool, Fault> {
-        let mut goals = goals;
-        // Comparisons bind nothing, so they are checked in a loop, not by recursion: a
-        // context like `counter(C) & C < 10` costs one level, not two.
-        while let Some((Literal::Relation(expr), rest)) = goals.literals.split_first()
-            && is_comparison(expr)
-        {
-            if relation(expr, q.env, q.trail, &self.knowledge.symbols) != Some(true) {
-                return Ok(false);
-            }
-            goals = Goals { literals: rest, then: goals.then };
-        }
-        let Some((literal, rest)) = goals.literals.split_first() else {
-            return match goals.then {
-                Some(then) => self.solve(*then, q),
-                None => (q.found)(self, q.env),
+                Op::Belief { pattern, sig, rules, eval } => {
+                    let evaluated =
+                        eval.then(|| instantiate_at(pattern, base, &stack.cells, &mut self.work));
+                    let (sig, rules) = (*sig, *rules);
+                    let mark = Marks::of(stack, conts, scratch);
+                    match self.next_belief(
+                        search,
+                        pattern,
+                        evaluated.as_ref(),
+                        base,
+                        sig,
+                        None,
+                        stack,
+                    )? {
+                        Some(place) => {
+                            let alt = Alt::Beliefs { after: place, evaluated };
+                            choices.push(mark.choice(alt, pc, base, cont));
+                            pc += 1;
+                            true
+                        }
+                        None if rules => {
+                            match self.next_rule(
+                                search, choices, conts, pattern, evaluated, base, sig, 0, pc, cont,
+                                mark, stack,
+                            )? {
+                                Some((p, b, c)) => {
+                                    (pc, base, cont) = (p, b, c);
+                                    true
+                                }
+                                None => false,
+                            }
+                        }
+                        None => false,
+                    }
+                }
+                Op::Compare { rel, lhs, rhs } => {
+                    let (l, r) = (
+                        lhs.value(base, &stack.cells, &mut self.work),
+                        rhs.value(base, &stack.cells, &mut self.work),
+                    );
+                    let holds = compare(*rel, &l, &r, &self.knowledge.symbols, &mut self.work);
+                    pc += 1;
+                    holds
+                }
+                Op::Relation(expr) => {
+                    let Term::Struct(st) = expr else { unreachable!("a relation") };
+                    let [lhs, rhs] = st.args() else { unreachable!("two operands") };
+                    let functor = st.functor;
+                    let holds = relation_at(
+                        functor,
+                        lhs,
+                        rhs,
+                        base,
+                        &mut stack.cells,
+                        &mut stack.trail,
+                        &self.knowledge.symbols,
+                        &mut self.work,
+                    );
+                    pc += 1;
+                    holds == Some(true)
+                }
+                Op::Not(inner) => {
+                    let inner = *inner;
+                    let mark = Marks::of(stack, conts, scratch);
+                    let barrier = choices.len() as u32;
+                    choices.push(mark.choice(Alt::Not, pc, base, cont));
+                    cont = push_cont(conts, NOT_SOLVED, 0, barrier, 0);
+                    pc = inner;
+                    true
+                }
+                Op::Or(alternatives) => {
+                    let first = alternatives[0];
+                    if alternatives.len() > 1 {
+                        let mark = Marks::of(stack, conts, scratch);
+                        choices.push(mark.choice(Alt::Or { next: 1 }, pc, base, cont));
+                    }
+                    let depth = depth_of(conts, cont);
+                    cont = push_cont(conts, pc + 1, base, cont, depth);
+                    pc = first;
+                    true
+                }
+                Op::Guard { id, args } => {
+                    let values: Vec<Term> = args
+                        .iter()
+                        .map(|v| instantiate_at(&Term::Var(*v), base, &stack.cells, &mut self.work))
+                        .collect();
+                    let id = *id;
+                    let holds = search.world.guard(&mut self.knowledge, id, &values)?;
+                    self.raise_belief_events();
+                    let name =
+                        self.program.guards.get(id as usize).map_or("?", |g| g.name.as_str());
+                    let place = format!(" in guard {name}");
+                    self.check_quotas(&place)?;
+                    pc += 1;
+                    holds
+                }
+                Op::Internal { ia, args } => {
+                    let args: Vec<Term> = args
+                        .iter()
+                        .map(|a| instantiate_at(a, base, &stack.cells, &mut self.work))
+                        .collect();
+                    let answers = match self.query(
+                        *ia,
+                        &args,
+                        search.current,
+                        search.world,
+                        stack,
+                        search.at,
+                    )? {
+                        // In a context, an internal action that cannot run is false.
+                        Ok(answers) => answers,
+                        Err(_) => Vec::new(),
+                    };
+                    let answers = Arc::new(answers);
+                    let mark = Marks::of(stack, conts, scratch);
+                    match self.next_answer(&answers, 0, stack) {
+                        Some(next) => {
+                            if next < answers.len() {
+                                choices.push(mark.choice(
+                                    Alt::Answers { answers, next },
+                                    pc,
+                                    base,
+                                    cont,
+                                ));
+                            }
+                            pc += 1;
+                            true
+                        }
+                        None => false,
+                    }
+                }
+                Op::Collect { query, .. } => {
+                    let (query, here) = (query.clone(), pc);
+                    let mark = Marks::of(stack, conts, scratch);
+                    let barrier = choices.len() as u32;
+                    choices.push(mark.choice(
+                        Alt::Collect { found: Vec::new(), count: 0 },
+                        here,
+                        base,
+                        cont,
+                    ));
+                    let (qpc, qbase) = match query {
+                        Query::Block(block) => (block, base),
+                        Query::Term(term) => {
+                            let value = deref_at(&term, base, &stack.cells).0.clone();
+                            (self.emit(&program, scratch, value, &stack.cells), 0)
+                        }
+                    };
+                    cont = push_cont(conts, COLLECTED, 0, barrier, 0);
+                    (pc, base) = (qpc, qbase);
+                    true
+                }
+                Op::Call(term) => {
+                    let value = deref_at(term, base, &stack.cells).0.clone();
+                    match value {
+                        // A variable with no formula, or a number: nothing to solve.
+                        Term::Var(_)
+                        | Term::Int(_)
+                        | Term::Float(_)
+                        | Term::Str(_)
+                        | Term::List { .. } => false,
+                        value => {
+                            let block = self.emit(&program, scratch, value, &stack.cells);
+                            let depth = depth_of(conts, cont);
+                            cont = push_cont(conts, pc + 1, base, cont, depth);
+                            (pc, base) = (block, 0);
+                            true
+                        }
+                    }
+                }
             };
-        };
-        let next = Goals { literals: rest, then: goals.then };
-        let mark = q.trail.len();
-        match literal {
-            Literal::Belief(pattern) => self.solve_belief(pattern, next, q),
-            Literal::NotBelief(pattern) => {
-                let held = Literal::Belief(pattern.clone());
-                if self.holds(std::slice::from_ref(&held), q.env, q.world, q.search)? {
-                    return Ok(false);
-                }
-                self.solve(next, q)
+            if forward {
+                continue;
             }
-            Literal::Not(literals) => {
-                if self.holds(literals, q.env, q.world, q.search)? {
-                    return Ok(false);
-                }
-                self.solve(next, q)
-            }
-            Literal::Or(alternatives) => {
-                for alternative in alternatives.iter() {
-                    let goals = Goals { literals: alternative, then: Some(&next) };
-                    if self.solve(goals, q)? {
-                        return Ok(true);
-                    }
-                    undo(q.env, q.trail, mark);
-                }
-                Ok(false)
-            }
-            Literal::Relation(expr) => {
-                if relation(expr, q.env, q.trail, &self.knowledge.symbols) == Some(true)
-                    && self.solve(next, q)?
-                {
-                    return Ok(true);
-                }
-                undo(q.env, q.trail, mark);
-                Ok(false)
-            }
-            Literal::Guard { id, args } => {
-                let values: Vec<Term> =
-                    args.iter().map(|v| instantiate(&Term::Var(*v), q.env)).collect();
-                let holds = q.world.guard(&mut self.knowledge, *id, &values)?;
-                self.raise_belief_events();
-                let name = self.program.guards.get(*id as usize).map_or("?", |g| g.name.as_str());
-                self.check_quotas(&format!(" in guard {name}"))?;
-                Ok(holds && self.solve(next, q)?)
-            }
-            Literal::Internal { name, args } => {
-                let args: Vec<Term> = args.iter().map(|a| instantiate(a, q.env)).collect();
-                let solutions = match self.query_internal(name, &args, q.env, q.world, q.search)? {
-                    Ok(solutions) => solutions,
-                    // In a context, an internal action that cannot run is false.
-                    Err(_) => return Ok(false),
+            // Backtrack: the newest choice resumes.
+            loop {
+                let Some(choice) = choices.pop() else {
+                    undo(&mut stack.cells, &mut stack.trail, start_trail);
+                    stack.cells.truncate(start_cells);
+                    return Ok(any);
                 };
-                for pairs in solutions {
-                    if pairs.iter().all(|(a, b)| unify(a, b, q.env, q.trail))
-                        && self.solve(next, q)?
-                    {
-                        return Ok(true);
+                restore(
+                    stack,
+                    conts,
+                    scratch,
+                    choice.trail,
+                    choice.cells,
+                    choice.conts,
+                    choice.scratch,
+                );
+                let Choice { alt, pc: cpc, base: cbase, cont: ccont, .. } = choice;
+                let mark = Marks::of(stack, conts, scratch);
+                let resumed = match alt {
+                    Alt::Beliefs { after, evaluated } => {
+                        let Op::Belief { pattern, sig, rules, .. } = op_at(&program, scratch, cpc)
+                        else {
+                            unreachable!("a belief choice")
+                        };
+                        let (sig, rules) = (*sig, *rules);
+                        match self.next_belief(
+                            search,
+                            pattern,
+                            evaluated.as_ref(),
+                            cbase,
+                            sig,
+                            Some(after),
+                            stack,
+                        )? {
+                            Some(place) => {
+                                choices.push(mark.choice(
+                                    Alt::Beliefs { after: place, evaluated },
+                                    cpc,
+                                    cbase,
+                                    ccont,
+                                ));
+                                Some((cpc + 1, cbase, ccont))
+                            }
+                            None if rules => self.next_rule(
+                                search, choices, conts, pattern, evaluated, cbase, sig, 0, cpc,
+                                ccont, mark, stack,
+                            )?,
+                            None => None,
+                        }
                     }
-                    undo(q.env, q.trail, mark);
+                    Alt::Rules { next, evaluated } => {
+                        let Op::Belief { pattern, sig, .. } = op_at(&program, scratch, cpc) else {
+                            unreachable!("a rule choice")
+                        };
+                        let sig = *sig;
+                        self.next_rule(
+                            search, choices, conts, pattern, evaluated, cbase, sig, next, cpc,
+                            ccont, mark, stack,
+                        )?
+                    }
+                    Alt::Or { next } => {
+                        let Op::Or(alternatives) = op_at(&program, scratch, cpc) else {
+                            unreachable!("an or choice")
+                        };
+                        let target = alternatives[next as usize];
+                        if (next as usize) + 1 < alternatives.len() {
+                            choices.push(mark.choice(
+                                Alt::Or { next: next + 1 },
+                                cpc,
+                                cbase,
+                                ccont,
+                            ));
+                        }
+                        let depth = depth_of(conts, ccont);
+                        let c = push_cont(conts, cpc + 1, cbase, ccont, depth);
+                        Some((target, cbase, c))
+                    }
+                    Alt::Answers { answers, next } => match self.next_answer(&answers, next, stack)
+                    {
+                        Some(after) => {
+                            if after < answers.len() {
+                                choices.push(mark.choice(
+                                    Alt::Answers { answers, next: after },
+                                    cpc,
+                                    cbase,
+                                    ccont,
+                                ));
+                            }
+                            Some((cpc + 1, cbase, ccont))
+                        }
+                        None => None,
+                    },
+                    // The `not`'s block has no solution: the `not` holds.
+                    Alt::Not => Some((cpc + 1, cbase, ccont)),
+                    Alt::Collect { found, count } => {
+                        let Op::Collect { template, result, .. } = op_at(&program, scratch, cpc)
+                        else {
+                            unreachable!("a collect barrier")
+                        };
+                        let value = match template {
+                            Some(_) => Term::list(found),
+                            None => Term::Int(count as i64),
+                        };
+                        self.check_built(Some(&value), search.at)?;
+                        let trail_mark = stack.trail.len();
+                        if unify_at(
+                            result,
+                            cbase,
+                            &value,
+                            0,
+                            &mut stack.cells,
+                            &mut stack.trail,
+                            &mut self.work,
+                        ) {
+                            Some((cpc + 1, cbase, ccont))
+                        } else {
+                            undo(&mut stack.cells, &mut stack.trail, trail_mark);
+                            None
+                        }
+                    }
+                };
+                if let Some((p, b, c)) = resumed {
+                    (pc, base, cont) = (p, b, c);
+                    break;
                 }
-                Ok(false)
             }
         }
     }
 
-    /// Whether `literals` have a solution, binding nothing: whatever the search binds (and
-    /// any slots rules add) is undone before this returns.
-    pub(super) fn holds(
+    /// The next belief after `after` that matches `pattern` (read at `base`, or `evaluated`),
+    /// bound in `stack`: its place. Each belief tried counts.
+    #[allow(clippy::too_many_arguments)]
+    fn next_belief(
         &mut self,
-        literals: &[Literal],
-        env: &mut Bindings,
-        world: &mut dyn Environment,
-        search: &mut Search<'_>,
-    ) -> Result<bool, Fault> {
-        let (size, mut trail) = (env.len(), Vec::new());
-        let mut query =
-            Query { env, trail: &mut trail, world, search, found: &mut |_, _| Ok(true) };
-        let found = self.solve(Goals::of(literals), &mut query);
-        undo(query.env, query.trail, 0);
-        query.env.truncate(size);
-        found
-    }
-
-    /// A belief literal: the beliefs first (newest first), then the rules, in source order.
-    fn solve_belief(
-        &mut self,
+        search: &Search<'_>,
         pattern: &Term,
-        next: Goals<'_>,
-        q: &mut Query<'_, '_>,
-    ) -> Result<bool, Fault> {
-        // A variable bound to a formula (`.findall(X, Q, L)` with `Q` given) stands for it;
-        // arguments that are expressions (`fact(C mod 10000, V)`) are evaluated first, as
-        // Jason does. Otherwise the pattern is used as it is, not copied.
-        let evaluated;
-        let pattern = match pattern {
-            Term::Var(_) => {
-                evaluated = deref(pattern, q.env).clone();
-                &evaluated
-            }
-            _ => pattern,
+        evaluated: Option<&Term>,
+        base: u32,
+        sig: Signature,
+        after: Option<Place>,
+        stack: &mut Stack,
+    ) -> Result<Option<Place>, Fault> {
+        let (pattern, base) = match evaluated {
+            Some(evaluated) => (evaluated, 0),
+            None => (pattern, base),
         };
-        let instantiated = evaluated_pattern(pattern, q.env);
-        let pattern = instantiated.as_ref().unwrap_or(pattern);
-        if let Some(formula) = formula(pattern, &self.knowledge.symbols) {
-            let goals = Goals { literals: &formula, then: Some(&next) };
-            return self.solve(goals, q);
-        }
-        let Some(sig) = signature(pattern) else { return Ok(false) };
-        let mark = q.trail.len();
-        let mut after = None;
-        // Each candidate is matched while the belief base is borrowed, so the belief is not
-        // copied out; only the search that goes on needs the agent.
-        while let Some((place, matched)) =
-            self.knowledge.beliefs.next_match(pattern, q.env, q.trail, after)
-        {
+        let (formula, annots) = pattern.split_annots();
+        let first =
+            formula.args().first().and_then(|a| ArgKey::of(deref_at(a, base, &stack.cells).0));
+        let mut after = after;
+        while let Some((place, belief)) = self.knowledge.beliefs.next_of(sig, first, after) {
+            self.matches += 1;
+            if self.matches > self.quotas.matches_per_cycle as u64 {
+                return Err(self.too_many_matches(search.at));
+            }
+            let mark = stack.trail.len();
+            let (cells, trail) = (&mut stack.cells, &mut stack.trail);
+            if unify_at(formula, base, &belief.term, 0, cells, trail, &mut self.work)
+                && (annots.is_empty()
+                    || unify_annots_at(
+                        annots,
+                        base,
+                        &belief.annots,
+                        0,
+                        cells,
+                        trail,
+                        &mut self.work,
+                        0,
+                    ))
+            {
+                return Ok(Some(place));
+            }
+            undo(cells, trail, mark);
             after = Some(place);
-            self.count_match(q.search.at)?;
-            if matched && self.solve(next, q)? {
-                return Ok(true);
+        }
+        Ok(None)
+    }
+
+    /// Rule `from` on of those for the literal at `pc` whose head unifies with `pattern`: its
+    /// body entered (the choice for the rules after it pushed). `None` when none does.
+    #[allow(clippy::too_many_arguments)]
+    fn next_rule(
+        &mut self,
+        search: &Search<'_>,
+        choices: &mut Vec<Choice>,
+        conts: &mut Vec<Cont>,
+        pattern: &Term,
+        evaluated: Option<Term>,
+        base: u32,
+        sig: Signature,
+        from: u32,
+        pc: u32,
+        cont: u32,
+        mark: Marks,
+        stack: &mut Stack,
+    ) -> Result<Option<(u32, u32, u32)>, Fault> {
+        let program = search.program.clone();
+        let rules = program.rules_for(sig);
+        let (goal, goal_base) = match &evaluated {
+            Some(evaluated) => (evaluated, 0),
+            None => (pattern, base),
+        };
+        let goal = goal.split_annots().0;
+        for (i, &r) in rules.iter().enumerate().skip(from as usize) {
+            self.matches += 1;
+            if self.matches > self.quotas.matches_per_cycle as u64 {
+                return Err(self.too_many_matches(search.at));
             }
-            undo(q.env, q.trail, mark);
-        }
-        let rules = self.program.rules(sig).to_vec();
-        if rules.is_empty() {
-            return Ok(false);
-        }
-        if q.search.depth >= MAX_RULE_DEPTH {
-            let (name, place) = (&self.name, self.describe(q.search.at));
-            return Err(Fault(format!(
-                "strategy `{name}`: rules call rules more than {MAX_RULE_DEPTH} deep in {place}"
-            )));
-        }
-        for rule in rules {
-            self.count_match(q.search.at)?;
-            // The rule's variables, renamed into fresh slots above the frame's.
-            let base = q.env.len() as u32;
-            q.env.resize(q.env.len() + rule.vars as usize, None);
-            let rename = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
-            let head = rename(&rule.head);
-            if unify(pattern, &head, q.env, q.trail) {
-                let body: Vec<Literal> =
-                    rule.body.iter().map(|l| rename_literal(l, base)).collect();
-                q.search.depth += 1;
-                let goals = Goals { literals: &body, then: Some(&next) };
-                let stop = self.solve(goals, q);
-                q.search.depth -= 1;
-                if stop? {
-                    return Ok(true);
+            let rule = &program.rules[r as usize];
+            let rule_base = stack.cells.len() as u32;
+            stack.cells.resize(stack.cells.len() + rule.vars as usize, None);
+            let trail = stack.trail.len();
+            if unify_at(
+                &rule.head,
+                rule_base,
+                goal,
+                goal_base,
+                &mut stack.cells,
+                &mut stack.trail,
+                &mut self.work,
+            ) {
+                if i + 1 < rules.len() {
+                    let alt = Alt::Rules { next: i as u32 + 1, evaluated };
+                    choices.push(mark.choice(alt, pc, base, cont));
                 }
+                let depth = depth_of(conts, cont) + 1;
+                if depth as usize > self.quotas.rule_depth {
+                    let place = format!(" in {}", self.describe(search.at));
+                    return Err(self.over(
+                        "rule calls nested",
+                        depth as u64,
+                        self.quotas.rule_depth as u64,
+                        &place,
+                    ));
+                }
+                let c = push_cont(conts, pc + 1, base, cont, depth);
+                return Ok(Some((rule.body, rule_base, c)));
             }
-            undo(q.env, q.trail, mark);
-            q.env.truncate(base as usize);
+            undo(&mut stack.cells, &mut stack.trail, trail);
+            stack.cells.truncate(rule_base as usize);
         }
-        Ok(false)
+        Ok(None)
+    }
+
+    /// The first answer from `from` on whose pairs all unify, bound in `stack`: the index
+    /// after it.
+    fn next_answer(
+        &mut self,
+        answers: &[Vec<(Term, Term)>],
+        from: usize,
+        stack: &mut Stack,
+    ) -> Option<usize> {
+        for (i, pairs) in answers.iter().enumerate().skip(from) {
+            let mark = stack.trail.len();
+            let (cells, trail) = (&mut stack.cells, &mut stack.trail);
+            if pairs.iter().all(|(a, b)| unify_at(a, 0, b, 0, cells, trail, &mut self.work)) {
+                return Some(i + 1);
+            }
+            undo(cells, trail, mark);
+        }
+        None
+    }
+
+    /// Compiles `formula` (a value: its variables are cells) into the scratch code: its pc.
+    fn emit(
+        &self,
+        program: &Program,
+        scratch: &mut Vec<Op>,
+        formula: Term,
+        cells: &Bindings,
+    ) -> u32 {
+        let origin = program.code.len() as u32 + scratch.len() as u32;
+        let rules = |sig: Signature| !program.rules_for(sig).is_empty();
+        let mut emit = Emit {
+            out: scratch,
+            origin,
+            symbols: &self.knowledge.symbols,
+            rules: &rules,
+            cells: Some(cells),
+        };
+        emit.formula(formula)
+    }
+
+    /// Faults if a term a query built is over the size quotas.
+    fn check_built(&self, term: Option<&Term>, at: Where) -> Result<(), Fault> {
+        let Some(term) = term else { return Ok(()) };
+        self.check_term(term, &format!(" in {}", self.describe(at))).map(|_| ())
     }
 
     /// Where `at` is, in words.
-    fn describe(&self, at: Where<'_>) -> String {
-        let source = |plan: u32| &self.program.plans[plan as usize].source;
+    pub(super) fn describe(&self, at: Where) -> String {
         match at {
-            Where::Context(plan) => format!("the context of `{}`", source(plan)),
-            Where::Body(plan, what) => format!("{what} of `{}`", source(plan)),
-            Where::TestGoal => "a test goal".into(),
+            Where::Context(plan) => format!("the context of `{}`", self.source(plan)),
+            Where::Body(plan, what) => format!("{what} of `{}`", self.source(plan)),
+            Where::TestGoal(plan) => format!("a test goal of `{}`", self.source(plan)),
         }
-    }
-
-    #[inline]
-    fn count_match(&self, at: Where<'_>) -> Result<(), Fault> {
-        self.matches.set(self.matches.get() + 1);
-        if self.matches.get() > self.quotas.matches_per_cycle {
-            return Err(self.too_many_matches(at));
-        }
-        Ok(())
     }
 
     #[cold]
-    fn too_many_matches(&self, at: Where<'_>) -> Fault {
-        let (n, limit) = (self.matches.get(), self.quotas.matches_per_cycle);
+    fn too_many_matches(&self, at: Where) -> Fault {
+        let (n, limit) = (self.matches, self.quotas.matches_per_cycle as u64);
         let place = format!(" in {}", self.describe(at));
         self.over("beliefs tried in contexts in one cycle", n, limit, &place)
     }
-}
 
-/// A belief pattern with its arguments that are expressions (`fact(C mod 10000, V)`)
-/// evaluated, as Jason does before it looks the belief up; `None` when it has none.
-fn evaluated_pattern(pattern: &Term, env: &Bindings) -> Option<Term> {
-    let expression = |a: &Term| matches!(a, Term::Struct(s) if op::is_arithmetic(s.functor));
-    pattern.args().iter().any(expression).then(|| instantiate(pattern, env))
-}
-
-/// Marks each plan whose context [`Agent::solve_by_loop`] can solve (`Plan::loop_context`).
-pub(super) fn mark_loop_contexts(program: &mut Program) {
-    let marks: Vec<bool> = (program.plans.iter())
-        .map(|plan| plan.context.iter().all(|l| loop_literal(program, l)))
-        .collect();
-    for (plan, mark) in program.plans.iter_mut().zip(marks) {
-        plan.loop_context = mark;
-        plan.belief_context = BeliefContext::compile(plan);
-        plan.counter = CounterStep::compile(plan);
-    }
-    program.has_counters = program.plans.iter().any(|plan| plan.counter.is_some());
-}
-
-/// Whether the solver's loop can solve `literal`: a comparison, or a belief no rule defines.
-fn loop_literal(program: &Program, literal: &Literal) -> bool {
-    match literal {
-        Literal::Relation(e) => is_comparison(e),
-        Literal::Belief(pattern @ (Term::Struct(_) | Term::Atom(_))) => {
-            !is_formula(pattern)
-                && signature(pattern).is_some_and(|sig| program.rules(sig).is_empty())
-        }
-        _ => false,
+    #[cold]
+    pub(super) fn too_much_work(&self, at: Where) -> Fault {
+        let (n, limit) = (self.work, self.quotas.work_per_cycle);
+        let place = format!(" in {}", self.describe(at));
+        self.over("units of work in one cycle", n, limit, &place)
     }
 }
 
-/// Whether `expr` is a comparison (`<`, `==`, ...: not `=`, which binds).
-fn is_comparison(expr: &Term) -> bool {
-    matches!(expr, Term::Struct(s) if s.args.len() == 2 && op::is_comparison(s.functor))
-}
-
-/// A literal with every variable moved up by `base`.
-fn rename_literal(literal: &Literal, base: u32) -> Literal {
-    let term = |t: &Term| t.map_vars(&mut |v| Term::Var(base + v));
-    let all =
-        |c: &Conjunction| -> Conjunction { c.iter().map(|l| rename_literal(l, base)).collect() };
-    match literal {
-        Literal::Belief(t) => Literal::Belief(term(t)),
-        Literal::NotBelief(t) => Literal::NotBelief(term(t)),
-        Literal::Relation(t) => Literal::Relation(term(t)),
-        Literal::Guard { id, args } => {
-            Literal::Guard { id: *id, args: args.iter().map(|v| v + base).collect() }
-        }
-        Literal::Internal { name, args } => {
-            Literal::Internal { name: name.clone(), args: args.iter().map(term).collect() }
-        }
-        Literal::Not(c) => Literal::Not(all(c)),
-        Literal::Or(alternatives) => Literal::Or(alternatives.iter().map(all).collect()),
+/// The op at `pc`: the program's, or the scratch code's past its end.
+#[inline(always)]
+fn op_at<'a>(program: &'a Program, scratch: &'a [Op], pc: u32) -> &'a Op {
+    let n = program.code.len();
+    match (pc as usize).checked_sub(n) {
+        None => &program.code[pc as usize],
+        Some(at) => &scratch[at],
     }
 }
 
-/// Whether [`formula`] would take `term` apart (without building the literals).
-fn is_formula(term: &Term) -> bool {
-    let Term::Struct(s) = term else { return false };
-    match (s.functor, s.args.len()) {
-        (op::AND | op::OR, 2) | (op::NOT, 1) => true,
-        (f, 2) => op::is_relation(f),
-        _ => false,
-    }
-}
-
-/// A term that stands for a formula rather than one belief, as literals: `a & b`, `a | b`,
-/// `not a`, a relation, an internal query (`.member(X, L)`, `.intend(g(X))`, a term named
-/// with its dot). `None` for an atomic formula.
-pub(super) fn formula(term: &Term, symbols: &Symbols) -> Option<Vec<Literal>> {
-    let Term::Struct(s) = term else { return None };
-    let conj = |t: &Term| -> Conjunction {
-        formula(t, symbols).unwrap_or_else(|| vec![Literal::Belief(t.clone())]).into()
+/// A comparison of two values: integers as they are, anything ground by the order of
+/// terms; false while an operand is unbound.
+#[inline]
+fn compare(rel: crate::Sym, l: &Term, r: &Term, symbols: &crate::Symbols, work: &mut u64) -> bool {
+    use crate::symbol::op;
+    use std::cmp::Ordering::*;
+    let order = match (l, r) {
+        (Term::Int(x), Term::Int(y)) => x.cmp(y),
+        _ if l.is_ground() && r.is_ground() => order_counted(l, r, symbols, work),
+        _ => return false,
     };
-    if let Some(name) = symbols.name(s.functor).strip_prefix('.')
-        && super::internal_known(name, s.args.len(), false)
-    {
-        return Some(vec![Literal::Internal { name: name.into(), args: s.args.to_vec().into() }]);
+    match rel {
+        op::LT => order == Less,
+        op::LE => order != Greater,
+        op::GT => order == Greater,
+        op::GE => order != Less,
+        op::EQ => order == Equal,
+        op::NE => order != Equal,
+        _ => false,
     }
-    Some(match (s.functor, &s.args[..]) {
-        (op::AND, [a, b]) => {
-            let mut all = conj(a).to_vec();
-            all.extend(conj(b).iter().cloned());
-            all
+}
+
+/// The lengths of everything a choice must restore.
+#[derive(Clone, Copy)]
+struct Marks {
+    trail: u32,
+    cells: u32,
+    conts: u32,
+    scratch: u32,
+}
+
+impl Marks {
+    fn of(stack: &Stack, conts: &[Cont], scratch: &[Op]) -> Marks {
+        Marks {
+            trail: stack.trail.len() as u32,
+            cells: stack.cells.len() as u32,
+            conts: conts.len() as u32,
+            scratch: scratch.len() as u32,
         }
-        (op::OR, [a, b]) => vec![Literal::Or(vec![conj(a), conj(b)].into())],
-        (op::NOT, [a]) => vec![Literal::Not(conj(a))],
-        (f, [_, _]) if op::is_relation(f) => vec![Literal::Relation(term.clone())],
-        _ => return None,
-    })
+    }
+
+    fn choice(self, alt: Alt, pc: u32, base: u32, cont: u32) -> Choice {
+        let Marks { trail, cells, conts, scratch } = self;
+        Choice { alt, pc, base, cont, trail, cells, conts, scratch }
+    }
+}
+
+/// Undoes everything since the marks.
+#[allow(clippy::too_many_arguments)]
+fn restore(
+    stack: &mut Stack,
+    conts: &mut Vec<Cont>,
+    scratch: &mut Vec<Op>,
+    trail: u32,
+    cells: u32,
+    conts_len: u32,
+    scratch_len: u32,
+) {
+    undo(&mut stack.cells, &mut stack.trail, trail as usize);
+    stack.cells.truncate(cells as usize);
+    conts.truncate(conts_len as usize);
+    scratch.truncate(scratch_len as usize);
+}
+
+fn push_cont(conts: &mut Vec<Cont>, pc: u32, base: u32, next: u32, depth: u32) -> u32 {
+    conts.push(Cont { pc, base, next, depth });
+    conts.len() as u32 - 1
+}
+
+fn depth_of(conts: &[Cont], cont: u32) -> u32 {
+    if cont == DONE { 0 } else { conts[cont as usize].depth }
 }

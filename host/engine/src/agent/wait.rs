@@ -2,16 +2,17 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp, trigger_functor};
 
-use super::{Agent, Environment, Fault, Intention, State};
+use super::intention::{Intention, State};
+use super::{Agent, Environment, Fault};
 use crate::term::Term;
-use crate::unify::unify;
+use crate::unify::{undo, unify_at};
 
 /// What a waiting intention waits for.
 #[derive(Debug, Clone)]
 pub(super) struct Waiter {
     op: TriggerOp,
     kind: TriggerKind,
-    /// The event's atom, in the waiting frame's variables.
+    /// The event's atom, its variables the waiting intention's cells.
     pattern: Term,
     /// When it gives up, in clock milliseconds.
     deadline: Option<u64>,
@@ -23,9 +24,9 @@ pub(super) struct Waiter {
 }
 
 impl Agent {
-    /// Suspends intention `id` until an event matching `trigger` (a `{+b}` term) happens, or
-    /// `timeout` ms pass (then the `.wait` fails, unless `elapsed` is given: it is bound to the
-    /// time waited). False if `trigger` is not a trigger.
+    /// Suspends intention `id` until an event matching `trigger` (a `{+b}` term, its variables
+    /// the intention's cells) happens, or `timeout` ms pass (then the `.wait` fails, unless
+    /// `elapsed` is given: it is bound to the time waited). False if `trigger` is not a trigger.
     pub(super) fn wait_for_event(
         &mut self,
         id: u64,
@@ -37,11 +38,11 @@ impl Agent {
         let Some((op, kind)) = trigger_functor(self.knowledge.symbols.name(s.functor)) else {
             return false;
         };
-        let [pattern] = &s.args[..] else { return false };
+        let [pattern] = s.args() else { return false };
         let deadline = timeout.map(|ms| self.clock.ms.saturating_add(ms));
         let (pattern, since) = (pattern.clone(), self.clock.ms);
         self.waiters.insert(id, Waiter { op, kind, pattern, deadline, since, elapsed });
-        self.intentions.get_mut(&id).expect("live").state = State::AwaitingEvent;
+        self.intention(id).state = State::AwaitingEvent;
         true
     }
 
@@ -60,29 +61,47 @@ impl Agent {
             .filter(|(_, w)| (w.op, w.kind) == (op, kind))
             .map(|(id, _)| *id)
             .collect();
+        let program = self.program.clone();
         for id in matching {
-            let Some(intention) = self.intentions.get_mut(&id) else { continue };
+            let waited = self.clock.ms.saturating_sub(self.waiters[&id].since);
+            let Some(intention) = self.intentions.get_mut(id) else { continue };
             if intention.state != State::AwaitingEvent {
                 continue;
             }
-            let frame = intention.frames.last_mut().expect("a waiting intention has a plan");
-            // The event's variables get fresh slots above the frame's.
-            let base = frame.env.len() as u32;
-            let event = atom.map_vars(&mut |v| Term::Var(base + v));
-            let mut env = frame.env.clone();
-            env.resize(base as usize + atom.nodes_up_to(usize::MAX), None);
             let waiter = &self.waiters[&id];
-            let waited = Term::Int(self.clock.ms.saturating_sub(waiter.since) as i64);
-            let mut trail = Vec::new();
-            if unify(&waiter.pattern, &event, &mut env, &mut trail)
-                && waiter.elapsed.as_ref().is_none_or(|e| unify(e, &waited, &mut env, &mut trail))
-            {
-                frame.env = env;
-                frame.pc += 1;
-                intention.state = State::Runnable;
-                self.waiters.remove(&id);
-                self.runnable.push_back(id);
+            // The event's variables are not the intention's: they get fresh cells.
+            let stack = &mut intention.stack;
+            let (base, cells) = (stack.cells.len() as u32, stack.cells.len());
+            let (event, n) = super::events::own_variables(atom);
+            stack.cells.resize(cells + n as usize, None);
+            let mark = stack.trail.len();
+            let mut work = 0;
+            let waited = Term::Int(waited as i64);
+            let matched = unify_at(
+                &waiter.pattern,
+                0,
+                &event,
+                base,
+                &mut stack.cells,
+                &mut stack.trail,
+                &mut work,
+            ) && waiter.elapsed.as_ref().is_none_or(|e| {
+                unify_at(e, 0, &waited, 0, &mut stack.cells, &mut stack.trail, &mut work)
+            });
+            self.work += work;
+            if !matched {
+                undo(&mut stack.cells, &mut stack.trail, mark);
+                stack.cells.truncate(cells);
+                continue;
             }
+            let top_base = intention.top().base;
+            intention.commit(mark, top_base);
+            intention.top_mut().pc += 1;
+            let body = &program.plans[intention.top().plan as usize].body;
+            super::step::take_jumps(intention, body);
+            intention.state = State::Runnable;
+            self.waiters.remove(&id);
+            self.runnable.push_back(id);
         }
     }
 
@@ -93,13 +112,17 @@ impl Agent {
             return Ok(());
         }
         let now = self.clock.ms;
-        self.waiters.retain(|id, _| self.intentions.contains_key(id));
+        let live: Vec<u64> =
+            self.waiters.keys().copied().filter(|id| self.intentions.get(*id).is_none()).collect();
+        for id in live {
+            self.waiters.remove(&id);
+        }
         let mut due = Vec::new();
         while let Some(&(until, id)) = self.sleepers.first().filter(|(until, _)| *until <= now) {
             self.sleepers.pop_first();
             // An intention dropped or failed meanwhile is no longer asleep.
             let asleep = |i: &Intention| i.state == State::AwaitingTime(until);
-            if self.intentions.get(&id).is_some_and(asleep) {
+            if self.intentions.get(id).is_some_and(asleep) {
                 due.push(id);
             }
         }
@@ -114,14 +137,19 @@ impl Agent {
             .collect();
         for id in timed_out {
             let waiter = self.waiters.remove(&id).expect("listed");
-            self.intentions.get_mut(&id).expect("live").state = State::Runnable;
+            self.intention(id).state = State::Runnable;
             match waiter.elapsed {
                 // As Jason: `error(wait_timeout)`, `error_msg("timeout in .wait")`.
                 None => self.fail(id, "timeout in .wait".into(), None, env)?,
                 Some(elapsed) => {
                     let waited = Term::Int(now.saturating_sub(waiter.since) as i64);
-                    let top = self.top_mut(id);
-                    if unify(&elapsed, &waited, &mut top.env, &mut Vec::new()) {
+                    let intention = self.intention(id);
+                    let base = intention.top().base;
+                    let stack = &mut intention.stack;
+                    let mark = stack.trail.len();
+                    if unify_at(&elapsed, 0, &waited, 0, &mut stack.cells, &mut stack.trail, &mut 0)
+                    {
+                        intention.commit(mark, base);
                         self.advance(id, env)?;
                     } else {
                         self.fail(id, ".wait: the elapsed time does not unify".into(), None, env)?;
@@ -136,7 +164,7 @@ impl Agent {
     /// milliseconds.
     pub fn next_wake(&self) -> Option<u64> {
         let asleep = |(until, id): &&(u64, u64)| {
-            self.intentions.get(id).is_some_and(|i| i.state == State::AwaitingTime(*until))
+            self.intentions.get(*id).is_some_and(|i| i.state == State::AwaitingTime(*until))
         };
         let sleepers = self.sleepers.iter().filter(asleep).map(|(until, _)| *until);
         sleepers.chain(self.waiters.values().filter_map(|w| w.deadline)).min()
