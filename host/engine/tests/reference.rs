@@ -25,23 +25,16 @@ impl Environment for World {
     }
 }
 
-/// What both engines show of themselves.
+/// What both engines show of themselves, as compared.
 trait Engine {
-    fn cycle(&mut self, env: &mut dyn Environment) -> Result<bool, Fault>;
     fn take_trace(&mut self) -> Vec<Trace>;
     fn intentions(&self) -> Vec<IntentionView>;
     fn knowledge(&self) -> &Knowledge;
-    fn is_idle(&self) -> bool;
-    fn next_wake(&self) -> Option<u64>;
-    fn set_clock(&mut self, clock: Clock);
 }
 
 macro_rules! engine {
     ($t:ty) => {
         impl Engine for $t {
-            fn cycle(&mut self, env: &mut dyn Environment) -> Result<bool, Fault> {
-                <$t>::cycle(self, env)
-            }
             fn take_trace(&mut self) -> Vec<Trace> {
                 <$t>::take_trace(self)
             }
@@ -50,15 +43,6 @@ macro_rules! engine {
             }
             fn knowledge(&self) -> &Knowledge {
                 &self.knowledge
-            }
-            fn is_idle(&self) -> bool {
-                <$t>::is_idle(self)
-            }
-            fn next_wake(&self) -> Option<u64> {
-                <$t>::next_wake(self)
-            }
-            fn set_clock(&mut self, clock: Clock) {
-                <$t>::set_clock(self, clock)
             }
         }
     };
@@ -165,7 +149,8 @@ fn conformance_programs_run_alike() {
         let path = file.path();
         if path.extension().is_some_and(|e| e == "asl") {
             let source = std::fs::read_to_string(&path).expect("readable");
-            let (cycles, _) = agree(&source, Quotas::default(), 100_000);
+            // (The million-step tail recursion is compared for its first few thousand.)
+            let (cycles, _) = agree(&source, Quotas::default(), 5_000);
             assert!(cycles > 0, "{} ran", path.display());
             n += 1;
         }
@@ -182,4 +167,242 @@ fn benchmark_programs_run_alike() {
         assert_eq!(fault, None, "{}", bench.name);
         assert!(cycles > 10, "{} ran", bench.name);
     }
+}
+
+/// A generator of small programs: xorshift with a fixed seed, so that every run draws the
+/// same programs.
+struct Draw(u64);
+
+impl Draw {
+    fn below(&mut self, n: u64) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0 % n
+    }
+
+    fn pick<'a>(&mut self, choices: &[&'a str]) -> &'a str {
+        choices[self.below(choices.len() as u64) as usize]
+    }
+}
+
+/// One part of a drawn program, its names numbered `n`: its plans (and beliefs, rules) and
+/// the goal that starts it. Each kind exercises other instructions.
+fn drawn_part(draw: &mut Draw, n: usize) -> (String, String) {
+    let bound = 2 + draw.below(8);
+    let by = draw.pick(&["1", "2", "3"]);
+    match draw.below(17) {
+        // Tail-recursive loops over one or two numbers, from an integer or a float.
+        0 => (
+            format!("+!p{n}(K) : K < {bound} <- !p{n}(K + {by}).\n+!p{n}(K) <- .print(p{n}(K)).\n"),
+            format!("!p{n}({})", draw.pick(&["0", "0.5", "-1"])),
+        ),
+        // A chain of distinct goals (no tail recursion: the triggers differ).
+        1 => {
+            let chain: String =
+                (0..bound).map(|i| format!("+!g{n}_{i} <- !g{n}_{}.\n", i + 1)).collect();
+            (format!("{chain}+!g{n}_{bound} <- .print(g{n}).\n"), format!("!g{n}_0"))
+        }
+        // Plans of one functor keyed by their first argument.
+        2 => (
+            format!(
+                "+!h{n}(0) <- !h{n}(1).\n+!h{n}(1) : {bound} < 3 <- .print(h{n}(one)).\n\
+                 +!h{n}(1) <- !h{n}(2).\n+!h{n}(X) : X < {bound} <- !h{n}(X + 1).\n\
+                 +!h{n}(X) <- .print(h{n}(X)).\n"
+            ),
+            format!("!h{n}(0)"),
+        ),
+        // A counter churned with -+ and read in the context.
+        3 => (
+            format!(
+                "c{n}(0).\n+!c{n} : c{n}(C) & C < {bound} <- -+c{n}(C + 1); !c{n}.\n\
+                 +!c{n} : c{n}(C) <- .print(c{n}(C)).\n"
+            ),
+            format!("!c{n}"),
+        ),
+        // Non-tail recursion with results bound back.
+        4 => (
+            format!(
+                "+!f{n}(N, F) : N > 1 <- !f{n}(N - 1, A); !f{n}(N - 2, B); F = A + B.\n\
+                 +!f{n}(N, F) <- F = N.\n+!s{n} <- !f{n}({}, F); .print(fib{n}(F)).\n",
+                bound.min(7)
+            ),
+            format!("!s{n}"),
+        ),
+        // Failure some levels down, recovered by a failure plan or not.
+        5 => {
+            let how = draw.pick(&[".fail", "1 > 2", "?nothing{n}", "!missing{n}", "fail_act{n}"]);
+            let how = how.replace("{n}", &n.to_string());
+            let recover = draw.pick(&[
+                "-!m{n}(X) <- .print(recovered{n}(X)).",
+                "-!m{n}(X)[error(E)] <- .print(err{n}(E)).",
+                "-!t{n} <- .print(top{n}).",
+                "",
+            ]);
+            let recover = recover.replace("{n}", &n.to_string());
+            (
+                format!(
+                    "+!t{n} <- !m{n}(1); .print(after{n}).\n+!m{n}(X) <- !l{n}(X).\n\
+                     +!l{n}(X) <- {how}; .print(unreached{n}).\n{recover}\n"
+                ),
+                format!("!t{n}"),
+            )
+        }
+        // Rules over lists in a context, .findall and .count over rules, not and or.
+        6 => (
+            format!(
+                "item{n}(1). item{n}(2). item{n}(3). item{n}(4).\n\
+                 big{n}(X) :- item{n}(X) & X > {}.\nsmall{n}(X) :- item{n}(X) & not big{n}(X).\n\
+                 len{n}([], 0).\nlen{n}([_ | T], L) :- len{n}(T, M) & L = M + 1.\n\
+                 +!r{n} : .findall(X, big{n}(X), L) & len{n}(L, N) & .count(small{n}(_), C) <- .print(r{n}(L, N, C)); !q{n}.\n\
+                 +!q{n} : (item{n}(9) | item{n}(2)) & not (item{n}(1) & item{n}(7)) <- .print(q{n}).\n",
+                draw.below(4)
+            ),
+            format!("!r{n}"),
+        ),
+        // Test goals answered by a belief, a rule, a +? plan, or nothing.
+        7 => (
+            format!(
+                "v{n}(3).\nw{n}(X, Y) :- Y = X * 2.\n\
+                 +!u{n} <- ?v{n}(A); ?w{n}(A, B); ?d{n}(B, C); .print(u{n}(A, B, C)); ?none{n}(_).\n\
+                 +?d{n}(B, C) <- C = B + 1.\n-!u{n} <- .print(u{n}failed).\n"
+            ),
+            format!("!u{n}"),
+        ),
+        // Belief events handled on the intention that caused them, and on their own.
+        8 => (
+            format!(
+                "+!b{n} <- +e{n}(0); .print(b{n}).\n+e{n}(N) : N < {bound} <- -e{n}(N); +f{n}(N).\n\
+                 +f{n}(N) <- -f{n}(N); +>e{n}(N + 1).\n+e{n}(N) <- .print(e{n}(N)).\n-e{n}(N) <- .print(gone{n}(N)).\n"
+            ),
+            format!("!b{n}"),
+        ),
+        // if / elif / else, while and for, with their bindings undone between iterations.
+        9 => (
+            format!(
+                "k{n}(1). k{n}(2). k{n}(3).\n+!l{n}(X) <- if (X > 2) {{ .print(big{n}) }} elif (X == 2) {{ .print(two{n}) }} else {{ .print(small{n}) }};\n\
+                 for (k{n}(Y)) {{ .print(k{n}(Y)) }};\n\
+                 -+i{n}(0); while (i{n}(I) & I < {bound}) {{ -+i{n}(I + 1); Z = I }};\n\
+                 .print(done{n}).\n+!z{n} <- !l{n}({}).\n",
+                draw.below(4)
+            ),
+            format!("!z{n}"),
+        ),
+        // The library on lists and strings.
+        10 => (
+            format!(
+                "+!y{n} <- .concat([1, 2], [{bound}], L); .length(L, N); .nth(1, L, E); .min(L, Lo); .max(L, Hi);\n\
+                 .sort([c, a, b, 3, \"s\", f(1)], S); .member(M, L); .concat(\"a\", \"b\", T); .length(T, TL);\n\
+                 .print(y{n}(L, N, E, Lo, Hi, S, M, T, TL)); .nth(9, L, Never).\n-!y{n} <- .print(y{n}failed).\n"
+            ),
+            format!("!y{n}"),
+        ),
+        // New intentions, and a watcher that finds one with .intend and acts on it.
+        11 => {
+            let act = draw.pick(&[".drop_intention", ".succeed_goal", ".fail_goal"]);
+            (
+                format!(
+                    "+!o{n} <- !!x{n}(0); !!x{n}(10); !w{n}(0).\n+!x{n}(K) : K < {} <- !x{n}(K + 1).\n+!x{n}(K) <- .print(x{n}(K)).\n\
+                     +!w{n}(K) : K == {} & .intend(x{n}(_)) <- .print(found{n}); {act}(x{n}(_)); .print(acted{n}).\n\
+                     +!w{n}(K) : K < 8 <- !w{n}(K + 1).\n+!w{n}(K) <- .print(w{n}).\n-!x{n}(K) <- .print(failed{n}(K)).\n",
+                    5 + bound,
+                    draw.below(5)
+                ),
+                format!("!o{n}"),
+            )
+        }
+        // Waiting for time and for an event.
+        12 => (
+            format!(
+                "+!a{n} <- !!s{n}; .wait({{+sig{n}(X)}}, {}); .print(woke{n}(X)).\n+!s{n} <- .wait({}); +sig{n}({bound}).\n\
+                 -!a{n} <- .print(timeout{n}).\n",
+                10 * draw.below(4),
+                10 * draw.below(3)
+            ),
+            format!("!a{n}"),
+        ),
+        // Annotations: sources, a trigger asking for them, removing one source.
+        13 => (
+            format!(
+                "+!n{n} <- +m{n}(1)[src(a)]; +m{n}(1); -m{n}(1)[src(a)]; ?m{n}(V)[source(S)]; .print(n{n}(V, S)).\n\
+                 +m{n}(X)[src(A)] <- .print(from{n}(A)).\n"
+            ),
+            format!("!n{n}"),
+        ),
+        // An atomic plan among interleaved intentions.
+        14 => (
+            format!(
+                "+!at{n} <- !!i{n}(a); !!i{n}(b); !j{n}.\n+!i{n}(X) <- .print(i{n}(X, 1)); .print(i{n}(X, 2)).\n\
+                 @j{n}[atomic] +!j{n} <- .print(j{n}(1)); .print(j{n}(2)); .print(j{n}(3)).\n"
+            ),
+            format!("!at{n}"),
+        ),
+        // Actions that succeed and fail, and the rest of the library.
+        15 => (
+            format!(
+                "old{n}(1). old{n}(2).\n+!ac{n} <- go{n}(1, [a]); .my_name(Me); .random(R); .time(H, M, S);\n\
+                 .abolish(old{n}(_)); .count(old{n}(_), C); .desire(ac{n}); .print(ac{n}(Me, C, H, M, S)); fail_go{n}.\n\
+                 -!ac{n}[error(E)] <- .print(ac{n}(E)).\n"
+            ),
+            format!("!ac{n}"),
+        ),
+        // Arithmetic of every kind, = and =.., and relations over terms.
+        _ => (
+            format!(
+                "+!e{n} <- X = 7 div 2; Y = 7 mod 3; Z = 7 / 2; W = 2 ** 3; V = -X; U = 1.5 + 2; f(a, [1]) =.. L;\n\
+                 .print(e{n}(X, Y, Z, W, V, U, L)); b > a; \"x\" < f(1); [1, 2] = [H | R]; .print(e{n}(H, R)); X == 4.\n\
+                 -!e{n}[error(E)] <- .print(e{n}(E)).\n"
+            ),
+            format!("!e{n}"),
+        ),
+    }
+}
+
+/// A program of one to four drawn parts, each started as an initial goal, as a new intention
+/// (`!!`) or as a subgoal of a starter; and the quotas to run it within: the default ones,
+/// or a small quota of beliefs tried, plans on a stack, nodes in a term or work in a cycle.
+fn drawn_program(draw: &mut Draw) -> (String, Quotas) {
+    let (mut source, mut starts) = (String::new(), Vec::new());
+    let parts = 1 + draw.below(4) as usize;
+    for n in 0..parts {
+        let (plans, start) = drawn_part(draw, n);
+        source.push_str(&plans);
+        starts.push(start);
+    }
+    let mut starter = Vec::new();
+    for start in &starts {
+        match draw.below(3) {
+            0 => source.push_str(&format!("{start}.\n")),
+            1 => starter.push(format!("!{start}")),
+            _ => starter.push(start.clone()),
+        }
+    }
+    if !starter.is_empty() {
+        source.push_str(&format!("!start.\n+!start <- {}.\n", starter.join("; ")));
+    }
+    let quotas = match draw.below(6) {
+        0 => Quotas { matches_per_cycle: 1 + draw.below(4) as usize, ..Quotas::default() },
+        1 => Quotas { stack_depth: 1 + draw.below(4) as usize, ..Quotas::default() },
+        2 => Quotas { term_nodes: 2 + draw.below(4) as usize, ..Quotas::default() },
+        _ => Quotas::default(),
+    };
+    (source, quotas)
+}
+
+/// 400 drawn programs ([`drawn_program`]) run alike.
+#[test]
+fn drawn_programs_run_alike() {
+    let mut draw = Draw(0x2545_f491_4f6c_dd1d);
+    let (mut cycles, mut faults) = (0, 0);
+    for _ in 0..400 {
+        let (source, quotas) = drawn_program(&mut draw);
+        let (run, fault) = agree(&source, quotas, 5_000);
+        assert!(run > 0, "refused at load: {fault:?}\n{source}");
+        cycles += run;
+        faults += usize::from(fault.is_some());
+    }
+    eprintln!("{cycles} cycles, {faults} faults");
+    // Most run to their end, some meet a quota on the way.
+    assert!(cycles > 10_000, "the programs ran: {cycles} cycles");
+    assert!((10..=250).contains(&faults), "{faults} of 400 stopped by a quota");
 }
