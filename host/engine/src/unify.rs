@@ -88,6 +88,9 @@ pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bo
     unify_at(a, 0, b, 0, env, trail, &mut 0)
 }
 
+/// The pairs of terms left to unify, each with its base: inline while there are few.
+type PairStack = smallvec::SmallVec<[(Term, u32, Term, u32); 6]>;
+
 /// What one pair of terms asks for, once both are dereferenced.
 enum Pair {
     Same,
@@ -129,7 +132,7 @@ fn unify_nested(
         if s.functor != t.functor || s.args().len() != t.args().len() {
             return false;
         }
-        let mut stack: Vec<(Term, u32, Term, u32)> = Vec::new();
+        let mut stack = PairStack::new();
         for (x, y) in s.args().iter().zip(t.args()) {
             if !unify_pair(x, ab, y, bb, cells, trail, work, &mut stack, nesting) {
                 return false;
@@ -137,14 +140,14 @@ fn unify_nested(
         }
         return stack.is_empty() || unify_stack(stack, cells, trail, work, nesting);
     }
-    let mut stack = Vec::new();
+    let mut stack = PairStack::new();
     unify_pair(a, ab, b, bb, cells, trail, work, &mut stack, nesting)
         && (stack.is_empty() || unify_stack(stack, cells, trail, work, nesting))
 }
 
 /// The pairs left on `stack`, until none is left or one fails.
 fn unify_stack(
-    mut stack: Vec<(Term, u32, Term, u32)>,
+    mut stack: PairStack,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
     work: &mut u64,
@@ -170,7 +173,7 @@ fn unify_pair(
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
     work: &mut u64,
-    stack: &mut Vec<(Term, u32, Term, u32)>,
+    stack: &mut PairStack,
     nesting: u32,
 ) -> bool {
     *work += 1;
@@ -258,7 +261,7 @@ fn unify_lists(
     xb: u32,
     y: List<'_>,
     yb: u32,
-    stack: &mut Vec<(Term, u32, Term, u32)>,
+    stack: &mut PairStack,
 ) -> bool {
     let (xs, ys) = (x.items(), y.items());
     // A list whose first segment has no items is `[]` (views past their node's items are
@@ -407,8 +410,8 @@ fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) ->
         List(usize, bool),
         Annotated(usize),
     }
-    let mut todo = vec![Task::Visit(term, base)];
-    let mut done: Vec<Term> = Vec::new();
+    let mut todo: smallvec::SmallVec<[Task<'_>; 16]> = smallvec::smallvec![Task::Visit(term, base)];
+    let mut done: smallvec::SmallVec<[Term; 16]> = smallvec::SmallVec::new();
     while let Some(task) = todo.pop() {
         *work += 1;
         match task {

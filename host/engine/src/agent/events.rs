@@ -12,36 +12,36 @@ use super::intention::{Frame, Stack};
 use super::solve::{Want, Where};
 use super::trace::{Record, show_event};
 use super::{Agent, Environment, Event, Fault};
-use crate::program::{ArgMatch, Plan, Step, TriggerKey};
+use crate::program::{ArgMatch, Plan, Program, Step, TriggerKey};
 use crate::term::{Formula, Term};
 use crate::unify::{undo, unify_annots_at, unify_at};
 
 impl Agent {
-    pub(super) fn raise_belief_events(&mut self) {
-        self.raise_belief_events_in(None);
+    pub(super) fn raise_belief_events(&mut self, p: &Program) {
+        self.raise_belief_events_in(p, None);
     }
 
     /// Turns recorded belief changes into events. A change made by a plan body (`focus` is
     /// its intention) is handled in that intention, as Jason does by default (`sameFocus`):
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     #[inline]
-    pub(super) fn raise_belief_events_in(&mut self, focus: Option<u64>) -> bool {
+    pub(super) fn raise_belief_events_in(&mut self, p: &Program, focus: Option<u64>) -> bool {
         // Most steps change no belief, or one nothing hears.
-        self.knowledge.has_changes() && self.raise_recorded_events(focus)
+        self.knowledge.has_changes() && self.raise_recorded_events(p, focus)
     }
 
     /// [`Agent::raise_belief_events_in`] when changes are recorded.
-    fn raise_recorded_events(&mut self, focus: Option<u64>) -> bool {
+    fn raise_recorded_events(&mut self, p: &Program, focus: Option<u64>) -> bool {
         let mut waits = false;
         let mut changes = self.knowledge.take_changes();
         for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {
             let kind = TriggerKind::Belief;
             self.detail(|| Record::Belief { op, belief: belief.clone() });
             // `.wait` sees every belief change, relevant or not (as Jason's listeners do).
-            self.notify_waiters(op, kind, &belief);
+            self.notify_waiters(p, op, kind, &belief);
             // As in Jason, an event no plan could handle is not queued at all.
             let Some(atom) = Formula::of(belief) else { continue };
-            if !self.program.has_relevant(&(op, kind, atom.signature())) {
+            if !p.has_relevant(&(op, kind, atom.signature())) {
                 continue;
             }
             let Formula { functor, args } = atom;
@@ -62,7 +62,7 @@ impl Agent {
 
     /// Handles `event`: selects its plan and pushes it (on the intention waiting for the
     /// event, or on a new one), or fails the goal.
-    pub(super) fn handle(&mut self, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
+    pub(super) fn handle(&mut self, p: &Program, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
         let key: TriggerKey = (event.op, event.kind, (event.functor, event.args.len() as u32));
         let current = event.intention();
         let mut stack = match current {
@@ -70,7 +70,7 @@ impl Agent {
             None => Stack { cells: vec![None; event.locals as usize], trail: Vec::new() },
         };
         let mark = stack.trail.len();
-        let selected = self.select(&event, key, &mut stack, current, env);
+        let selected = self.select(p, &event, key, &mut stack, current, env);
         let selected = match current {
             Some(id) => {
                 self.intention(id).stack = stack;
@@ -79,12 +79,12 @@ impl Agent {
             None => {
                 let selected = selected?;
                 if selected.is_none() {
-                    return self.unhandled(event, key, None, env);
+                    return self.unhandled(p, event, key, None, env);
                 }
                 if self.intentions.len() >= self.quotas.intentions {
                     let plan = selected.expect("checked").0;
                     let (n, limit) = (self.intentions.len() + 1, self.quotas.intentions);
-                    let place = format!(" started by `{}`", self.source(plan));
+                    let place = format!(" started by `{}`", Agent::source(p, plan));
                     return Err(self.over("live intentions", n as u64, limit as u64, &place));
                 }
                 let id = self.start_intention(event.locals);
@@ -92,11 +92,11 @@ impl Agent {
                 let intention = self.intention(id);
                 intention.stack = stack;
                 intention.commit(mark, base);
-                return self.select_plan(id, &event, plan, base);
+                return self.select_plan(p, id, &event, plan, base);
             }
         };
         let Some((plan, mut base)) = selected else {
-            return self.unhandled(event, key, current, env);
+            return self.unhandled(p, event, key, current, env);
         };
         let id = current.expect("an intention's event");
         self.intention(id).commit(mark, base);
@@ -104,21 +104,20 @@ impl Agent {
         // last step of a goal's plan replaces that plan, whose cells the new one takes.
         if event.kind != TriggerKind::Belief
             && event.op == TriggerOp::Add
-            && self.replaces_top(id, &event)
+            && self.replaces_top(p, id, &event)
         {
-            let intention = self.intention(id);
-            let dying = intention.frames.pop().expect("checked");
-            intention.release(dying.base, base);
+            let dying = self.pop_frame(p, id);
+            self.intention(id).release(dying.base, base);
             base = dying.base;
         }
-        self.select_plan(id, &event, plan, base)
+        self.select_plan(p, id, &event, plan, base)
     }
 
     /// Whether intention `id`'s top plan is a goal's plan whose last step posted `event`, a
     /// goal of the same predicate: Jason's condition for its tail recursion optimisation.
-    fn replaces_top(&self, id: u64, event: &Event) -> bool {
+    fn replaces_top(&self, p: &Program, id: u64, event: &Event) -> bool {
         let Some(top) = self.intentions.get(id).and_then(|i| i.frames.last()) else { return false };
-        let plan = &self.program.plans[top.plan as usize];
+        let plan = &p.plans[top.plan as usize];
         let tail = matches!(
             plan.body.get(top.pc as usize),
             Some(Step::Achieve { tail: true, .. } | Step::Test { tail: true, .. })
@@ -129,7 +128,7 @@ impl Agent {
     }
 
     /// Records plan `plan` selected for `event` on intention `id`, and pushes it.
-    fn select_plan(&mut self, id: u64, event: &Event, plan: u32, base: u32) -> Result<(), Fault> {
+    fn select_plan(&mut self, p: &Program, id: u64, event: &Event, plan: u32, base: u32) -> Result<(), Fault> {
         self.detail(|| Record::PlanSelected {
             op: event.op,
             kind: event.kind,
@@ -138,22 +137,26 @@ impl Agent {
             plan,
             intention: id,
         });
-        self.push_plan(id, plan, base);
+        self.push_plan(p, id, plan, base);
         Ok(())
     }
 
     /// Pushes plan `plan`, with its cells from `base`, on intention `id`, which becomes
     /// runnable.
-    pub(super) fn push_plan(&mut self, id: u64, plan: u32, base: u32) {
-        let program = self.program.clone();
-        let intention = self.intention(id);
+    pub(super) fn push_plan(&mut self, p: &Program, id: u64, plan: u32, base: u32) {
+        let compiled = &p.plans[plan as usize];
+        let intention = self.intentions.get_mut(id).expect("a live intention");
         intention.frames.push(Frame { plan, pc: 0, base, loops: None });
-        super::step::take_jumps(intention, &program.plans[plan as usize].body);
+        super::step::take_jumps(intention, &compiled.body);
         intention.state = super::intention::State::Runnable;
+        if compiled.atomic {
+            intention.atomic += 1;
+            self.atomic.insert(id);
+        }
         let depth = intention.frames.len();
         self.runnable.push_back(id);
         if depth > self.quotas.stack_depth && self.breach.is_none() {
-            let place = format!(" in intention {id}, at `{}`", self.source(plan));
+            let place = format!(" in intention {id}, at `{}`", Agent::source(p, plan));
             let limit = self.quotas.stack_depth as u64;
             self.breach =
                 Some(self.over("plans on an intention's stack", depth as u64, limit, &place));
@@ -164,6 +167,7 @@ impl Agent {
     /// that made it goes on); a goal fails.
     fn unhandled(
         &mut self,
+        p: &Program,
         event: Event,
         key: TriggerKey,
         current: Option<u64>,
@@ -171,14 +175,14 @@ impl Agent {
     ) -> Result<(), Fault> {
         if event.kind == TriggerKind::Belief {
             return match current {
-                Some(id) => self.advance(id, env),
+                Some(id) => self.advance(p, id, env),
                 None => Ok(()),
             };
         }
         let shown =
             show_event(&self.knowledge.symbols, event.op, event.kind, event.functor, &event.args);
         // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
-        let none = if self.program.has_relevant(&key) { "applicable" } else { "relevant" };
+        let none = if p.has_relevant(&key) { "applicable" } else { "relevant" };
         let (id, reason) = match current {
             Some(id) => (id, format!("no {none} plan for {shown}")),
             None => (
@@ -187,7 +191,7 @@ impl Agent {
             ),
         };
         let goal = event.atom();
-        self.fail(id, reason, Some(Failed { kind: event.kind, goal }), env)
+        self.fail(p, id, reason, Some(Failed { kind: event.kind, goal }), env)
     }
 
     /// The first applicable plan for `event` in `stack` (the cells of the intention it will
@@ -197,20 +201,20 @@ impl Agent {
     /// chooses among every applicable plan instead.
     pub(super) fn select(
         &mut self,
+        p: &Program,
         event: &Event,
         key: TriggerKey,
         stack: &mut Stack,
         current: Option<u64>,
         env: &mut dyn Environment,
     ) -> Result<Option<(u32, u32)>, Fault> {
-        let program = self.program.clone();
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
         let mut options: Vec<(u32, Vec<Option<Term>>, Vec<(u32, Term)>)> = Vec::new();
         let base = stack.cells.len() as u32;
         let first = event.args.first().filter(|a| !matches!(a, Term::Var(_)));
-        let mut candidates = program.candidates(&key, first);
-        while let Some(id) = candidates.next(&program) {
-            let plan = &program.plans[id as usize];
+        let mut candidates = p.candidates(&key, first);
+        while let Some(id) = candidates.next(p) {
+            let plan = &p.plans[id as usize];
             stack.cells.resize((base + plan.vars) as usize, None);
             let mark = stack.trail.len();
             self.work += 1;
@@ -218,6 +222,7 @@ impl Agent {
                 && match plan.context {
                     None => true,
                     Some(block) => self.solve(
+                        p,
                         block,
                         base,
                         stack,

@@ -4,6 +4,7 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
+use crate::program::Program;
 use super::trace::show_event;
 use super::{Agent, Environment, Event, Fault, Trace};
 use crate::belief_base::signature;
@@ -28,12 +29,13 @@ impl Agent {
     /// itself fails.
     pub(super) fn fail(
         &mut self,
+        p: &Program,
         id: u64,
         reason: String,
         pending: Option<Failed>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let program = self.program.clone();
+        let program = p;
         let mut failed = pending;
         let mut reason = reason;
         // Jason's warning names the last goal it looked at for a failure plan, and says
@@ -47,7 +49,7 @@ impl Agent {
                 // As Jason: the nearest goal with a *relevant* failure plan handles the
                 // failure; if none of its failure plans applies, the intention is dropped.
                 if program.has_relevant(&key) {
-                    if self.recover(id, &f, &reason, env)? {
+                    if self.recover(p, id, &f, &reason, env)? {
                         return Ok(());
                     }
                     let shown = self.show_goal(TriggerOp::Del, f.kind, &f.goal);
@@ -56,8 +58,7 @@ impl Agent {
                     break;
                 }
             }
-            let intention = self.intention(id);
-            let Some(frame) = intention.frames.pop() else {
+            if self.intention(id).frames.is_empty() {
                 if let Some((kind, goal)) = looked_at.take() {
                     let annots = Term::list(self.failure_annots(&reason));
                     let trigger = self.show_goal(TriggerOp::Add, kind, &goal);
@@ -65,8 +66,9 @@ impl Agent {
                     jason = Some(format!("No failure event was generated for {trigger}{annots}"));
                 }
                 break;
-            };
-            intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+            }
+            let frame = self.pop_frame(p, id);
+            let intention = self.intention(id);
             let plan = &program.plans[frame.plan as usize];
             let len = intention.stack.cells.len() as u32;
             if plan.op == TriggerOp::Del && plan.kind != TriggerKind::Belief {
@@ -87,7 +89,7 @@ impl Agent {
                 intention.release(frame.base, len);
             }
         }
-        self.intentions.remove(id);
+        self.end_intention(id);
         self.forget_pending(id);
         let ours = format!("intention {id} dropped: {reason}");
         let message = match jason {
@@ -103,6 +105,7 @@ impl Agent {
     /// one: true if it was pushed.
     fn recover(
         &mut self,
+        p: &Program,
         id: u64,
         failed: &Failed,
         reason: &str,
@@ -126,7 +129,7 @@ impl Agent {
         let key = (TriggerOp::Del, failed.kind, (functor, event.args.len() as u32));
         let mut stack = std::mem::take(&mut self.intention(id).stack);
         let mark = stack.trail.len();
-        let selected = self.select(&event, key, &mut stack, Some(id), env);
+        let selected = self.select(p, &event, key, &mut stack, Some(id), env);
         self.intention(id).stack = stack;
         let Some((plan, base)) = selected? else { return Ok(false) };
         self.intention(id).commit(mark, base);
@@ -135,7 +138,7 @@ impl Agent {
         let shown = self.show_goal(TriggerOp::Del, failed.kind, &failed.goal);
         self.record(Trace::Event(shown.clone()));
         self.record(Trace::PlanSelected { event: shown, plan: plan as usize, intention: id });
-        self.push_plan(id, plan, base);
+        self.push_plan(p, id, plan, base);
         Ok(true)
     }
 

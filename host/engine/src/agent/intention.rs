@@ -80,6 +80,8 @@ pub(super) struct Intention {
     pub loops: u32,
     /// Cells bound to a term holding a younger frame's cell ([`Intention::release`]).
     pub escapes: Vec<u32>,
+    /// Atomic plans (`@l[atomic]`) on the stack.
+    pub atomic: u32,
     pub state: State,
 }
 
@@ -91,6 +93,7 @@ impl Intention {
             stack: Stack { cells: vec![None; locals as usize], trail: Vec::new() },
             loops: 0,
             escapes: Vec::new(),
+            atomic: 0,
             state: State::Runnable,
         }
     }

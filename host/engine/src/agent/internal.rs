@@ -7,7 +7,7 @@ use profeta_syntax::{TriggerKind, TriggerOp};
 use super::intention::{Stack, State};
 use super::solve::Where;
 use super::{Agent, Environment, Fault, Trace};
-use crate::program::Ia;
+use crate::program::{Ia, Program};
 use crate::term::Term;
 use crate::unify::{instantiate_at, order, unify};
 
@@ -20,6 +20,7 @@ impl Agent {
     /// could not run (wrong arguments). A term it builds over the quotas is a fault.
     pub(super) fn query(
         &mut self,
+        p: &Program,
         ia: Ia,
         args: &[Term],
         current: Option<u64>,
@@ -29,7 +30,7 @@ impl Agent {
     ) -> Result<Result<Answers, String>, Fault> {
         let one = |a: &Term, b: Term| Ok(vec![vec![(a.clone(), b)]]);
         let built =
-            |me: &Self, term: &Term| me.check_term(term, &format!(" in {}", me.describe(at)));
+            |me: &Self, term: &Term| me.check_term(term, || format!(" in {}", me.describe(p, at)));
         Ok(match (ia, args) {
             (Ia::Member, [x, list]) => match list.proper_list() {
                 Some(items) => Ok(items.into_iter().map(|i| vec![(x.clone(), i)]).collect()),
@@ -95,8 +96,8 @@ impl Agent {
                 Ok(vec![pairs])
             }
             (Ia::NanoTime, [t]) => one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos))),
-            (Ia::Intend, [goal]) => Ok(self.intended(goal, false, current, stack)),
-            (Ia::Desire, [goal]) => Ok(self.intended(goal, true, current, stack)),
+            (Ia::Intend, [goal]) => Ok(self.intended(p, goal, false, current, stack)),
+            (Ia::Desire, [goal]) => Ok(self.intended(p, goal, true, current, stack)),
             _ => Err(format!("no internal action .{} with {} argument(s)", ia.name(), args.len())),
         })
     }
@@ -106,6 +107,7 @@ impl Agent {
     /// fresh cells in `stack`, so they are not mistaken for its own.
     fn intended(
         &self,
+        p: &Program,
         goal: &Term,
         desire: bool,
         current: Option<u64>,
@@ -123,7 +125,7 @@ impl Agent {
             let cells = if own { &stack.cells } else { &intention.stack.cells };
             let mut pursued = Vec::new();
             for frame in &intention.frames {
-                let plan = &self.program.plans[frame.plan as usize];
+                let plan = &p.plans[frame.plan as usize];
                 if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
                     pursued.push(instantiate_at(&plan.trigger, frame.base, cells, &mut 0));
                 }
@@ -149,6 +151,7 @@ impl Agent {
     /// The internal actions that act on the agent rather than answer a question.
     pub(super) fn act_internally(
         &mut self,
+        p: &Program,
         id: u64,
         ia: Ia,
         args: &[Term],
@@ -158,14 +161,14 @@ impl Agent {
             (Ia::Print | Ia::Println, _) => {
                 let text = self.print_text(args);
                 self.record(Trace::Print(text));
-                self.advance(id, env)
+                self.advance(p, id, env)
             }
             (Ia::StopMas, _) => {
                 self.stopped = true;
                 self.record(Trace::Stopped);
-                self.advance(id, env)
+                self.advance(p, id, env)
             }
-            (Ia::Fail, _) => self.fail(id, ".fail".into(), None, env),
+            (Ia::Fail, _) => self.fail(p, id, ".fail".into(), None, env),
             (Ia::Wait, [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 2 => {
                 // `.wait({+e}, ms, Elapsed)` does not fail on the timeout: it tells how long
                 // it waited.
@@ -175,7 +178,7 @@ impl Agent {
                     None => None,
                     _ => {
                         let reason = ".wait: the timeout is not a number of ms".into();
-                        return self.fail(id, reason, None, env);
+                        return self.fail(p, id, reason, None, env);
                     }
                 };
                 if self.wait_for_event(id, trigger, timeout, elapsed) {
@@ -183,7 +186,7 @@ impl Agent {
                 } else {
                     let reason =
                         format!(".wait: {} is not an event such as {{+b}}", self.show(trigger));
-                    self.fail(id, reason, None, env)
+                    self.fail(p, id, reason, None, env)
                 }
             }
             (Ia::Wait, [Term::Int(ms)]) if *ms >= 0 => {
@@ -196,8 +199,8 @@ impl Agent {
                 while self.knowledge.remove_matching(pattern, &mut Vec::new()).is_some() {
                     self.work += 1;
                 }
-                if !self.raise_belief_events_in(Some(id)) {
-                    self.advance(id, env)?;
+                if !self.raise_belief_events_in(p, Some(id)) {
+                    self.advance(p, id, env)?;
                 }
                 Ok(())
             }
@@ -206,9 +209,9 @@ impl Agent {
                 Ok(())
             }
             (Ia::DropIntention | Ia::SucceedGoal | Ia::FailGoal, [goal]) => {
-                self.goal_action(id, ia, goal, env)
+                self.goal_action(p, id, ia, goal, env)
             }
-            _ => self.fail(id, format!(".{}: wrong arguments", ia.name()), None, env),
+            _ => self.fail(p, id, format!(".{}: wrong arguments", ia.name()), None, env),
         }
     }
 
@@ -217,6 +220,7 @@ impl Agent {
     /// goes on if it is still there.
     fn goal_action(
         &mut self,
+        p: &Program,
         id: u64,
         ia: Ia,
         goal: &Term,
@@ -225,7 +229,7 @@ impl Agent {
         let mut targets = Vec::new();
         for (i, intention) in self.intentions.iter() {
             let position = intention.frames.iter().position(|frame| {
-                let plan = &self.program.plans[frame.plan as usize];
+                let plan = &p.plans[frame.plan as usize];
                 let pursued =
                     instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
                 // Each side in its own variables: a fresh space for the other intention's.
@@ -238,16 +242,16 @@ impl Agent {
             targets.extend(position.map(|p| (i, p)));
         }
         let current_hit = targets.iter().any(|(i, _)| *i == id);
-        let program = self.program.clone();
+        let program = p;
         for (i, position) in targets {
             self.forget_pending(i);
-            let intention = self.intention(i);
-            while intention.frames.len() > position + 1 {
-                let frame = intention.frames.pop().expect("counted");
-                intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+            while self.intention(i).frames.len() > position + 1 {
+                let frame = self.pop_frame(p, i);
+                let intention = self.intention(i);
                 let len = intention.stack.cells.len() as u32;
                 intention.release(frame.base, len);
             }
+            let intention = self.intention(i);
             intention.state = State::Runnable;
             match ia {
                 Ia::DropIntention => {
@@ -256,24 +260,24 @@ impl Agent {
                 }
                 Ia::FailGoal => {
                     let reason = format!(".fail_goal({})", self.show(goal));
-                    self.fail(i, reason, None, env)?
+                    self.fail(p, i, reason, None, env)?
                 }
                 _ => {
                     let intention = self.intention(i);
                     let end = program.plans[intention.top().plan as usize].body.len() as u32;
-                    self.go_to(i, end, env)?;
+                    self.go_to(p, i, end, env)?;
                 }
             }
         }
         if !current_hit {
-            self.advance(id, env)?;
+            self.advance(p, id, env)?;
         }
         Ok(())
     }
 
     /// Removes intention `id` for `reason`.
     fn drop(&mut self, id: u64, reason: String) {
-        self.intentions.remove(id);
+        self.end_intention(id);
         self.forget_pending(id);
         self.record(Trace::IntentionDropped { intention: id, reason });
     }

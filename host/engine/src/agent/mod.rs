@@ -89,7 +89,9 @@ pub struct Agent {
     quotas: Quotas,
     /// A quota exceeded mid-cycle, reported when the cycle ends.
     breach: Option<Fault>,
-    program: std::sync::Arc<Program>,
+    /// The compiled program, taken out while the agent runs (see [`Agent::with_program`]),
+    /// so that every part of the cycle reads it while changing the rest of the agent.
+    program: Option<Box<Program>>,
     events: VecDeque<Event>,
     intentions: Intentions,
     runnable: VecDeque<u64>,
@@ -117,6 +119,8 @@ pub struct Agent {
     work: u64,
     /// Beliefs tried against context literals in this cycle.
     matches: u64,
+    /// The intentions running an atomic plan (`@l[atomic]`): the oldest runs alone.
+    atomic: BTreeSet<u64>,
     /// The solver's stacks, kept between searches so that a search allocates nothing.
     solver: solve::Stacks,
 }
@@ -146,13 +150,14 @@ impl Agent {
         }
         let mut knowledge = Knowledge::default();
         knowledge.added_limit = quotas.beliefs_per_cycle;
-        let program = std::sync::Arc::new(Program::compile(agent, &mut knowledge.symbols));
+        let program = Box::new(Program::compile(agent, &mut knowledge.symbols));
+        let (beliefs, goals) = (program.beliefs.clone(), program.goals.clone());
         let mut me = Agent {
             knowledge,
             name: name.to_string(),
             quotas,
             breach: None,
-            program,
+            program: Some(program),
             events: VecDeque::new(),
             intentions: Intentions::default(),
             runnable: VecDeque::new(),
@@ -170,10 +175,11 @@ impl Agent {
             work: 0,
             matches: 0,
             solver: solve::Stacks::default(),
+            atomic: BTreeSet::new(),
         };
         // As Jason: initial beliefs keep their source order (each `+b` adds at the front, so
         // they go in last first) and raise events, handled before the initial goals.
-        for belief in me.program.beliefs.clone().into_iter().rev() {
+        for belief in beliefs.into_iter().rev() {
             let (belief, annots) = me.knowledge.sourced(belief, Source::Agent);
             me.knowledge.add_with(belief, annots, false);
         }
@@ -182,11 +188,21 @@ impl Agent {
             .into_iter()
             .rev()
             .for_each(|change| me.knowledge.replay(change));
-        me.raise_belief_events();
-        for goal in me.program.goals.clone() {
+        me.with_program(|me, p| me.raise_belief_events(p));
+        for goal in goals {
             me.post_goal(goal);
         }
         Ok(me)
+    }
+
+    /// Runs `f` with the program taken out of the agent, so that it may read the program
+    /// while it changes the rest.
+    #[inline(always)]
+    fn with_program<R>(&mut self, f: impl FnOnce(&mut Agent, &Program) -> R) -> R {
+        let program = self.program.take().expect("the program is in place between two calls");
+        let result = f(self, &program);
+        self.program = Some(program);
+        result
     }
 
     /// Sets what the clock reads from now on (`.wait`, `.time`, `.nano_time`).
@@ -219,7 +235,7 @@ impl Agent {
 
     /// The compiled program.
     pub fn program(&self) -> &Program {
-        &self.program
+        self.program.as_deref().expect("the program is in place between two calls")
     }
 
     /// Reasoning cycles run so far.
@@ -244,7 +260,7 @@ impl Agent {
                     .frames
                     .iter()
                     .map(|frame| {
-                        let plan = &self.program.plans[frame.plan as usize];
+                        let plan = &self.program().plans[frame.plan as usize];
                         let trigger = self.frame_trigger(intention, frame);
                         let (functor, args) =
                             (trigger.signature().expect("a formula").0, trigger.args());
@@ -269,7 +285,7 @@ impl Agent {
 
     /// A frame's trigger with its bindings.
     fn frame_trigger(&self, intention: &Intention, frame: &intention::Frame) -> Term {
-        let plan = &self.program.plans[frame.plan as usize];
+        let plan = &self.program().plans[frame.plan as usize];
         crate::unify::instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0)
     }
 
@@ -294,6 +310,11 @@ impl Agent {
     /// Posts an external achievement goal (`!g` from outside, like PROFETA's
     /// `generate_external_event(+~go())`).
     pub fn post_goal(&mut self, goal: Term) {
+        self.with_program(|me, p| me.post_external(p, goal));
+    }
+
+    /// [`Agent::post_goal`], with the program out (a plan's `!!g` posts this way too).
+    fn post_external(&mut self, p: &Program, goal: Term) {
         let (op, kind) = (TriggerOp::Add, TriggerKind::Achieve);
         let (goal, locals) = events::own_variables(&goal);
         let (atom, annots) = self.knowledge.goal_annots(goal);
@@ -304,7 +325,7 @@ impl Agent {
         };
         let args: Args = atom.args().iter().cloned().collect();
         self.detail(|| Record::Event { op, kind, functor, args: args.clone() });
-        self.notify_waiters(op, kind, &atom);
+        self.notify_waiters(p, op, kind, &atom);
         let event = Event { op, kind, functor, args, locals, intention: None, annots };
         self.events.push_back(event);
     }
@@ -313,13 +334,13 @@ impl Agent {
     pub fn perceive(&mut self, belief: Term) {
         let (belief, annots) = self.knowledge.sourced(belief, Source::Percept);
         self.knowledge.add_with(belief, annots, false);
-        self.raise_belief_events();
+        self.with_program(|me, p| me.raise_belief_events(p));
     }
 
     /// A perception: removes the first belief unifying with `pattern` (raising `-b`).
     pub fn forget(&mut self, pattern: &Term) {
         self.knowledge.remove_matching(pattern, &mut Vec::new());
-        self.raise_belief_events();
+        self.with_program(|me, p| me.raise_belief_events(p));
     }
 
     /// Reports the end of a durative action; unknown tickets are ignored.
@@ -332,18 +353,18 @@ impl Agent {
         let Some((id, action)) = self.pending_actions.remove(&ticket) else {
             return Ok(());
         };
-        match result {
+        self.with_program(|me, p| match result {
             Ok(()) => {
-                self.record(Trace::ActionDone { ticket, action });
-                self.detail(|| Record::Done(Trace::IntentionResumed(id)));
-                self.advance(id, env)
+                me.record(Trace::ActionDone { ticket, action });
+                me.detail(|| Record::Done(Trace::IntentionResumed(id)));
+                me.advance(p, id, env)
             }
             Err(reason) => {
-                self.record(Trace::ActionFailed { ticket, action, reason: reason.clone() });
-                self.detail(|| Record::Done(Trace::IntentionResumed(id)));
-                self.fail(id, reason, None, env)
+                me.record(Trace::ActionFailed { ticket, action, reason: reason.clone() });
+                me.detail(|| Record::Done(Trace::IntentionResumed(id)));
+                me.fail(p, id, reason, None, env)
             }
-        }
+        })
     }
 
     /// One reasoning cycle: handle one event, then run one step of one intention. Returns
@@ -355,35 +376,53 @@ impl Agent {
         if self.stopped {
             return Ok(false);
         }
+        self.with_program(|me, p| me.run_cycle(p, env))
+    }
+
+    /// [`Agent::cycle`], with the program out.
+    fn run_cycle(&mut self, p: &Program, env: &mut dyn Environment) -> Result<bool, Fault> {
         self.cycles += 1;
         self.knowledge.added = 0;
         self.matches = 0;
         self.work = 0;
-        self.wake_sleepers(env)?;
+        if !self.waiters.is_empty() || !self.sleepers.is_empty() {
+            self.wake_sleepers(p, env)?;
+        }
         let mut worked = false;
         // While an `@l[atomic]` plan runs, its intention is the only one to advance, and only
         // its own events are handled.
-        let atomic = self.atomic_intention();
+        let atomic = self.atomic.first().copied();
         let event = match atomic {
             Some(a) => self.events.iter().position(|e| e.intention() == Some(a)),
             None => self.choose_event(),
         };
-        if let Some(event) = event.and_then(|i| self.events.remove(i)) {
+        let event = match event {
+            Some(0) => self.events.pop_front(),
+            Some(i) => self.events.remove(i),
+            None => None,
+        };
+        if let Some(event) = event {
             worked = true;
-            self.handle(event, env)?;
+            self.handle(p, event, env)?;
         }
         let next = match atomic {
             Some(a) => self.runnable.iter().position(|r| *r == a),
             None => self.choose_intention(),
         };
-        if let Some(id) = next.and_then(|i| self.runnable.remove(i)) {
-            self.execute(id, env)?;
+        let next = match next {
+            Some(0) => self.runnable.pop_front(),
+            Some(i) => self.runnable.remove(i),
+            None => None,
+        };
+        if let Some(id) = next {
+            self.execute(p, id, env)?;
             worked = true;
         }
         self.check_quotas("")?;
         Ok(worked)
     }
 
+    #[inline]
     fn choose_event(&mut self) -> Option<usize> {
         if self.events.is_empty() {
             return None;
@@ -396,6 +435,7 @@ impl Agent {
         Some(selection.event(&info).min(self.events.len() - 1))
     }
 
+    #[inline]
     fn choose_intention(&mut self) -> Option<usize> {
         if self.runnable.is_empty() {
             return None;
@@ -408,16 +448,6 @@ impl Agent {
     /// Replaces the selection functions (Jason's by default).
     pub fn set_selection(&mut self, selection: Box<dyn Selection>) {
         self.selection = Some(selection);
-    }
-
-    /// The intention running an atomic plan, if any (the oldest, should there be several).
-    fn atomic_intention(&self) -> Option<u64> {
-        if !self.program.has_atomic {
-            return None;
-        }
-        let atomic =
-            |i: &Intention| i.frames.iter().any(|f| self.program.plans[f.plan as usize].atomic);
-        self.intentions.iter().find(|(_, i)| atomic(i)).map(|(id, _)| id)
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
@@ -463,8 +493,8 @@ impl Agent {
     }
 
     /// The plan `plan`'s source, for messages.
-    fn source(&self, plan: u32) -> &str {
-        &self.program.plans[plan as usize].source
+    fn source(p: &Program, plan: u32) -> &str {
+        &p.plans[plan as usize].source
     }
 
     fn start_intention(&mut self, locals: u32) -> u64 {
@@ -473,6 +503,27 @@ impl Agent {
         self.intentions.insert(id, Intention::new(locals));
         self.detail(|| Record::Done(Trace::IntentionStarted(id)));
         id
+    }
+
+    /// Ends intention `id`.
+    fn end_intention(&mut self, id: u64) {
+        self.intentions.remove(id);
+        self.atomic.remove(&id);
+    }
+
+    /// Pops intention `id`'s top frame (its cells are the caller's to release), keeping
+    /// count of the loops and atomic plans on the intention.
+    fn pop_frame(&mut self, p: &Program, id: u64) -> intention::Frame {
+        let intention = self.intentions.get_mut(id).expect("a live intention");
+        let frame = intention.frames.pop().expect("a frame to pop");
+        intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+        if p.plans[frame.plan as usize].atomic {
+            intention.atomic -= 1;
+            if intention.atomic == 0 {
+                self.atomic.remove(&id);
+            }
+        }
+        frame
     }
 
     /// Intention `id`, which is live.

@@ -108,8 +108,8 @@ pub(super) struct Stacks {
 }
 
 /// A search under way.
-struct Search<'w> {
-    program: Arc<Program>,
+struct Search<'w, 'p> {
+    program: &'p Program,
     at: Where,
     /// The intention whose cells are searched, if it is live (for `.intend`).
     current: Option<u64>,
@@ -123,6 +123,7 @@ impl Agent {
     #[allow(clippy::too_many_arguments)]
     pub(super) fn solve(
         &mut self,
+        p: &Program,
         block: u32,
         base: u32,
         stack: &mut Stack,
@@ -132,8 +133,8 @@ impl Agent {
         want: Want<'_>,
     ) -> Result<bool, Fault> {
         let mut stacks = std::mem::take(&mut self.solver);
-        let mut search = Search { program: self.program.clone(), at, current, world };
-        let found = self.run(&mut search, &mut stacks, block, base, stack, want);
+        let mut search = Search { program: p, at, current, world };
+        let found = self.run(p, &mut search, &mut stacks, block, base, stack, want);
         stacks.choices.clear();
         stacks.conts.clear();
         stacks.scratch.clear();
@@ -144,14 +145,15 @@ impl Agent {
     /// The machine's loop.
     fn run(
         &mut self,
-        search: &mut Search<'_>,
+        p: &Program,
+        search: &mut Search<'_, '_>,
         s: &mut Stacks,
         block: u32,
         base: u32,
         stack: &mut Stack,
         mut want: Want<'_>,
     ) -> Result<bool, Fault> {
-        let program = search.program.clone();
+        let program = search.program;
         let Stacks { choices, conts, scratch } = s;
         let start_trail = stack.trail.len();
         let start_cells = stack.cells.len();
@@ -160,7 +162,7 @@ impl Agent {
         loop {
             self.work += 1;
             if self.work > self.quotas.work_per_cycle {
-                return Err(self.too_much_work(search.at));
+                return Err(self.too_much_work(p, search.at));
             }
             // `forward` false: backtrack to the newest choice.
             let forward = match op_at(&program, scratch, pc) {
@@ -211,7 +213,7 @@ impl Agent {
                                 let found = template.as_ref().map(|t| {
                                     instantiate_at(t, cbase, &stack.cells, &mut self.work)
                                 });
-                                self.check_built(found.as_ref(), search.at)?;
+                                self.check_built(p, found.as_ref(), search.at)?;
                                 if let Alt::Collect { found: all, count } =
                                     &mut choices[barrier].alt
                                 {
@@ -232,7 +234,7 @@ impl Agent {
                         eval.then(|| instantiate_at(pattern, base, &stack.cells, &mut self.work));
                     let (sig, rules) = (*sig, *rules);
                     let mark = Marks::of(stack, conts, scratch);
-                    match self.next_belief(
+                    match self.next_belief(p, 
                         search,
                         pattern,
                         evaluated.as_ref(),
@@ -248,7 +250,7 @@ impl Agent {
                             true
                         }
                         None if rules => {
-                            match self.next_rule(
+                            match self.next_rule(p, 
                                 search, choices, conts, pattern, evaluated, base, sig, 0, pc, cont,
                                 mark, stack,
                             )? {
@@ -315,9 +317,9 @@ impl Agent {
                         .collect();
                     let id = *id;
                     let holds = search.world.guard(&mut self.knowledge, id, &values)?;
-                    self.raise_belief_events();
+                    self.raise_belief_events(p, );
                     let name =
-                        self.program.guards.get(id as usize).map_or("?", |g| g.name.as_str());
+                        p.guards.get(id as usize).map_or("?", |g| g.name.as_str());
                     let place = format!(" in guard {name}");
                     self.check_quotas(&place)?;
                     pc += 1;
@@ -328,7 +330,7 @@ impl Agent {
                         .iter()
                         .map(|a| instantiate_at(a, base, &stack.cells, &mut self.work))
                         .collect();
-                    let answers = match self.query(
+                    let answers = match self.query(p, 
                         *ia,
                         &args,
                         search.current,
@@ -372,7 +374,7 @@ impl Agent {
                         Query::Block(block) => (block, base),
                         Query::Term(term) => {
                             let value = deref_at(&term, base, &stack.cells).0.clone();
-                            (self.emit(&program, scratch, value, &stack.cells), 0)
+                            (self.emit(program, scratch, value, &stack.cells), 0)
                         }
                     };
                     cont = push_cont(conts, COLLECTED, 0, barrier, 0);
@@ -389,7 +391,7 @@ impl Agent {
                         | Term::Str(_)
                         | Term::List { .. } => false,
                         value => {
-                            let block = self.emit(&program, scratch, value, &stack.cells);
+                            let block = self.emit(program, scratch, value, &stack.cells);
                             let depth = depth_of(conts, cont);
                             cont = push_cont(conts, pc + 1, base, cont, depth);
                             (pc, base) = (block, 0);
@@ -426,7 +428,7 @@ impl Agent {
                             unreachable!("a belief choice")
                         };
                         let (sig, rules) = (*sig, *rules);
-                        match self.next_belief(
+                        match self.next_belief(p, 
                             search,
                             pattern,
                             evaluated.as_ref(),
@@ -444,7 +446,7 @@ impl Agent {
                                 ));
                                 Some((cpc + 1, cbase, ccont))
                             }
-                            None if rules => self.next_rule(
+                            None if rules => self.next_rule(p, 
                                 search, choices, conts, pattern, evaluated, cbase, sig, 0, cpc,
                                 ccont, mark, stack,
                             )?,
@@ -456,7 +458,7 @@ impl Agent {
                             unreachable!("a rule choice")
                         };
                         let sig = *sig;
-                        self.next_rule(
+                        self.next_rule(p, 
                             search, choices, conts, pattern, evaluated, cbase, sig, next, cpc,
                             ccont, mark, stack,
                         )?
@@ -504,7 +506,7 @@ impl Agent {
                             Some(_) => Term::list(found),
                             None => Term::Int(count as i64),
                         };
-                        self.check_built(Some(&value), search.at)?;
+                        self.check_built(p, Some(&value), search.at)?;
                         let trail_mark = stack.trail.len();
                         if unify_at(
                             result,
@@ -535,7 +537,8 @@ impl Agent {
     #[allow(clippy::too_many_arguments)]
     fn next_belief(
         &mut self,
-        search: &Search<'_>,
+        p: &Program,
+        search: &Search<'_, '_>,
         pattern: &Term,
         evaluated: Option<&Term>,
         base: u32,
@@ -554,7 +557,7 @@ impl Agent {
         while let Some((place, belief)) = self.knowledge.beliefs.next_of(sig, first, after) {
             self.matches += 1;
             if self.matches > self.quotas.matches_per_cycle as u64 {
-                return Err(self.too_many_matches(search.at));
+                return Err(self.too_many_matches(p, search.at));
             }
             let mark = stack.trail.len();
             let (cells, trail) = (&mut stack.cells, &mut stack.trail);
@@ -584,7 +587,8 @@ impl Agent {
     #[allow(clippy::too_many_arguments)]
     fn next_rule(
         &mut self,
-        search: &Search<'_>,
+        p: &Program,
+        search: &Search<'_, '_>,
         choices: &mut Vec<Choice>,
         conts: &mut Vec<Cont>,
         pattern: &Term,
@@ -597,7 +601,7 @@ impl Agent {
         mark: Marks,
         stack: &mut Stack,
     ) -> Result<Option<(u32, u32, u32)>, Fault> {
-        let program = search.program.clone();
+        let program = search.program;
         let rules = program.rules_for(sig);
         let (goal, goal_base) = match &evaluated {
             Some(evaluated) => (evaluated, 0),
@@ -607,7 +611,7 @@ impl Agent {
         for (i, &r) in rules.iter().enumerate().skip(from as usize) {
             self.matches += 1;
             if self.matches > self.quotas.matches_per_cycle as u64 {
-                return Err(self.too_many_matches(search.at));
+                return Err(self.too_many_matches(p, search.at));
             }
             let rule = &program.rules[r as usize];
             let rule_base = stack.cells.len() as u32;
@@ -628,7 +632,7 @@ impl Agent {
                 }
                 let depth = depth_of(conts, cont) + 1;
                 if depth as usize > self.quotas.rule_depth {
-                    let place = format!(" in {}", self.describe(search.at));
+                    let place = format!(" in {}", self.describe(p, search.at));
                     return Err(self.over(
                         "rule calls nested",
                         depth as u64,
@@ -685,31 +689,31 @@ impl Agent {
     }
 
     /// Faults if a term a query built is over the size quotas.
-    fn check_built(&self, term: Option<&Term>, at: Where) -> Result<(), Fault> {
+    fn check_built(&self, p: &Program, term: Option<&Term>, at: Where) -> Result<(), Fault> {
         let Some(term) = term else { return Ok(()) };
-        self.check_term(term, &format!(" in {}", self.describe(at))).map(|_| ())
+        self.check_term(term, || format!(" in {}", self.describe(p, at))).map(|_| ())
     }
 
     /// Where `at` is, in words.
-    pub(super) fn describe(&self, at: Where) -> String {
+    pub(super) fn describe(&self, p: &Program, at: Where) -> String {
         match at {
-            Where::Context(plan) => format!("the context of `{}`", self.source(plan)),
-            Where::Body(plan, what) => format!("{what} of `{}`", self.source(plan)),
-            Where::TestGoal(plan) => format!("a test goal of `{}`", self.source(plan)),
+            Where::Context(plan) => format!("the context of `{}`", Agent::source(p, plan)),
+            Where::Body(plan, what) => format!("{what} of `{}`", Agent::source(p, plan)),
+            Where::TestGoal(plan) => format!("a test goal of `{}`", Agent::source(p, plan)),
         }
     }
 
     #[cold]
-    fn too_many_matches(&self, at: Where) -> Fault {
+    fn too_many_matches(&self, p: &Program, at: Where) -> Fault {
         let (n, limit) = (self.matches, self.quotas.matches_per_cycle as u64);
-        let place = format!(" in {}", self.describe(at));
+        let place = format!(" in {}", self.describe(p, at));
         self.over("beliefs tried in contexts in one cycle", n, limit, &place)
     }
 
     #[cold]
-    pub(super) fn too_much_work(&self, at: Where) -> Fault {
+    pub(super) fn too_much_work(&self, p: &Program, at: Where) -> Fault {
         let (n, limit) = (self.work, self.quotas.work_per_cycle);
-        let place = format!(" in {}", self.describe(at));
+        let place = format!(" in {}", self.describe(p, at));
         self.over("units of work in one cycle", n, limit, &place)
     }
 }

@@ -11,44 +11,44 @@ use super::solve::{Want, Where};
 use super::trace::Record;
 use super::{ActionRequest, Agent, Environment, Event, Fault, Outcome, Trace};
 use crate::knowledge::Source;
-use crate::program::{Ia, Step};
+use crate::program::{Program, Ia, Step};
 use crate::term::{Args, Term};
 use crate::unify::{instantiate_at, relation_at};
 
 impl Agent {
     /// Runs the next step of intention `id`'s top plan.
-    pub(super) fn execute(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        let program = self.program.clone();
+    pub(super) fn execute(&mut self, p: &Program, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
+        let program = p;
         let Some(intention) = self.intentions.get_mut(id) else { return Ok(()) };
         let Some(frame) = intention.frames.last() else { return Ok(()) };
         let (plan_id, pc, base) = (frame.plan, frame.pc, frame.base);
         let plan = &program.plans[plan_id as usize];
         let Some(step) = plan.body.get(pc as usize) else {
             // An empty plan, or one whose last step was a jump: it ends now.
-            return self.finish(id, env);
+            return self.finish(p, id, env);
         };
         self.work += 1;
         match step {
             Step::Achieve { goal, .. } => {
                 match goal.formula(base, &intention.stack.cells, &mut self.work) {
                     Ok((functor, args)) => {
-                        self.post_formula(id, TriggerKind::Achieve, functor, args, None, env)
+                        self.post_formula(p, id, TriggerKind::Achieve, functor, args, None, env)
                     }
-                    Err(goal) => self.post_subgoal(id, TriggerKind::Achieve, goal, env),
+                    Err(goal) => self.post_subgoal(p, id, TriggerKind::Achieve, goal, env),
                 }
             }
             Step::Test { pattern, query, .. } => {
                 let (pattern, query) =
                     (pattern.build(base, &intention.stack.cells, &mut self.work), *query);
-                self.test(id, pattern, query, base, plan_id, env)
+                self.test(p, id, pattern, query, base, plan_id, env)
             }
             Step::AddBelief { belief, last } => {
                 let belief = belief.build(base, &intention.stack.cells, &mut self.work);
-                self.add_belief(id, belief, *last, env)
+                self.add_belief(p, id, belief, *last, env)
             }
             Step::ReplaceBelief(belief) => {
                 let belief = belief.build(base, &intention.stack.cells, &mut self.work);
-                self.replace_belief(id, belief, env)
+                self.replace_belief(p, id, belief, env)
             }
             Step::DelBelief(pattern) => {
                 let pattern = instantiate_at(pattern, base, &intention.stack.cells, &mut self.work);
@@ -56,14 +56,14 @@ impl Agent {
                 let Stack { cells, trail } = &mut intention.stack;
                 self.knowledge.remove_matching_with(&pattern, cells, trail);
                 self.intention(id).commit(mark, base);
-                self.after_change(id, env)
+                self.after_change(p, id, env)
             }
             Step::Check(expr) => {
                 let Term::Struct(s) = expr else {
-                    return self.fail(id, "not a relation".into(), None, env);
+                    return self.fail(p, id, "not a relation".into(), None, env);
                 };
                 let [lhs, rhs] = s.args() else {
-                    return self.fail(id, "not a relation".into(), None, env);
+                    return self.fail(p, id, "not a relation".into(), None, env);
                 };
                 let mark = intention.stack.trail.len();
                 let Stack { cells, trail } = &mut intention.stack;
@@ -79,29 +79,29 @@ impl Agent {
                 );
                 if holds == Some(true) {
                     self.intention(id).commit(mark, base);
-                    return self.advance(id, env);
+                    return self.advance(p, id, env);
                 }
                 crate::unify::undo(cells, trail, mark);
                 let shown = instantiate_at(expr, base, cells, &mut 0);
                 let reason = format!("{} does not hold", self.show(&shown));
-                self.fail(id, reason, None, env)
+                self.fail(p, id, reason, None, env)
             }
             Step::Act { id: action, args } => {
                 let args: Vec<Term> = args
                     .iter()
                     .map(|a| a.value(base, &intention.stack.cells, &mut self.work))
                     .collect();
-                self.act(id, *action, args, env)
+                self.act(p, id, *action, args, env)
             }
             Step::AchieveNew(goal) => {
                 let goal = goal.build(base, &intention.stack.cells, &mut self.work);
-                self.check_term(&goal, &self.in_plan(plan_id))?;
+                self.check_term(&goal, Agent::in_plan(p, plan_id))?;
                 if goal.signature().is_none() {
                     let reason = format!("`{}` is not a goal", self.show(&goal));
-                    return self.fail(id, reason, None, env);
+                    return self.fail(p, id, reason, None, env);
                 }
-                self.post_goal(goal);
-                self.advance(id, env)
+                self.post_external(p, goal);
+                self.advance(p, id, env)
             }
             Step::Internal { ia, args, block } => {
                 let args: Vec<Term> = args
@@ -109,28 +109,28 @@ impl Agent {
                     .map(|a| instantiate_at(a, base, &intention.stack.cells, &mut self.work))
                     .collect();
                 match block {
-                    Some(block) => self.collect_step(id, *ia, args, *block, base, plan_id, env),
-                    None if ia.acts() => self.act_internally(id, *ia, &args, env),
-                    None => self.query_step(id, *ia, args, base, plan_id, env),
+                    Some(block) => self.collect_step(p, id, *ia, args, *block, base, plan_id, env),
+                    None if ia.acts() => self.act_internally(p, id, *ia, &args, env),
+                    None => self.query_step(p, id, *ia, args, base, plan_id, env),
                 }
             }
             Step::Branch { condition, otherwise } => {
                 let (condition, otherwise) = (*condition, *otherwise);
                 let at = Where::Body(plan_id, "an `if` condition");
-                if self.condition(id, condition, base, at, env)? {
-                    self.advance(id, env)
+                if self.condition(p, id, condition, base, at, env)? {
+                    self.advance(p, id, env)
                 } else {
-                    self.go_to(id, otherwise, env)
+                    self.go_to(p, id, otherwise, env)
                 }
             }
             Step::WhileTest { condition, exit } => {
                 let (condition, exit) = (*condition, *exit);
                 self.restart_loop(id);
                 let at = Where::Body(plan_id, "a `while` condition");
-                if self.condition(id, condition, base, at, env)? {
-                    self.advance(id, env)
+                if self.condition(p, id, condition, base, at, env)? {
+                    self.advance(p, id, env)
                 } else {
-                    self.go_to(id, exit, env)
+                    self.go_to(p, id, exit, env)
                 }
             }
             Step::ForSolve { condition, exit } => {
@@ -139,7 +139,7 @@ impl Agent {
                 let mut stack = std::mem::take(&mut self.intention(id).stack);
                 let mut solutions = Vec::new();
                 let at = Where::Body(plan_id, "a `for` condition");
-                let found = self.solve(
+                let found = self.solve(p, 
                     condition,
                     base,
                     &mut stack,
@@ -158,12 +158,12 @@ impl Agent {
                     .and_then(|l| l.last_mut())
                     .expect("a loop")
                     .solutions = VecDeque::from(solutions);
-                self.next_solution(id, exit, env)
+                self.next_solution(p, id, exit, env)
             }
             Step::ForNext { exit } => {
                 let exit = *exit;
                 self.restart_loop(id);
-                self.next_solution(id, exit, env)
+                self.next_solution(p, id, exit, env)
             }
             Step::Jump(_) | Step::LoopEnter | Step::LoopExit => {
                 unreachable!("jumps are taken when the step before them ends")
@@ -175,6 +175,7 @@ impl Agent {
     /// bound, or false with nothing bound.
     fn condition(
         &mut self,
+        p: &Program,
         id: u64,
         condition: u32,
         base: u32,
@@ -183,7 +184,7 @@ impl Agent {
     ) -> Result<bool, Fault> {
         let mut stack = std::mem::take(&mut self.intention(id).stack);
         let mark = stack.trail.len();
-        let found = self.solve(condition, base, &mut stack, Some(id), at, env, Want::First);
+        let found = self.solve(p, condition, base, &mut stack, Some(id), at, env, Want::First);
         let intention = self.intention(id);
         intention.stack = stack;
         if found? {
@@ -197,6 +198,7 @@ impl Agent {
     /// on to `exit` when none is left.
     fn next_solution(
         &mut self,
+        p: &Program,
         id: u64,
         exit: u32,
         env: &mut dyn Environment,
@@ -210,7 +212,7 @@ impl Agent {
             .and_then(|l| l.last_mut())
             .and_then(|l| l.solutions.pop_front());
         let Some(Solution { cells, bindings }) = next else {
-            return self.go_to(id, exit, env);
+            return self.go_to(p, id, exit, env);
         };
         let stack = &mut intention.stack;
         let mark = stack.trail.len();
@@ -222,7 +224,7 @@ impl Agent {
             stack.trail.push(cell);
         }
         intention.commit(mark, base);
-        self.advance(id, env)
+        self.advance(p, id, env)
     }
 
     /// Back to the bindings intention `id`'s innermost loop started with.
@@ -242,6 +244,7 @@ impl Agent {
     /// `?b`: the beliefs and rules first, then `+?b` plans, else failure.
     fn test(
         &mut self,
+        p: &Program,
         id: u64,
         pattern: Term,
         query: u32,
@@ -249,24 +252,25 @@ impl Agent {
         plan: u32,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        if self.condition(id, query, base, Where::TestGoal(plan), env)? {
-            return self.advance(id, env);
+        if self.condition(p, id, query, base, Where::TestGoal(plan), env)? {
+            return self.advance(p, id, env);
         }
         let relevant = crate::belief_base::signature(&pattern).is_some_and(|sig| {
-            self.program.has_relevant(&(TriggerOp::Add, TriggerKind::Test, sig))
+            p.has_relevant(&(TriggerOp::Add, TriggerKind::Test, sig))
         });
         if !relevant {
             let reason =
                 format!("test goal ?{} failed: no such belief and no +? plan", self.show(&pattern));
-            return self.fail(id, reason, None, env);
+            return self.fail(p, id, reason, None, env);
         }
-        self.post_subgoal(id, TriggerKind::Test, pattern, env)
+        self.post_subgoal(p, id, TriggerKind::Test, pattern, env)
     }
 
     /// Posts `!g` or `?g` for intention `id` and suspends it until the event is handled: `goal`
     /// any term (a formula, annotated or not, or anything else, which fails the plan).
     pub(super) fn post_subgoal(
         &mut self,
+        p: &Program,
         id: u64,
         kind: TriggerKind,
         goal: Term,
@@ -274,14 +278,14 @@ impl Agent {
     ) -> Result<(), Fault> {
         let (goal, annots) = self.knowledge.goal_annots(goal);
         match goal {
-            Term::Atom(functor) => self.post_formula(id, kind, functor, Args::new(), annots, env),
+            Term::Atom(functor) => self.post_formula(p, id, kind, functor, Args::new(), annots, env),
             Term::Struct(s) => {
                 let args = s.args().iter().cloned().collect();
-                self.post_formula(id, kind, s.functor, args, annots, env)
+                self.post_formula(p, id, kind, s.functor, args, annots, env)
             }
             other => {
                 let reason = format!("`{}` is not a goal", self.show(&other));
-                self.fail(id, reason, None, env)
+                self.fail(p, id, reason, None, env)
             }
         }
     }
@@ -289,6 +293,7 @@ impl Agent {
     /// [`Agent::post_subgoal`] for the goal `functor(args)`.
     pub(super) fn post_formula(
         &mut self,
+        p: &Program,
         id: u64,
         kind: TriggerKind,
         functor: crate::Sym,
@@ -305,12 +310,12 @@ impl Agent {
         {
             let plan = self.intention(id).top().plan;
             let goal = Term::compound(functor, args);
-            return Err(self.term_too_big(&goal, &self.in_plan(plan)));
+            return Err(self.term_too_big(&goal, &Agent::in_plan(p, plan)()));
         }
         self.intention(id).state = State::AwaitingPlan;
         let op = TriggerOp::Add;
         if self.detailed || !self.waiters.is_empty() {
-            self.announce(op, kind, functor, &args);
+            self.announce(p, op, kind, functor, &args);
         }
         let intention = std::num::NonZeroU64::new(id);
         self.events.push_back(Event { op, kind, functor, args, locals: 0, intention, annots });
@@ -320,6 +325,7 @@ impl Agent {
     /// Traces an event posted and shows it to the intentions waiting for one (`.wait`).
     pub(super) fn announce(
         &mut self,
+        p: &Program,
         op: TriggerOp,
         kind: TriggerKind,
         functor: crate::Sym,
@@ -328,21 +334,22 @@ impl Agent {
         self.detail(|| Record::Event { op, kind, functor, args: args.clone() });
         if !self.waiters.is_empty() {
             let atom = Term::compound(functor, args.clone());
-            self.notify_waiters(op, kind, &atom);
+            self.notify_waiters(p, op, kind, &atom);
         }
     }
 
     /// `+b` (`+>b` if `last`), `belief` instantiated.
     fn add_belief(
         &mut self,
+        p: &Program,
         id: u64,
         belief: Term,
         last: bool,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let plan = self.intention(id).top().plan;
-        if !self.check_term(&belief, &self.in_plan(plan))? {
-            return self.fail(
+        if !self.check_term(&belief, Agent::in_plan(p, plan))? {
+            return self.fail(p, 
                 id,
                 format!("+{}: belief is not ground", self.show(&belief)),
                 None,
@@ -351,24 +358,25 @@ impl Agent {
         }
         let (belief, annots) = self.knowledge.sourced(belief, Source::Agent);
         self.knowledge.add_with(belief, annots, last);
-        self.after_change(id, env)
+        self.after_change(p, id, env)
     }
 
     /// `-+b(X)`: the first `b(_)` goes, then `b(X)` comes (`belief` instantiated). When no
     /// plan and no `.wait` hears the change, it is made in place, unrecorded but in the trace.
     fn replace_belief(
         &mut self,
+        p: &Program,
         id: u64,
         belief: Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let plan = self.intention(id).top().plan;
-        let ground = self.check_term(&belief, &self.in_plan(plan))?;
+        let ground = self.check_term(&belief, Agent::in_plan(p, plan))?;
         let Some(sig) = crate::belief_base::signature(&belief) else {
-            return self.fail(id, format!("-+{}: not a belief", self.show(&belief)), None, env);
+            return self.fail(p, id, format!("-+{}: not a belief", self.show(&belief)), None, env);
         };
         if !ground {
-            return self.fail(
+            return self.fail(p, 
                 id,
                 format!("-+{}: belief is not ground", self.show(&belief)),
                 None,
@@ -376,7 +384,7 @@ impl Agent {
             );
         }
         let (belief, annots) = self.knowledge.sourced(belief, Source::Agent);
-        let unheard = self.waiters.is_empty() && !self.program.reacts_to_belief(sig);
+        let unheard = self.waiters.is_empty() && !p.reacts_to_belief(sig);
         if unheard {
             let added = self.detailed.then(|| belief.clone());
             match self.knowledge.replace_first_unheard(sig, belief, annots) {
@@ -391,52 +399,52 @@ impl Agent {
         } else {
             self.knowledge.replace_first(sig, belief, annots);
         }
-        self.after_change(id, env)
+        self.after_change(p, id, env)
     }
 
     /// After a step that changed beliefs: their events raised, the intention waiting for
     /// the first one a plan handles (Jason's default), or going on.
-    fn after_change(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        if !self.raise_belief_events_in(Some(id)) {
-            self.advance(id, env)?;
+    fn after_change(&mut self, p: &Program, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
+        if !self.raise_belief_events_in(p, Some(id)) {
+            self.advance(p, id, env)?;
         }
         Ok(())
     }
 
     fn act(
         &mut self,
+        p: &Program,
         id: u64,
         action: u32,
         args: Vec<Term>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let plan = self.intention(id).top().plan;
-        let place = self.in_plan(plan);
         for arg in &args {
-            self.check_term(arg, &place)?;
+            self.check_term(arg, Agent::in_plan(p, plan))?;
         }
-        let decl = &self.program.actions[action as usize];
+        let decl = &p.actions[action as usize];
         let functor = self.knowledge.symbols.intern(&decl.name);
         let call = Term::structure(functor, args.clone());
         let shown = self.show(&call);
         let ticket = self.next_id;
         self.next_id += 1;
         self.record(Trace::Action { intention: id, ticket, action: shown.clone() });
-        let program = self.program.clone();
+        let program = p;
         let decl = &program.actions[action as usize];
         let request = ActionRequest { id: action, decl, args: &args, ticket };
         let outcome = env.act(&mut self.knowledge, request)?;
-        self.raise_belief_events();
+        self.raise_belief_events(p, );
         self.check_quotas(&format!(" in action {}", decl.name))?;
         match outcome {
             Outcome::Done => {
                 self.record(Trace::ActionDone { ticket, action: shown });
-                self.advance(id, env)
+                self.advance(p, id, env)
             }
             Outcome::Failed(reason) => {
                 let why = format!("action {shown} failed: {reason}");
                 self.record(Trace::ActionFailed { ticket, action: shown, reason });
-                self.fail(id, why, None, env)
+                self.fail(p, id, why, None, env)
             }
             Outcome::Pending => {
                 let reason = shown.clone();
@@ -452,6 +460,7 @@ impl Agent {
     #[allow(clippy::too_many_arguments)]
     fn collect_step(
         &mut self,
+        p: &Program,
         id: u64,
         ia: Ia,
         args: Vec<Term>,
@@ -461,17 +470,18 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let at = Where::Body(plan, if ia == Ia::Count { "`.count`" } else { "`.findall`" });
-        if self.condition(id, block, base, at, env)? {
-            return self.advance(id, env);
+        if self.condition(p, id, block, base, at, env)? {
+            return self.advance(p, id, env);
         }
         let call = Term::structure(self.knowledge.symbols.intern(ia.name()), args);
-        self.fail(id, format!(".{} failed", self.show(&call)), None, env)
+        self.fail(p, id, format!(".{} failed", self.show(&call)), None, env)
     }
 
     /// An internal action answering a question, as a step: its first answer bound.
     #[allow(clippy::too_many_arguments)]
     fn query_step(
         &mut self,
+        p: &Program,
         id: u64,
         ia: Ia,
         args: Vec<Term>,
@@ -481,7 +491,7 @@ impl Agent {
     ) -> Result<(), Fault> {
         let mut stack = std::mem::take(&mut self.intention(id).stack);
         let mark = stack.trail.len();
-        let answers = self.query(
+        let answers = self.query(p, 
             ia,
             &args,
             Some(id),
@@ -505,33 +515,34 @@ impl Agent {
         intention.stack = stack;
         if bound == Some(true) {
             intention.commit(mark, base);
-            return self.advance(id, env);
+            return self.advance(p, id, env);
         }
         match answers? {
-            Err(reason) => self.fail(id, format!(".{} failed: {reason}", ia.name()), None, env),
+            Err(reason) => self.fail(p, id, format!(".{} failed: {reason}", ia.name()), None, env),
             Ok(_) => {
                 let call = Term::structure(self.knowledge.symbols.intern(ia.name()), args);
-                self.fail(id, format!(".{} failed", self.show(&call)), None, env)
+                self.fail(p, id, format!(".{} failed", self.show(&call)), None, env)
             }
         }
     }
 
     /// Moves past the current step, then on past the jumps after it, popping every plan
     /// that has finished.
-    pub(super) fn advance(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
+    pub(super) fn advance(&mut self, p: &Program, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
         let pc = self.intention(id).top().pc + 1;
-        self.go_to(id, pc, env)
+        self.go_to(p, id, pc, env)
     }
 
     /// Goes on at step `pc` of intention `id`'s top plan (past the jumps from there): the
     /// intention queued to run it, or, when the plan has finished, its plans popped.
     pub(super) fn go_to(
         &mut self,
+        p: &Program,
         id: u64,
         pc: u32,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let program = self.program.clone();
+        let program = p;
         let intention = self.intention(id);
         let body = &program.plans[intention.top().plan as usize].body;
         intention.top_mut().pc = pc;
@@ -540,46 +551,44 @@ impl Agent {
             self.runnable.push_back(id);
             return Ok(());
         }
-        self.finish(id, env)
+        self.finish(p, id, env)
     }
 
     /// Pops intention `id`'s finished plans: each one's caller goes on past the step that
     /// waited for it (what the plan bound in its trigger, the caller's cells hold already).
     /// Requeues the intention, or ends it when its last plan is done.
-    pub(super) fn finish(&mut self, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
-        let program = self.program.clone();
+    pub(super) fn finish(&mut self, p: &Program, id: u64, env: &mut dyn Environment) -> Result<(), Fault> {
+        let _ = env;
         loop {
+            let done = self.pop_frame(p, id);
             let intention = self.intention(id);
-            let done = intention.frames.pop().expect("a finished plan");
-            intention.loops -= done.loops.as_ref().map_or(0, |l| l.len() as u32);
             let len = intention.stack.cells.len() as u32;
             intention.release(done.base, len);
             if intention.frames.is_empty() {
-                self.intentions.remove(id);
+                self.end_intention(id);
                 self.detail(|| Record::Done(Trace::IntentionEnded(id)));
                 return Ok(());
             }
             let caller = intention.top_mut();
             caller.pc += 1;
-            let body = &program.plans[caller.plan as usize].body;
+            let body = &p.plans[caller.plan as usize].body;
             if take_jumps(intention, body) {
                 intention.state = State::Runnable;
                 self.runnable.push_back(id);
                 return Ok(());
             }
-            let _ = env;
         }
     }
 
     /// " in `plan`", for messages.
-    pub(super) fn in_plan(&self, plan: u32) -> String {
-        format!(" in `{}`", self.source(plan))
+    pub(super) fn in_plan(p: &Program, plan: u32) -> impl Fn() -> String + '_ {
+        move || format!(" in `{}`", Agent::source(p, plan))
     }
 
     /// Faults if `term`, which the agent is about to store, post or pass on, is over the size
     /// quotas (nodes, levels of nesting, bytes); otherwise says whether it is ground.
     #[inline]
-    pub(super) fn check_term(&self, term: &Term, place: &str) -> Result<bool, Fault> {
+    pub(super) fn check_term(&self, term: &Term, place: impl Fn() -> String) -> Result<bool, Fault> {
         let meta = term.meta();
         let q = &self.quotas;
         if (meta.nodes as usize) <= q.term_nodes
@@ -588,7 +597,7 @@ impl Agent {
         {
             return Ok(term.is_ground());
         }
-        Err(self.term_too_big(term, place))
+        Err(self.term_too_big(term, &place()))
     }
 
     #[cold]

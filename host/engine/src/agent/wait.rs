@@ -2,6 +2,7 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp, trigger_functor};
 
+use crate::program::Program;
 use super::intention::{Intention, State};
 use super::{Agent, Environment, Fault};
 use crate::term::Term;
@@ -49,19 +50,19 @@ impl Agent {
     /// An event happened: every intention waiting for one like it goes on, with the event's
     /// bindings.
     #[inline]
-    pub(super) fn notify_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
+    pub(super) fn notify_waiters(&mut self, p: &Program, op: TriggerOp, kind: TriggerKind, atom: &Term) {
         if !self.waiters.is_empty() {
-            self.wake_waiters(op, kind, atom);
+            self.wake_waiters(p, op, kind, atom);
         }
     }
 
     /// [`Agent::notify_waiters`] when someone waits.
-    fn wake_waiters(&mut self, op: TriggerOp, kind: TriggerKind, atom: &Term) {
+    fn wake_waiters(&mut self, p: &Program, op: TriggerOp, kind: TriggerKind, atom: &Term) {
         let matching: Vec<u64> = (self.waiters.iter())
             .filter(|(_, w)| (w.op, w.kind) == (op, kind))
             .map(|(id, _)| *id)
             .collect();
-        let program = self.program.clone();
+        let program = p;
         for id in matching {
             let waited = self.clock.ms.saturating_sub(self.waiters[&id].since);
             let Some(intention) = self.intentions.get_mut(id) else { continue };
@@ -107,7 +108,7 @@ impl Agent {
 
     /// Wakes the intentions whose `.wait(ms)` is over and fails those whose `.wait` for an
     /// event timed out, in order of id.
-    pub(super) fn wake_sleepers(&mut self, env: &mut dyn Environment) -> Result<(), Fault> {
+    pub(super) fn wake_sleepers(&mut self, p: &Program, env: &mut dyn Environment) -> Result<(), Fault> {
         if self.waiters.is_empty() && self.sleepers.is_empty() {
             return Ok(());
         }
@@ -129,7 +130,7 @@ impl Agent {
         // In id order, as they were before sleepers were kept apart.
         due.sort_unstable();
         for id in due {
-            self.advance(id, env)?;
+            self.advance(p, id, env)?;
         }
         let timed_out: Vec<u64> = (self.waiters.iter())
             .filter(|(_, w)| w.deadline.is_some_and(|d| d <= now))
@@ -140,7 +141,7 @@ impl Agent {
             self.intention(id).state = State::Runnable;
             match waiter.elapsed {
                 // As Jason: `error(wait_timeout)`, `error_msg("timeout in .wait")`.
-                None => self.fail(id, "timeout in .wait".into(), None, env)?,
+                None => self.fail(p, id, "timeout in .wait".into(), None, env)?,
                 Some(elapsed) => {
                     let waited = Term::Int(now.saturating_sub(waiter.since) as i64);
                     let intention = self.intention(id);
@@ -150,9 +151,9 @@ impl Agent {
                     if unify_at(&elapsed, 0, &waited, 0, &mut stack.cells, &mut stack.trail, &mut 0)
                     {
                         intention.commit(mark, base);
-                        self.advance(id, env)?;
+                        self.advance(p, id, env)?;
                     } else {
-                        self.fail(id, ".wait: the elapsed time does not unify".into(), None, env)?;
+                        self.fail(p, id, ".wait: the elapsed time does not unify".into(), None, env)?;
                     }
                 }
             }
