@@ -256,13 +256,7 @@ fn same(equal: bool) -> Pair {
 
 /// Two lists, item by item while both have items, then what remains of one with the other's
 /// tail: the pairs pushed, or false when their lengths cannot agree.
-fn unify_lists(
-    x: List<'_>,
-    xb: u32,
-    y: List<'_>,
-    yb: u32,
-    stack: &mut PairStack,
-) -> bool {
+fn unify_lists(x: List<'_>, xb: u32, y: List<'_>, yb: u32, stack: &mut PairStack) -> bool {
     let (xs, ys) = (x.items(), y.items());
     // A list whose first segment has no items is `[]` (views past their node's items are
     // its tail instead).

@@ -8,7 +8,7 @@ use std::num::NonZeroU64;
 use profeta_syntax::{TriggerKind, TriggerOp};
 
 use super::failure::Failed;
-use super::intention::{Frame, Stack};
+use super::intention::{Frame, Intention, Stack, State};
 use super::solve::{Want, Where};
 use super::trace::{Record, show_event};
 use super::{Agent, Environment, Event, Fault};
@@ -25,13 +25,17 @@ impl Agent {
     /// its intention) is handled in that intention, as Jason does by default (`sameFocus`):
     /// the intention waits while the `+b` plan runs on top of it. Returns whether it waits.
     #[inline]
-    pub(super) fn raise_belief_events_in(&mut self, p: &Program, focus: Option<u64>) -> bool {
+    pub(super) fn raise_belief_events_in(
+        &mut self,
+        p: &Program,
+        focus: Option<&mut Intention>,
+    ) -> bool {
         // Most steps change no belief, or one nothing hears.
         self.knowledge.has_changes() && self.raise_recorded_events(p, focus)
     }
 
     /// [`Agent::raise_belief_events_in`] when changes are recorded.
-    fn raise_recorded_events(&mut self, p: &Program, focus: Option<u64>) -> bool {
+    fn raise_recorded_events(&mut self, p: &Program, mut focus: Option<&mut Intention>) -> bool {
         let mut waits = false;
         let mut changes = self.knowledge.take_changes();
         for crate::knowledge::Change { op, belief, annots } in changes.drain(..) {
@@ -46,12 +50,14 @@ impl Agent {
             }
             let Formula { functor, args } = atom;
             self.detail(|| Record::Event { op, kind, functor, args: args.clone() });
-            let intention = if waits { None } else { focus };
-            if let Some(id) = intention {
-                self.intention(id).state = super::intention::State::AwaitingPlan;
-                waits = true;
-            }
-            let intention = intention.and_then(NonZeroU64::new);
+            let intention = match (&mut focus, waits) {
+                (Some(it), false) => {
+                    it.state = State::AwaitingPlan;
+                    waits = true;
+                    NonZeroU64::new(it.id)
+                }
+                _ => None,
+            };
             let event =
                 Event { op, kind, functor, args, locals: 0, intention, annots: Some(annots) };
             self.events.push_back(event);
@@ -62,73 +68,93 @@ impl Agent {
 
     /// Handles `event`: selects its plan and pushes it (on the intention waiting for the
     /// event, or on a new one), or fails the goal.
-    pub(super) fn handle(&mut self, p: &Program, event: Event, env: &mut dyn Environment) -> Result<(), Fault> {
+    pub(super) fn handle(
+        &mut self,
+        p: &Program,
+        event: Event,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
         let key: TriggerKey = (event.op, event.kind, (event.functor, event.args.len() as u32));
-        let current = event.intention();
-        let mut stack = match current {
-            Some(id) => std::mem::take(&mut self.intention(id).stack),
-            None => Stack { cells: vec![None; event.locals as usize], trail: Vec::new() },
-        };
-        let mark = stack.trail.len();
-        let selected = self.select(p, &event, key, &mut stack, current, env);
-        let selected = match current {
-            Some(id) => {
-                self.intention(id).stack = stack;
-                selected?
+        match event.intention() {
+            Some(id) => self
+                .with_intention(id, |me, it| me.handle_on(p, it, event, key, env))
+                .unwrap_or(Ok(())),
+            None => self.handle_external(p, event, key, env),
+        }
+    }
+
+    /// [`Agent::handle`] for an event that starts an intention of its own.
+    fn handle_external(
+        &mut self,
+        p: &Program,
+        event: Event,
+        key: TriggerKey,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let mut stack = Stack { cells: vec![None; event.locals as usize], trail: Vec::new() };
+        let Some((plan, base)) = self.select(p, &event, key, &mut stack, None, env)? else {
+            // A belief change no plan applies to is not reacted to.
+            if event.kind == TriggerKind::Belief {
+                return Ok(());
             }
-            None => {
-                let selected = selected?;
-                if selected.is_none() {
-                    return self.unhandled(p, event, key, None, env);
-                }
-                if self.intentions.len() >= self.quotas.intentions {
-                    let plan = selected.expect("checked").0;
-                    let (n, limit) = (self.intentions.len() + 1, self.quotas.intentions);
-                    let place = format!(" started by `{}`", Agent::source(p, plan));
-                    return Err(self.over("live intentions", n as u64, limit as u64, &place));
-                }
-                let id = self.start_intention(event.locals);
-                let (plan, base) = selected.expect("checked");
-                let intention = self.intention(id);
-                intention.stack = stack;
-                intention.commit(mark, base);
-                return self.select_plan(p, id, &event, plan, base);
-            }
+            let mut it = self.new_intention(event.locals);
+            let result = self.unhandled(p, &mut it, event, key, true, env);
+            self.intentions.insert(*it);
+            return result;
         };
-        let Some((plan, mut base)) = selected else {
-            return self.unhandled(p, event, key, current, env);
+        if self.intentions.len() >= self.quotas.intentions {
+            let (n, limit) = (self.intentions.len() + 1, self.quotas.intentions);
+            let place = format!(" started by `{}`", Agent::source(p, plan));
+            return Err(self.over("live intentions", n as u64, limit as u64, &place));
+        }
+        let mut it = self.new_intention(event.locals);
+        it.stack = stack;
+        it.commit(0, base);
+        self.select_plan(p, &mut it, &event, plan, base);
+        self.intentions.insert(*it);
+        Ok(())
+    }
+
+    /// [`Agent::handle`] for `it`'s own event.
+    fn handle_on(
+        &mut self,
+        p: &Program,
+        it: &mut Intention,
+        event: Event,
+        key: TriggerKey,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        let mark = it.stack.trail.len();
+        let current = Some((it.id, &it.frames[..]));
+        let Some((plan, mut base)) = self.select(p, &event, key, &mut it.stack, current, env)?
+        else {
+            return self.unhandled(p, it, event, key, false, env);
         };
-        let id = current.expect("an intention's event");
-        self.intention(id).commit(mark, base);
+        it.commit(mark, base);
         // Jason's tail recursion optimisation: a subgoal of the same predicate posted as the
         // last step of a goal's plan replaces that plan, whose cells the new one takes.
         if event.kind != TriggerKind::Belief
             && event.op == TriggerOp::Add
-            && self.replaces_top(p, id, &event)
+            && replaces_top(p, it, &event)
         {
-            let dying = self.pop_frame(p, id);
-            self.intention(id).release(dying.base, base);
+            let dying = self.pop_frame(p, it);
+            it.release(dying.base, base);
             base = dying.base;
         }
-        self.select_plan(p, id, &event, plan, base)
+        self.select_plan(p, it, &event, plan, base);
+        Ok(())
     }
 
-    /// Whether intention `id`'s top plan is a goal's plan whose last step posted `event`, a
-    /// goal of the same predicate: Jason's condition for its tail recursion optimisation.
-    fn replaces_top(&self, p: &Program, id: u64, event: &Event) -> bool {
-        let Some(top) = self.intentions.get(id).and_then(|i| i.frames.last()) else { return false };
-        let plan = &p.plans[top.plan as usize];
-        let tail = matches!(
-            plan.body.get(top.pc as usize),
-            Some(Step::Achieve { tail: true, .. } | Step::Test { tail: true, .. })
-        );
-        tail && plan.op == TriggerOp::Add
-            && plan.kind != TriggerKind::Belief
-            && plan.trigger.signature() == Some((event.functor, event.args.len()))
-    }
-
-    /// Records plan `plan` selected for `event` on intention `id`, and pushes it.
-    fn select_plan(&mut self, p: &Program, id: u64, event: &Event, plan: u32, base: u32) -> Result<(), Fault> {
+    /// Records plan `plan` selected for `event` on `it`, and pushes it.
+    fn select_plan(
+        &mut self,
+        p: &Program,
+        it: &mut Intention,
+        event: &Event,
+        plan: u32,
+        base: u32,
+    ) {
+        let id = it.id;
         self.detail(|| Record::PlanSelected {
             op: event.op,
             kind: event.kind,
@@ -137,26 +163,23 @@ impl Agent {
             plan,
             intention: id,
         });
-        self.push_plan(p, id, plan, base);
-        Ok(())
+        self.push_plan(p, it, plan, base);
     }
 
-    /// Pushes plan `plan`, with its cells from `base`, on intention `id`, which becomes
-    /// runnable.
-    pub(super) fn push_plan(&mut self, p: &Program, id: u64, plan: u32, base: u32) {
+    /// Pushes plan `plan`, with its cells from `base`, on `it`, which becomes runnable.
+    pub(super) fn push_plan(&mut self, p: &Program, it: &mut Intention, plan: u32, base: u32) {
         let compiled = &p.plans[plan as usize];
-        let intention = self.intentions.get_mut(id).expect("a live intention");
-        intention.frames.push(Frame { plan, pc: 0, base, loops: None });
-        super::step::take_jumps(intention, &compiled.body);
-        intention.state = super::intention::State::Runnable;
+        it.frames.push(Frame { plan, pc: 0, base, loops: None });
+        super::step::take_jumps(it, &compiled.body);
+        it.state = State::Runnable;
         if compiled.atomic {
-            intention.atomic += 1;
-            self.atomic.insert(id);
+            it.atomic += 1;
+            self.atomic.insert(it.id);
         }
-        let depth = intention.frames.len();
-        self.runnable.push_back(id);
+        self.runnable.push_back(it.id);
+        let depth = it.frames.len();
         if depth > self.quotas.stack_depth && self.breach.is_none() {
-            let place = format!(" in intention {id}, at `{}`", Agent::source(p, plan));
+            let place = format!(" in intention {}, at `{}`", it.id, Agent::source(p, plan));
             let limit = self.quotas.stack_depth as u64;
             self.breach =
                 Some(self.over("plans on an intention's stack", depth as u64, limit, &place));
@@ -164,34 +187,30 @@ impl Agent {
     }
 
     /// An event no plan applies to: a belief change is simply not reacted to (the intention
-    /// that made it goes on); a goal fails.
+    /// that made it goes on); a goal fails (`external`: it came from outside, and `it` is the
+    /// intention started for it).
     fn unhandled(
         &mut self,
         p: &Program,
+        it: &mut Intention,
         event: Event,
         key: TriggerKey,
-        current: Option<u64>,
+        external: bool,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         if event.kind == TriggerKind::Belief {
-            return match current {
-                Some(id) => self.advance(p, id, env),
-                None => Ok(()),
-            };
+            return self.advance(p, it, env);
         }
         let shown =
             show_event(&self.knowledge.symbols, event.op, event.kind, event.functor, &event.args);
         // As Jason tells them apart (`error(no_relevant)`, `error(no_applicable)`).
         let none = if p.has_relevant(&key) { "applicable" } else { "relevant" };
-        let (id, reason) = match current {
-            Some(id) => (id, format!("no {none} plan for {shown}")),
-            None => (
-                self.start_intention(event.locals),
-                format!("no {none} plan for external event {shown}"),
-            ),
+        let reason = match external {
+            false => format!("no {none} plan for {shown}"),
+            true => format!("no {none} plan for external event {shown}"),
         };
         let goal = event.atom();
-        self.fail(p, id, reason, Some(Failed { kind: event.kind, goal }), env)
+        self.fail(p, it, reason, Some(Failed { kind: event.kind, goal }), env)
     }
 
     /// The first applicable plan for `event` in `stack` (the cells of the intention it will
@@ -205,7 +224,7 @@ impl Agent {
         event: &Event,
         key: TriggerKey,
         stack: &mut Stack,
-        current: Option<u64>,
+        current: Option<(u64, &[Frame])>,
         env: &mut dyn Environment,
     ) -> Result<Option<(u32, u32)>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
@@ -284,6 +303,20 @@ impl Agent {
         let (cells, trail) = (&mut stack.cells, &mut stack.trail);
         unify_annots_at(&plan.trigger_annots, base, held, 0, cells, trail, &mut self.work, 0)
     }
+}
+
+/// Whether `it`'s top plan is a goal's plan whose last step posted `event`, a goal of the
+/// same predicate: Jason's condition for its tail recursion optimisation.
+fn replaces_top(p: &Program, it: &Intention, event: &Event) -> bool {
+    let Some(top) = it.frames.last() else { return false };
+    let plan = &p.plans[top.plan as usize];
+    let tail = matches!(
+        plan.body.get(top.pc as usize),
+        Some(Step::Achieve { tail: true, .. } | Step::Test { tail: true, .. })
+    );
+    tail && plan.op == TriggerOp::Add
+        && plan.kind != TriggerKind::Belief
+        && plan.trigger.signature() == Some((event.functor, event.args.len()))
 }
 
 /// `term` with its variables renumbered `0..n` in order of appearance, and `n`: an event

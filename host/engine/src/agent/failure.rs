@@ -4,11 +4,12 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use crate::program::Program;
+use super::intention::Intention;
 use super::trace::show_event;
 use super::{Agent, Environment, Event, Fault, Trace};
 use crate::belief_base::signature;
 use crate::knowledge::source_annot;
+use crate::program::Program;
 use crate::symbol::op;
 use crate::term::Term;
 use crate::unify::instantiate_at;
@@ -21,7 +22,7 @@ pub(super) struct Failed {
 }
 
 impl Agent {
-    /// Handles a failure in intention `id`; `pending` is a goal just posted that found no
+    /// Handles a failure in intention `it`; `pending` is a goal just posted that found no
     /// applicable plan. Unwinds to the nearest goal that has a failure plan (`-!g`, or `-?g`
     /// for a test goal); its first applicable one runs in the goal's place, and when it ends
     /// the caller goes on after `!g`. As in Jason, the intention is dropped with a warning if
@@ -30,12 +31,11 @@ impl Agent {
     pub(super) fn fail(
         &mut self,
         p: &Program,
-        id: u64,
+        it: &mut Intention,
         reason: String,
         pending: Option<Failed>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let program = p;
         let mut failed = pending;
         let mut reason = reason;
         // Jason's warning names the last goal it looked at for a failure plan, and says
@@ -48,8 +48,8 @@ impl Agent {
                 let key = (TriggerOp::Del, f.kind, sig);
                 // As Jason: the nearest goal with a *relevant* failure plan handles the
                 // failure; if none of its failure plans applies, the intention is dropped.
-                if program.has_relevant(&key) {
-                    if self.recover(p, id, &f, &reason, env)? {
+                if p.has_relevant(&key) {
+                    if self.recover(p, it, &f, &reason, env)? {
                         return Ok(());
                     }
                     let shown = self.show_goal(TriggerOp::Del, f.kind, &f.goal);
@@ -58,7 +58,7 @@ impl Agent {
                     break;
                 }
             }
-            if self.intention(id).frames.is_empty() {
+            if it.frames.is_empty() {
                 if let Some((kind, goal)) = looked_at.take() {
                     let annots = Term::list(self.failure_annots(&reason));
                     let trigger = self.show_goal(TriggerOp::Add, kind, &goal);
@@ -67,29 +67,28 @@ impl Agent {
                 }
                 break;
             }
-            let frame = self.pop_frame(p, id);
-            let intention = self.intention(id);
-            let plan = &program.plans[frame.plan as usize];
-            let len = intention.stack.cells.len() as u32;
+            let frame = self.pop_frame(p, it);
+            let plan = &p.plans[frame.plan as usize];
+            let len = it.stack.cells.len() as u32;
             if plan.op == TriggerOp::Del && plan.kind != TriggerKind::Belief {
                 // A failure plan failed: as in Jason, nothing handles that.
                 reason = format!("{reason}, inside the failure plan `{}`", plan.source);
-                jason = Some(format!("Could not finish intention {id}"));
+                jason = Some(format!("Could not finish intention {}", it.id));
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
-                let goal =
-                    instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
+                let goal = instantiate_at(&plan.trigger, frame.base, &it.stack.cells, &mut 0);
                 let mut held = [goal];
-                intention.release_with(frame.base, len, &mut held);
+                it.release_with(frame.base, len, &mut held);
                 let [goal] = held;
                 looked_at = Some((plan.kind, goal.clone()));
                 failed = Some(Failed { kind: plan.kind, goal });
             } else {
-                intention.release(frame.base, len);
+                it.release(frame.base, len);
             }
         }
-        self.end_intention(id);
+        let id = it.id;
+        it.ended = true;
         self.forget_pending(id);
         let ours = format!("intention {id} dropped: {reason}");
         let message = match jason {
@@ -101,12 +100,12 @@ impl Agent {
         Ok(())
     }
 
-    /// Runs the first applicable failure plan for `failed` on intention `id`, if there is
-    /// one: true if it was pushed.
+    /// Runs the first applicable failure plan for `failed` on `it`, if there is one: true if
+    /// it was pushed.
     fn recover(
         &mut self,
         p: &Program,
-        id: u64,
+        it: &mut Intention,
         failed: &Failed,
         reason: &str,
         env: &mut dyn Environment,
@@ -123,22 +122,22 @@ impl Agent {
             functor,
             args,
             locals: 0,
-            intention: std::num::NonZeroU64::new(id),
+            intention: std::num::NonZeroU64::new(it.id),
             annots: Some(annots),
         };
         let key = (TriggerOp::Del, failed.kind, (functor, event.args.len() as u32));
-        let mut stack = std::mem::take(&mut self.intention(id).stack);
-        let mark = stack.trail.len();
-        let selected = self.select(p, &event, key, &mut stack, Some(id), env);
-        self.intention(id).stack = stack;
-        let Some((plan, base)) = selected? else { return Ok(false) };
-        self.intention(id).commit(mark, base);
+        let mark = it.stack.trail.len();
+        let current = Some((it.id, &it.frames[..]));
+        let Some((plan, base)) = self.select(p, &event, key, &mut it.stack, current, env)? else {
+            return Ok(false);
+        };
+        it.commit(mark, base);
         let goal = self.show_goal(TriggerOp::Add, failed.kind, &failed.goal);
         self.record(Trace::GoalFailed { goal, reason: reason.to_string() });
         let shown = self.show_goal(TriggerOp::Del, failed.kind, &failed.goal);
         self.record(Trace::Event(shown.clone()));
-        self.record(Trace::PlanSelected { event: shown, plan: plan as usize, intention: id });
-        self.push_plan(p, id, plan, base);
+        self.record(Trace::PlanSelected { event: shown, plan: plan as usize, intention: it.id });
+        self.push_plan(p, it, plan, base);
         Ok(true)
     }
 

@@ -73,6 +73,8 @@ pub(super) struct Stack {
 /// An intention: frames over cells.
 #[derive(Debug)]
 pub(super) struct Intention {
+    /// Its id, as traces show it.
+    pub id: u64,
     pub frames: Vec<Frame>,
     /// Taken out while a search or selection runs on it (`std::mem::take`), then put back.
     pub stack: Stack,
@@ -82,18 +84,23 @@ pub(super) struct Intention {
     pub escapes: Vec<u32>,
     /// Atomic plans (`@l[atomic]`) on the stack.
     pub atomic: u32,
+    /// Set when it has finished, failed or been dropped: it leaves the table when it is put
+    /// back ([`Intentions::put`]).
+    pub ended: bool,
     pub state: State,
 }
 
 impl Intention {
     /// A new intention whose first `locals` cells are its event's own variables.
-    pub fn new(locals: u32) -> Intention {
+    pub fn new(id: u64, locals: u32) -> Intention {
         Intention {
+            id,
             frames: Vec::new(),
             stack: Stack { cells: vec![None; locals as usize], trail: Vec::new() },
             loops: 0,
             escapes: Vec::new(),
             atomic: 0,
+            ended: false,
             state: State::Runnable,
         }
     }
@@ -260,17 +267,29 @@ fn resolve(term: &Term, from: u32, to: u32, cells: &Bindings) -> Term {
 /// The live intentions by id. Ids only grow, so a vector kept in id order finds one where its
 /// id says when ids are consecutive, by binary search otherwise; an ended intention leaves a
 /// gap, swept away once gaps outnumber the live ones.
+///
+/// The intention a step runs on is taken out ([`Intentions::take`]) while it runs, so that
+/// the step changes it and the rest of the agent at once, and put back after; meanwhile its
+/// slot counts as live but holds nothing.
 #[derive(Debug, Default)]
 pub(super) struct Intentions {
-    slots: Vec<(u64, Option<Intention>)>,
+    slots: Vec<(u64, Slot)>,
     live: usize,
 }
 
+#[derive(Debug)]
+enum Slot {
+    Here(Box<Intention>),
+    Out,
+    Gone,
+}
+
 impl Intentions {
-    /// Adds intention `id`, which must be newer than every other.
-    pub fn insert(&mut self, id: u64, intention: Intention) {
+    /// Adds `intention`, which must be newer than every other.
+    pub fn insert(&mut self, intention: Intention) {
+        let id = intention.id;
         debug_assert!(self.slots.last().is_none_or(|(last, _)| *last < id), "ids only grow");
-        self.slots.push((id, Some(intention)));
+        self.slots.push((id, Slot::Here(Box::new(intention))));
         self.live += 1;
     }
 
@@ -285,31 +304,59 @@ impl Intentions {
         self.slots.binary_search_by_key(&id, |(k, _)| *k).ok()
     }
 
-    /// Intention `id`, if it is live.
+    /// Intention `id`, if it is live and in its place.
     #[inline]
     pub fn get(&self, id: u64) -> Option<&Intention> {
-        self.slots[self.slot(id)?].1.as_ref()
+        match &self.slots[self.slot(id)?].1 {
+            Slot::Here(intention) => Some(intention),
+            _ => None,
+        }
     }
 
-    /// Intention `id`, if it is live.
+    /// Intention `id`, if it is live and in its place.
     #[inline]
     pub fn get_mut(&mut self, id: u64) -> Option<&mut Intention> {
         let slot = self.slot(id)?;
-        self.slots[slot].1.as_mut()
+        match &mut self.slots[slot].1 {
+            Slot::Here(intention) => Some(intention),
+            _ => None,
+        }
     }
 
-    /// Ends intention `id`, returning it if it was live.
-    pub fn remove(&mut self, id: u64) -> Option<Intention> {
+    /// Takes intention `id` out to run a step on it, if it is live and in its place.
+    #[inline]
+    pub fn take(&mut self, id: u64) -> Option<Box<Intention>> {
         let slot = self.slot(id)?;
-        let removed = self.slots[slot].1.take()?;
+        match std::mem::replace(&mut self.slots[slot].1, Slot::Out) {
+            Slot::Here(intention) => Some(intention),
+            other => {
+                self.slots[slot].1 = other;
+                None
+            }
+        }
+    }
+
+    /// Puts back an intention taken out; it leaves the table if it has ended.
+    #[inline]
+    pub fn put(&mut self, intention: Box<Intention>) {
+        let id = intention.id;
+        let slot = self.slot(id).expect("taken from here");
+        if intention.ended {
+            self.slots[slot].1 = Slot::Gone;
+            self.forget_one();
+        } else {
+            self.slots[slot].1 = Slot::Here(intention);
+        }
+    }
+
+    fn forget_one(&mut self) {
         self.live -= 1;
         if self.slots.len() > 2 * self.live + 8 {
-            self.slots.retain(|(_, i)| i.is_some());
+            self.slots.retain(|(_, i)| !matches!(i, Slot::Gone));
         }
-        Some(removed)
     }
 
-    /// How many intentions are live.
+    /// How many intentions are live (one taken out included).
     pub fn len(&self) -> usize {
         self.live
     }
@@ -319,9 +366,12 @@ impl Intentions {
         self.live == 0
     }
 
-    /// The live intentions in id order.
+    /// The live intentions in their places, in id order.
     pub fn iter(&self) -> impl Iterator<Item = (u64, &Intention)> {
-        self.slots.iter().filter_map(|(id, i)| Some((*id, i.as_ref()?)))
+        self.slots.iter().filter_map(|(id, i)| match i {
+            Slot::Here(intention) => Some((*id, &**intention)),
+            _ => None,
+        })
     }
 }
 
@@ -334,17 +384,27 @@ mod tests {
     fn ended_intentions_are_gone_and_the_rest_stay_in_id_order() {
         let mut table = Intentions::default();
         for id in (1..=40).map(|i| i * 3) {
-            table.insert(id, Intention::new(0));
+            table.insert(Intention::new(id, 0));
         }
         for id in (1..=40).map(|i| i * 3).filter(|id| id % 2 == 0) {
-            assert!(table.remove(id).is_some());
-            assert!(table.remove(id).is_none(), "removed once");
+            let mut gone = table.take(id).expect("live");
+            gone.ended = true;
+            table.put(gone);
+            assert!(table.take(id).is_none(), "gone once ended");
         }
         assert_eq!(table.len(), 20);
         assert!(table.get(3).is_some() && table.get(6).is_none() && table.get(4).is_none());
         let ids: Vec<u64> = table.iter().map(|(id, _)| id).collect();
         let odd: Vec<u64> = (1..=40).map(|i| i * 3).filter(|id| id % 2 == 1).collect();
         assert_eq!(ids, odd);
+        // Taken out, an intention is live but not in its place; put back ended, it is gone.
+        let mut out = table.take(3).expect("live");
+        assert!(table.get(3).is_none() && table.take(3).is_none());
+        assert_eq!(table.len(), 20);
+        out.ended = true;
+        table.put(out);
+        assert_eq!(table.len(), 19);
+        assert!(table.take(3).is_none() && table.iter().all(|(id, _)| id != 3));
     }
 
     /// Cells that go leave behind no reference to themselves: a caller's cell bound to a term
@@ -354,7 +414,7 @@ mod tests {
     fn released_cells_leave_no_dangling_reference() {
         let mut symbols = Symbols::default();
         let f = symbols.intern("f");
-        let mut i = Intention::new(0);
+        let mut i = Intention::new(1, 0);
         // Cell 0: the caller's, bound to f(Var 2, Var 3). Cells 1-3 go: 2 bound to 7, 3
         // unbound. Cells 4-5 stay: 4 bound to f(Var 3), 5 to Var 0.
         i.stack.cells = vec![
@@ -373,7 +433,7 @@ mod tests {
         assert_eq!(i.stack.cells[2], Some(Term::Var(0)));
         assert_eq!(i.stack.cells[3], None, "the fresh cell, shared by both references");
         // The plain case: nothing refers to what goes.
-        let mut j = Intention::new(0);
+        let mut j = Intention::new(2, 0);
         j.stack.cells = vec![Some(Term::Int(1)), Some(Term::Int(2)), Some(Term::Int(3))];
         j.release(0, 2);
         assert_eq!(j.stack.cells, vec![Some(Term::Int(3))]);

@@ -4,7 +4,7 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp};
 
-use super::intention::{Stack, State};
+use super::intention::{Frame, Intention, Stack, State};
 use super::solve::Where;
 use super::{Agent, Environment, Fault, Trace};
 use crate::program::{Ia, Program};
@@ -23,7 +23,7 @@ impl Agent {
         p: &Program,
         ia: Ia,
         args: &[Term],
-        current: Option<u64>,
+        current: Option<(u64, &[Frame])>,
         world: &mut dyn Environment,
         stack: &mut Stack,
         at: Where,
@@ -103,43 +103,53 @@ impl Agent {
     }
 
     /// Answers binding `goal` to each goal an intention pursues (and, for `desire`, each
-    /// achievement goal still waiting in the event queue). Another intention's variables get
-    /// fresh cells in `stack`, so they are not mistaken for its own.
+    /// achievement goal still waiting in the event queue), in id order. Another intention's
+    /// variables get fresh cells in `stack`, so they are not mistaken for this one's.
     fn intended(
         &self,
         p: &Program,
         goal: &Term,
         desire: bool,
-        current: Option<u64>,
+        current: Option<(u64, &[Frame])>,
         stack: &mut Stack,
     ) -> Answers {
-        let mut goals = Vec::new();
         let foreign = |term: Term, stack: &mut Stack| -> Term {
             let (renamed, n) = super::events::own_variables(&term);
             let base = stack.cells.len() as u32;
             stack.cells.resize(stack.cells.len() + n as usize, None);
             crate::unify::renumber(&renamed, &mut |v| base + v)
         };
+        let pursued = |frames: &[Frame], cells: &crate::unify::Bindings| -> Vec<Term> {
+            let goals = frames.iter().filter(|f| {
+                let plan = &p.plans[f.plan as usize];
+                (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve)
+            });
+            goals
+                .map(|f| instantiate_at(&p.plans[f.plan as usize].trigger, f.base, cells, &mut 0))
+                .collect()
+        };
+        let mut goals = Vec::new();
+        let mut own = current;
         for (id, intention) in self.intentions.iter() {
-            let own = current == Some(id);
-            let cells = if own { &stack.cells } else { &intention.stack.cells };
-            let mut pursued = Vec::new();
-            for frame in &intention.frames {
-                let plan = &p.plans[frame.plan as usize];
-                if (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve) {
-                    pursued.push(instantiate_at(&plan.trigger, frame.base, cells, &mut 0));
-                }
+            if let Some((cid, frames)) = own.filter(|(cid, _)| *cid < id) {
+                let _ = cid;
+                goals.extend(pursued(frames, &stack.cells));
+                own = None;
             }
-            for term in pursued {
-                goals.push(if own { term } else { foreign(term, stack) });
+            for term in pursued(&intention.frames, &intention.stack.cells) {
+                goals.push(foreign(term, stack));
             }
         }
+        if let Some((_, frames)) = own {
+            goals.extend(pursued(frames, &stack.cells));
+        }
         if desire {
+            let mine = current.map(|(id, _)| id);
             let waiting: Vec<(Term, bool)> = self
                 .events
                 .iter()
                 .filter(|e| (e.op, e.kind) == (TriggerOp::Add, TriggerKind::Achieve))
-                .map(|e| (e.atom(), e.intention().is_some() && e.intention() == current))
+                .map(|e| (e.atom(), e.intention().is_some() && e.intention() == mine))
                 .collect();
             for (term, own) in waiting {
                 goals.push(if own { term } else { foreign(term, stack) });
@@ -152,7 +162,7 @@ impl Agent {
     pub(super) fn act_internally(
         &mut self,
         p: &Program,
-        id: u64,
+        it: &mut Intention,
         ia: Ia,
         args: &[Term],
         env: &mut dyn Environment,
@@ -161,14 +171,14 @@ impl Agent {
             (Ia::Print | Ia::Println, _) => {
                 let text = self.print_text(args);
                 self.record(Trace::Print(text));
-                self.advance(p, id, env)
+                self.advance(p, it, env)
             }
             (Ia::StopMas, _) => {
                 self.stopped = true;
                 self.record(Trace::Stopped);
-                self.advance(p, id, env)
+                self.advance(p, it, env)
             }
-            (Ia::Fail, _) => self.fail(p, id, ".fail".into(), None, env),
+            (Ia::Fail, _) => self.fail(p, it, ".fail".into(), None, env),
             (Ia::Wait, [trigger @ Term::Struct(_), rest @ ..]) if rest.len() <= 2 => {
                 // `.wait({+e}, ms, Elapsed)` does not fail on the timeout: it tells how long
                 // it waited.
@@ -178,108 +188,133 @@ impl Agent {
                     None => None,
                     _ => {
                         let reason = ".wait: the timeout is not a number of ms".into();
-                        return self.fail(p, id, reason, None, env);
+                        return self.fail(p, it, reason, None, env);
                     }
                 };
-                if self.wait_for_event(id, trigger, timeout, elapsed) {
+                if self.wait_for_event(it, trigger, timeout, elapsed) {
                     Ok(())
                 } else {
                     let reason =
                         format!(".wait: {} is not an event such as {{+b}}", self.show(trigger));
-                    self.fail(p, id, reason, None, env)
+                    self.fail(p, it, reason, None, env)
                 }
             }
             (Ia::Wait, [Term::Int(ms)]) if *ms >= 0 => {
                 let until = self.clock.ms.saturating_add(*ms as u64);
-                self.intention(id).state = State::AwaitingTime(until);
-                self.sleepers.insert((until, id));
+                it.state = State::AwaitingTime(until);
+                self.sleepers.insert((until, it.id));
                 Ok(())
             }
             (Ia::Abolish, [pattern]) => {
                 while self.knowledge.remove_matching(pattern, &mut Vec::new()).is_some() {
                     self.work += 1;
                 }
-                if !self.raise_belief_events_in(p, Some(id)) {
-                    self.advance(p, id, env)?;
+                if !self.raise_belief_events_in(p, Some(it)) {
+                    self.advance(p, it, env)?;
                 }
                 Ok(())
             }
             (Ia::DropIntention, []) => {
-                self.drop(id, ".drop_intention".into());
+                self.drop(it, ".drop_intention".into());
                 Ok(())
             }
             (Ia::DropIntention | Ia::SucceedGoal | Ia::FailGoal, [goal]) => {
-                self.goal_action(p, id, ia, goal, env)
+                self.goal_action(p, it, ia, goal, env)
             }
-            _ => self.fail(p, id, format!(".{}: wrong arguments", ia.name()), None, env),
+            _ => self.fail(p, it, format!(".{}: wrong arguments", ia.name()), None, env),
         }
     }
 
     /// `.drop_intention(g)`, `.succeed_goal(g)`, `.fail_goal(g)`: on every intention pursuing
-    /// a goal that unifies with `goal` (the lowest such plan in each), then the current one
-    /// goes on if it is still there.
+    /// a goal that unifies with `goal` (the lowest such plan in each), in id order, then the
+    /// current one goes on if it is still there.
     fn goal_action(
         &mut self,
         p: &Program,
-        id: u64,
+        it: &mut Intention,
         ia: Ia,
         goal: &Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
-        let mut targets = Vec::new();
-        for (i, intention) in self.intentions.iter() {
-            let position = intention.frames.iter().position(|frame| {
+        let position = |intention: &Intention| {
+            intention.frames.iter().position(|frame| {
                 let plan = &p.plans[frame.plan as usize];
                 let pursued =
                     instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
-                // Each side in its own variables: a fresh space for the other intention's.
+                // Each side in its own variables.
                 let (pursued, _) = super::events::own_variables(&pursued);
                 let (wanted, n) = super::events::own_variables(goal);
                 let pursued = crate::unify::renumber(&pursued, &mut |v| v + n);
                 (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve)
                     && unify(&wanted, &pursued, &mut Vec::new(), &mut Vec::new())
-            });
-            targets.extend(position.map(|p| (i, p)));
-        }
-        let current_hit = targets.iter().any(|(i, _)| *i == id);
-        let program = p;
-        for (i, position) in targets {
-            self.forget_pending(i);
-            while self.intention(i).frames.len() > position + 1 {
-                let frame = self.pop_frame(p, i);
-                let intention = self.intention(i);
-                let len = intention.stack.cells.len() as u32;
-                intention.release(frame.base, len);
-            }
-            let intention = self.intention(i);
-            intention.state = State::Runnable;
-            match ia {
-                Ia::DropIntention => {
-                    let reason = format!(".drop_intention({})", self.show(goal));
-                    self.drop(i, reason)
-                }
-                Ia::FailGoal => {
-                    let reason = format!(".fail_goal({})", self.show(goal));
-                    self.fail(p, i, reason, None, env)?
-                }
-                _ => {
-                    let intention = self.intention(i);
-                    let end = program.plans[intention.top().plan as usize].body.len() as u32;
-                    self.go_to(p, i, end, env)?;
-                }
+            })
+        };
+        let mut targets: Vec<(u64, usize)> = self
+            .intentions
+            .iter()
+            .filter_map(|(i, intention)| Some((i, position(intention)?)))
+            .collect();
+        let current = position(it).map(|at| (it.id, at));
+        targets.extend(current);
+        targets.sort_unstable();
+        let what = match ia {
+            Ia::DropIntention => "drop_intention",
+            Ia::FailGoal => "fail_goal",
+            _ => "succeed_goal",
+        };
+        let reason = format!(".{what}({})", self.show(goal));
+        for (i, at) in targets {
+            if i == it.id {
+                self.act_on_goal(p, it, ia, at, &reason, env)?;
+            } else {
+                let reason = reason.clone();
+                self.with_intention(i, |me, target| {
+                    me.act_on_goal(p, target, ia, at, &reason, env)
+                })
+                .unwrap_or(Ok(()))?;
             }
         }
-        if !current_hit {
-            self.advance(p, id, env)?;
+        if current.is_none() {
+            self.advance(p, it, env)?;
         }
         Ok(())
     }
 
-    /// Removes intention `id` for `reason`.
-    fn drop(&mut self, id: u64, reason: String) {
-        self.end_intention(id);
-        self.forget_pending(id);
-        self.record(Trace::IntentionDropped { intention: id, reason });
+    /// [`Agent::goal_action`] on one intention, whose goal is its plan at `at`.
+    fn act_on_goal(
+        &mut self,
+        p: &Program,
+        it: &mut Intention,
+        ia: Ia,
+        at: usize,
+        reason: &str,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
+        self.forget_pending(it.id);
+        while it.frames.len() > at + 1 {
+            let frame = self.pop_frame(p, it);
+            let len = it.stack.cells.len() as u32;
+            it.release(frame.base, len);
+        }
+        it.state = State::Runnable;
+        match ia {
+            Ia::DropIntention => {
+                self.drop(it, reason.to_string());
+                Ok(())
+            }
+            Ia::FailGoal => self.fail(p, it, reason.to_string(), None, env),
+            _ => {
+                let end = p.plans[it.top().plan as usize].body.len() as u32;
+                self.go_to(p, it, end, env)
+            }
+        }
+    }
+
+    /// Drops intention `it` for `reason`.
+    fn drop(&mut self, it: &mut Intention, reason: String) {
+        it.ended = true;
+        self.forget_pending(it.id);
+        self.record(Trace::IntentionDropped { intention: it.id, reason });
     }
 
     /// The next number of the agent's own seeded generator, in [0, 1).

@@ -353,17 +353,20 @@ impl Agent {
         let Some((id, action)) = self.pending_actions.remove(&ticket) else {
             return Ok(());
         };
-        self.with_program(|me, p| match result {
-            Ok(()) => {
-                me.record(Trace::ActionDone { ticket, action });
-                me.detail(|| Record::Done(Trace::IntentionResumed(id)));
-                me.advance(p, id, env)
-            }
-            Err(reason) => {
-                me.record(Trace::ActionFailed { ticket, action, reason: reason.clone() });
-                me.detail(|| Record::Done(Trace::IntentionResumed(id)));
-                me.fail(p, id, reason, None, env)
-            }
+        self.with_program(|me, p| {
+            me.with_intention(id, |me, it| match result {
+                Ok(()) => {
+                    me.record(Trace::ActionDone { ticket, action });
+                    me.detail(|| Record::Done(Trace::IntentionResumed(id)));
+                    me.advance(p, it, env)
+                }
+                Err(reason) => {
+                    me.record(Trace::ActionFailed { ticket, action, reason: reason.clone() });
+                    me.detail(|| Record::Done(Trace::IntentionResumed(id)));
+                    me.fail(p, it, reason, None, env)
+                }
+            })
+            .unwrap_or(Ok(()))
         })
     }
 
@@ -450,17 +453,22 @@ impl Agent {
         self.selection = Some(selection);
     }
 
-    /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
+    /// Whether every counting quota holds (no breach recorded either).
     #[inline(always)]
-    fn check_quotas(&mut self, place: &str) -> Result<(), Fault> {
+    fn quotas_hold(&self) -> bool {
         let q = &self.quotas;
-        // The usual case, every count well within its limit, without building the list.
-        if self.breach.is_none()
+        self.breach.is_none()
             && self.events.len() <= q.events
             && self.intentions.len() <= q.intentions
             && self.knowledge.beliefs.len() <= q.beliefs
             && self.knowledge.added <= q.beliefs_per_cycle
-        {
+    }
+
+    /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
+    #[inline(always)]
+    fn check_quotas(&mut self, place: &str) -> Result<(), Fault> {
+        // The usual case, every count well within its limit, without building the list.
+        if self.quotas_hold() {
             return Ok(());
         }
         self.quota_exceeded(place)
@@ -497,38 +505,49 @@ impl Agent {
         &p.plans[plan as usize].source
     }
 
-    fn start_intention(&mut self, locals: u32) -> u64 {
+    /// A new intention, its first `locals` cells its event's variables (not yet in the
+    /// table: see [`Agent::with_intention`]).
+    fn new_intention(&mut self, locals: u32) -> Box<Intention> {
         let id = self.next_id;
         self.next_id += 1;
-        self.intentions.insert(id, Intention::new(locals));
         self.detail(|| Record::Done(Trace::IntentionStarted(id)));
-        id
+        Box::new(Intention::new(id, locals))
     }
 
-    /// Ends intention `id`.
-    fn end_intention(&mut self, id: u64) {
-        self.intentions.remove(id);
-        self.atomic.remove(&id);
+    /// Runs `f` on intention `id` taken out of the table, then puts it back (or lets it go,
+    /// if it ended); `None` if it is not live.
+    #[inline]
+    fn with_intention<R>(
+        &mut self,
+        id: u64,
+        f: impl FnOnce(&mut Agent, &mut Intention) -> R,
+    ) -> Option<R> {
+        let mut intention = self.intentions.take(id)?;
+        let result = f(self, &mut intention);
+        self.put_back(intention);
+        Some(result)
     }
 
-    /// Pops intention `id`'s top frame (its cells are the caller's to release), keeping
-    /// count of the loops and atomic plans on the intention.
-    fn pop_frame(&mut self, p: &Program, id: u64) -> intention::Frame {
-        let intention = self.intentions.get_mut(id).expect("a live intention");
-        let frame = intention.frames.pop().expect("a frame to pop");
-        intention.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
+    /// Puts an intention taken out back into the table (the table lets it go if it ended).
+    #[inline]
+    fn put_back(&mut self, intention: Box<Intention>) {
+        if intention.ended {
+            self.atomic.remove(&intention.id);
+        }
+        self.intentions.put(intention);
+    }
+
+    /// Pops `it`'s top frame (its cells are the caller's to release), keeping count of the
+    /// loops and atomic plans on the intention.
+    fn pop_frame(&mut self, p: &Program, it: &mut Intention) -> intention::Frame {
+        let frame = it.frames.pop().expect("a frame to pop");
+        it.loops -= frame.loops.as_ref().map_or(0, |l| l.len() as u32);
         if p.plans[frame.plan as usize].atomic {
-            intention.atomic -= 1;
-            if intention.atomic == 0 {
-                self.atomic.remove(&id);
+            it.atomic -= 1;
+            if it.atomic == 0 {
+                self.atomic.remove(&it.id);
             }
         }
         frame
-    }
-
-    /// Intention `id`, which is live.
-    #[inline]
-    fn intention(&mut self, id: u64) -> &mut Intention {
-        self.intentions.get_mut(id).expect("a live intention")
     }
 }

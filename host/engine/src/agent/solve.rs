@@ -13,7 +13,7 @@
 //! Every instruction, every belief tried and every node unified is counted against the
 //! cycle's quotas, so a runaway search ends in a fault naming where it ran.
 
-use super::intention::{Solution, Stack};
+use super::intention::{Frame, Solution, Stack};
 use super::{Agent, Environment, Fault};
 use crate::belief_base::{Place, Signature};
 use crate::program::compile::Emit;
@@ -108,11 +108,11 @@ pub(super) struct Stacks {
 }
 
 /// A search under way.
-struct Search<'w, 'p> {
+struct Search<'w, 'p, 'f> {
     program: &'p Program,
     at: Where,
-    /// The intention whose cells are searched, if it is live (for `.intend`).
-    current: Option<u64>,
+    /// The intention whose cells are searched, and its frames, if it is live (`.intend`).
+    current: Option<(u64, &'f [Frame])>,
     world: &'w mut dyn Environment,
 }
 
@@ -127,7 +127,7 @@ impl Agent {
         block: u32,
         base: u32,
         stack: &mut Stack,
-        current: Option<u64>,
+        current: Option<(u64, &[Frame])>,
         at: Where,
         world: &mut dyn Environment,
         want: Want<'_>,
@@ -135,10 +135,17 @@ impl Agent {
         let mut stacks = std::mem::take(&mut self.solver);
         let mut search = Search { program: p, at, current, world };
         let found = self.run(p, &mut search, &mut stacks, block, base, stack, want);
-        stacks.choices.clear();
-        stacks.conts.clear();
-        stacks.scratch.clear();
-        self.solver = stacks;
+        if !stacks.choices.is_empty() {
+            stacks.choices.clear();
+        }
+        if !stacks.conts.is_empty() {
+            stacks.conts.clear();
+        }
+        if !stacks.scratch.is_empty() {
+            stacks.scratch.clear();
+        }
+        // (What `take` left behind owns nothing: no need to drop it.)
+        std::mem::forget(std::mem::replace(&mut self.solver, stacks));
         found
     }
 
@@ -146,7 +153,7 @@ impl Agent {
     fn run(
         &mut self,
         p: &Program,
-        search: &mut Search<'_, '_>,
+        search: &mut Search<'_, '_, '_>,
         s: &mut Stacks,
         block: u32,
         base: u32,
@@ -234,7 +241,8 @@ impl Agent {
                         eval.then(|| instantiate_at(pattern, base, &stack.cells, &mut self.work));
                     let (sig, rules) = (*sig, *rules);
                     let mark = Marks::of(stack, conts, scratch);
-                    match self.next_belief(p, 
+                    match self.next_belief(
+                        p,
                         search,
                         pattern,
                         evaluated.as_ref(),
@@ -250,9 +258,9 @@ impl Agent {
                             true
                         }
                         None if rules => {
-                            match self.next_rule(p, 
-                                search, choices, conts, pattern, evaluated, base, sig, 0, pc, cont,
-                                mark, stack,
+                            match self.next_rule(
+                                p, search, choices, conts, pattern, evaluated, base, sig, 0, pc,
+                                cont, mark, stack,
                             )? {
                                 Some((p, b, c)) => {
                                     (pc, base, cont) = (p, b, c);
@@ -317,9 +325,8 @@ impl Agent {
                         .collect();
                     let id = *id;
                     let holds = search.world.guard(&mut self.knowledge, id, &values)?;
-                    self.raise_belief_events(p, );
-                    let name =
-                        p.guards.get(id as usize).map_or("?", |g| g.name.as_str());
+                    self.raise_belief_events(p);
+                    let name = p.guards.get(id as usize).map_or("?", |g| g.name.as_str());
                     let place = format!(" in guard {name}");
                     self.check_quotas(&place)?;
                     pc += 1;
@@ -330,7 +337,8 @@ impl Agent {
                         .iter()
                         .map(|a| instantiate_at(a, base, &stack.cells, &mut self.work))
                         .collect();
-                    let answers = match self.query(p, 
+                    let answers = match self.query(
+                        p,
                         *ia,
                         &args,
                         search.current,
@@ -428,7 +436,8 @@ impl Agent {
                             unreachable!("a belief choice")
                         };
                         let (sig, rules) = (*sig, *rules);
-                        match self.next_belief(p, 
+                        match self.next_belief(
+                            p,
                             search,
                             pattern,
                             evaluated.as_ref(),
@@ -446,8 +455,8 @@ impl Agent {
                                 ));
                                 Some((cpc + 1, cbase, ccont))
                             }
-                            None if rules => self.next_rule(p, 
-                                search, choices, conts, pattern, evaluated, cbase, sig, 0, cpc,
+                            None if rules => self.next_rule(
+                                p, search, choices, conts, pattern, evaluated, cbase, sig, 0, cpc,
                                 ccont, mark, stack,
                             )?,
                             None => None,
@@ -458,8 +467,8 @@ impl Agent {
                             unreachable!("a rule choice")
                         };
                         let sig = *sig;
-                        self.next_rule(p, 
-                            search, choices, conts, pattern, evaluated, cbase, sig, next, cpc,
+                        self.next_rule(
+                            p, search, choices, conts, pattern, evaluated, cbase, sig, next, cpc,
                             ccont, mark, stack,
                         )?
                     }
@@ -538,7 +547,7 @@ impl Agent {
     fn next_belief(
         &mut self,
         p: &Program,
-        search: &Search<'_, '_>,
+        search: &Search<'_, '_, '_>,
         pattern: &Term,
         evaluated: Option<&Term>,
         base: u32,
@@ -588,7 +597,7 @@ impl Agent {
     fn next_rule(
         &mut self,
         p: &Program,
-        search: &Search<'_, '_>,
+        search: &Search<'_, '_, '_>,
         choices: &mut Vec<Choice>,
         conts: &mut Vec<Cont>,
         pattern: &Term,

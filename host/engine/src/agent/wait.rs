@@ -2,9 +2,9 @@
 
 use profeta_syntax::{TriggerKind, TriggerOp, trigger_functor};
 
-use crate::program::Program;
 use super::intention::{Intention, State};
 use super::{Agent, Environment, Fault};
+use crate::program::Program;
 use crate::term::Term;
 use crate::unify::{undo, unify_at};
 
@@ -30,7 +30,7 @@ impl Agent {
     /// `elapsed` is given: it is bound to the time waited). False if `trigger` is not a trigger.
     pub(super) fn wait_for_event(
         &mut self,
-        id: u64,
+        it: &mut Intention,
         trigger: &Term,
         timeout: Option<u64>,
         elapsed: Option<Term>,
@@ -42,15 +42,21 @@ impl Agent {
         let [pattern] = s.args() else { return false };
         let deadline = timeout.map(|ms| self.clock.ms.saturating_add(ms));
         let (pattern, since) = (pattern.clone(), self.clock.ms);
-        self.waiters.insert(id, Waiter { op, kind, pattern, deadline, since, elapsed });
-        self.intention(id).state = State::AwaitingEvent;
+        self.waiters.insert(it.id, Waiter { op, kind, pattern, deadline, since, elapsed });
+        it.state = State::AwaitingEvent;
         true
     }
 
     /// An event happened: every intention waiting for one like it goes on, with the event's
     /// bindings.
     #[inline]
-    pub(super) fn notify_waiters(&mut self, p: &Program, op: TriggerOp, kind: TriggerKind, atom: &Term) {
+    pub(super) fn notify_waiters(
+        &mut self,
+        p: &Program,
+        op: TriggerOp,
+        kind: TriggerKind,
+        atom: &Term,
+    ) {
         if !self.waiters.is_empty() {
             self.wake_waiters(p, op, kind, atom);
         }
@@ -108,7 +114,11 @@ impl Agent {
 
     /// Wakes the intentions whose `.wait(ms)` is over and fails those whose `.wait` for an
     /// event timed out, in order of id.
-    pub(super) fn wake_sleepers(&mut self, p: &Program, env: &mut dyn Environment) -> Result<(), Fault> {
+    pub(super) fn wake_sleepers(
+        &mut self,
+        p: &Program,
+        env: &mut dyn Environment,
+    ) -> Result<(), Fault> {
         if self.waiters.is_empty() && self.sleepers.is_empty() {
             return Ok(());
         }
@@ -130,7 +140,7 @@ impl Agent {
         // In id order, as they were before sleepers were kept apart.
         due.sort_unstable();
         for id in due {
-            self.advance(p, id, env)?;
+            self.with_intention(id, |me, it| me.advance(p, it, env)).unwrap_or(Ok(()))?;
         }
         let timed_out: Vec<u64> = (self.waiters.iter())
             .filter(|(_, w)| w.deadline.is_some_and(|d| d <= now))
@@ -138,25 +148,40 @@ impl Agent {
             .collect();
         for id in timed_out {
             let waiter = self.waiters.remove(&id).expect("listed");
-            self.intention(id).state = State::Runnable;
-            match waiter.elapsed {
-                // As Jason: `error(wait_timeout)`, `error_msg("timeout in .wait")`.
-                None => self.fail(p, id, "timeout in .wait".into(), None, env)?,
-                Some(elapsed) => {
-                    let waited = Term::Int(now.saturating_sub(waiter.since) as i64);
-                    let intention = self.intention(id);
-                    let base = intention.top().base;
-                    let stack = &mut intention.stack;
-                    let mark = stack.trail.len();
-                    if unify_at(&elapsed, 0, &waited, 0, &mut stack.cells, &mut stack.trail, &mut 0)
-                    {
-                        intention.commit(mark, base);
-                        self.advance(p, id, env)?;
-                    } else {
-                        self.fail(p, id, ".wait: the elapsed time does not unify".into(), None, env)?;
+            let woken = self.with_intention(id, |me, it| {
+                it.state = State::Runnable;
+                match waiter.elapsed {
+                    // As Jason: `error(wait_timeout)`, `error_msg("timeout in .wait")`.
+                    None => me.fail(p, it, "timeout in .wait".into(), None, env),
+                    Some(elapsed) => {
+                        let waited = Term::Int(now.saturating_sub(waiter.since) as i64);
+                        let base = it.top().base;
+                        let stack = &mut it.stack;
+                        let mark = stack.trail.len();
+                        if unify_at(
+                            &elapsed,
+                            0,
+                            &waited,
+                            0,
+                            &mut stack.cells,
+                            &mut stack.trail,
+                            &mut 0,
+                        ) {
+                            it.commit(mark, base);
+                            me.advance(p, it, env)
+                        } else {
+                            me.fail(
+                                p,
+                                it,
+                                ".wait: the elapsed time does not unify".into(),
+                                None,
+                                env,
+                            )
+                        }
                     }
                 }
-            }
+            });
+            woken.unwrap_or(Ok(()))?;
         }
         Ok(())
     }
