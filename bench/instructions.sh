@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Instructions the engine executes per unit of work on each reference program, counted by
+# Instructions the engine executes per unit of work on each benchmark program, counted by
 # callgrind: unlike a wall clock, the count does not drift with the machine, so it is the fair
 # A/B between two versions of the engine (docs/performance.md, "What each change bought").
 #
@@ -7,7 +7,7 @@
 # work, leaves out start-up, parsing and setup. (The engine bench also runs each program at a
 # tenth of its size, as its baseline: 1.1 times the work per run, counted in.)
 #
-#   bench/instructions.sh [PROGRAM...]    default: all six
+#   bench/instructions.sh [PROGRAM...]    default: all seventeen
 #   bench/instructions.sh --scaling       the scaling series instead (instructions per
 #                                         loop iteration at each size, and the ratio to
 #                                         the smallest): flat costs, without the drift
@@ -67,12 +67,16 @@ if [ "${1:-}" = "--scaling" ]; then
 fi
 
 # Sizes that keep one callgrind run to a few seconds.
-declare -A size=([count]=20000 [churn]=20000 [query]=12000 [plans]=20 [plans_same]=3 [concurrent]=2000)
+declare -A size=([count]=20000 [churn]=20000 [query]=12000 [plans]=20 [plans_same]=3 [concurrent]=2000
+    [findall_rules]=20 [fib]=10 [failure]=2000 [rules_list]=100 [belief_chain]=500 [alternatives]=5000
+    [intentions200]=50 [grid]=2 [loops]=50 [testgoals]=5000 [strings]=500)
+all=(count churn query plans plans_same concurrent findall_rules fib failure rules_list belief_chain
+    alternatives intentions200 grid loops testgoals strings)
 programs=("$@")
-[ ${#programs[@]} -gt 0 ] || programs=(count churn query plans plans_same concurrent)
+[ ${#programs[@]} -gt 0 ] || programs=("${all[@]}")
 for program in "${programs[@]}"; do
     if [ -z "${size[$program]:-}" ]; then
-        echo "instructions: unknown program \`$program\` (count, churn, query, plans, plans_same, concurrent)" >&2
+        echo "instructions: unknown program \`$program\` (${all[*]})" >&2
         exit 2
     fi
 done

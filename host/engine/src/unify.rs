@@ -321,7 +321,59 @@ pub fn unify_annots(
     wanted.is_empty() || unify_annots_at(wanted, 0, held, 0, env, trail, &mut 0, 0)
 }
 
+/// Adds `n` unbound cells after the last.
+#[inline(always)]
+pub(crate) fn grow(cells: &mut Bindings, n: u32) {
+    cells.extend((0..n).map(|_| None));
+}
+
+/// Unifies `pattern`, a formula read at `base`, with `ground`, a formula with no variables
+/// (a belief's): what [`unify_at`] decides, argument by argument, without its stack for the
+/// usual arguments (a constant, a variable); a compound argument is left to `unify_at`.
+#[inline]
+pub(crate) fn match_ground(
+    pattern: &Term,
+    base: u32,
+    ground: &Term,
+    cells: &mut Bindings,
+    trail: &mut Vec<u32>,
+    work: &mut u64,
+) -> bool {
+    let (Term::Struct(s), Term::Struct(t)) = (pattern, ground) else {
+        return unify_at(pattern, base, ground, 0, cells, trail, work);
+    };
+    if s.functor != t.functor || s.args().len() != t.args().len() {
+        return false;
+    }
+    for (x, y) in s.args().iter().zip(t.args()) {
+        *work += 1;
+        let same = match x {
+            Term::Var(v) => {
+                let cell = base + v;
+                match cells.get(cell as usize) {
+                    Some(None) => {
+                        cells[cell as usize] = Some(y.clone());
+                        trail.push(cell);
+                        true
+                    }
+                    Some(Some(value)) if value.is_constant() && y.is_constant() => {
+                        same_constant(value, y)
+                    }
+                    _ => unify_at(x, base, y, 0, cells, trail, work),
+                }
+            }
+            x if x.is_constant() && y.is_constant() => same_constant(x, y),
+            _ => unify_at(x, base, y, 0, cells, trail, work),
+        };
+        if !same {
+            return false;
+        }
+    }
+    true
+}
+
 /// Equality of constants; numbers compare by value (`1 == 1.0`), as in Jason.
+#[inline]
 fn same_constant(a: &Term, b: &Term) -> bool {
     match (a, b) {
         (Term::Atom(x), Term::Atom(y)) => x == y,
@@ -609,7 +661,7 @@ pub(crate) fn order_counted(a: &Term, b: &Term, symbols: &Symbols, work: &mut u6
         /// After the items of two lists: the shorter first.
         Lengths(usize, usize),
     }
-    let mut stack = vec![Task::Pair(a, b)];
+    let mut stack: smallvec::SmallVec<[Task<'_>; 8]> = smallvec::smallvec![Task::Pair(a, b)];
     while let Some(task) = stack.pop() {
         *work += 1;
         let (a, b) = match task {

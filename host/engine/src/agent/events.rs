@@ -71,14 +71,17 @@ impl Agent {
     pub(super) fn handle(
         &mut self,
         p: &Program,
-        event: Event,
+        event: &Event,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let key: TriggerKey = (event.op, event.kind, (event.functor, event.args.len() as u32));
         match event.intention() {
-            Some(id) => self
-                .with_intention(id, |me, it| me.handle_on(p, it, event, key, env))
-                .unwrap_or(Ok(())),
+            Some(id) => {
+                let Some(mut it) = self.intentions.take(id) else { return Ok(()) };
+                let handled = self.handle_on(p, &mut it, event, key, env);
+                self.put_back(it);
+                handled
+            }
             None => self.handle_external(p, event, key, env),
         }
     }
@@ -87,12 +90,12 @@ impl Agent {
     fn handle_external(
         &mut self,
         p: &Program,
-        event: Event,
+        event: &Event,
         key: TriggerKey,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
         let mut stack = Stack { cells: vec![None; event.locals as usize], trail: Vec::new() };
-        let Some((plan, base)) = self.select(p, &event, key, &mut stack, None, env)? else {
+        let Some((plan, base)) = self.select(p, event, key, &mut stack, None, env)? else {
             // A belief change no plan applies to is not reacted to.
             if event.kind == TriggerKind::Belief {
                 return Ok(());
@@ -110,7 +113,7 @@ impl Agent {
         let mut it = self.new_intention(event.locals);
         it.stack = stack;
         it.commit(0, base);
-        self.select_plan(p, &mut it, &event, plan, base);
+        self.select_plan(p, &mut it, event, plan, base);
         self.intentions.insert(*it);
         Ok(())
     }
@@ -120,7 +123,7 @@ impl Agent {
         &mut self,
         p: &Program,
         it: &mut Intention,
-        event: Event,
+        event: &Event,
         key: TriggerKey,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
@@ -141,7 +144,7 @@ impl Agent {
             it.release(dying.base, base);
             base = dying.base;
         }
-        self.select_plan(p, it, &event, plan, base);
+        self.select_plan(p, it, event, plan, base);
         Ok(())
     }
 
@@ -193,7 +196,7 @@ impl Agent {
         &mut self,
         p: &Program,
         it: &mut Intention,
-        event: Event,
+        event: &Event,
         key: TriggerKey,
         external: bool,
         env: &mut dyn Environment,
@@ -234,7 +237,7 @@ impl Agent {
         let mut candidates = p.candidates(&key, first);
         while let Some(id) = candidates.next(p) {
             let plan = &p.plans[id as usize];
-            stack.cells.resize((base + plan.vars) as usize, None);
+            crate::unify::grow(&mut stack.cells, plan.vars);
             let mark = stack.trail.len();
             self.work += 1;
             let applies = self.match_head(plan, event, base, stack)

@@ -406,7 +406,7 @@ impl Agent {
         };
         if let Some(event) = event {
             worked = true;
-            self.handle(p, event, env)?;
+            self.handle(p, &event, env)?;
         }
         let next = match atomic {
             Some(a) => self.runnable.iter().position(|r| *r == a),

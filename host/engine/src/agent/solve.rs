@@ -17,10 +17,11 @@ use super::intention::{Frame, Solution, Stack};
 use super::{Agent, Environment, Fault};
 use crate::belief_base::{Place, Signature};
 use crate::program::compile::Emit;
-use crate::program::{Op, Program, Query};
+use crate::program::{Op, Operand, Program, Query};
 use crate::term::{ArgKey, Term};
 use crate::unify::{
-    Bindings, deref_at, instantiate_at, order_counted, relation_at, undo, unify_annots_at, unify_at,
+    Bindings, deref_at, instantiate_at, match_ground, order_counted, relation_at, undo,
+    unify_annots_at, unify_at,
 };
 
 use std::sync::Arc;
@@ -102,9 +103,6 @@ struct Choice {
 pub(super) struct Stacks {
     choices: Vec<Choice>,
     conts: Vec<Cont>,
-    /// Ops compiled while searching (a formula a variable stood for); pcs from the program's
-    /// end on.
-    scratch: Vec<crate::program::Op>,
 }
 
 /// A search under way.
@@ -132,20 +130,37 @@ impl Agent {
         world: &mut dyn Environment,
         want: Want<'_>,
     ) -> Result<bool, Fault> {
-        let mut stacks = std::mem::take(&mut self.solver);
+        let start = (stack.trail.len(), stack.cells.len());
+        let mut pc = block;
+        if let Want::First = want {
+            // A block's deterministic start (comparisons, relations) leaves no choice: it runs
+            // here, and the machine, with its stacks, starts only at the first op that may.
+            loop {
+                self.work += 1;
+                if self.work > self.quotas.work_per_cycle {
+                    return Err(self.too_much_work(p, at));
+                }
+                let holds = match &p.code[pc as usize] {
+                    Op::Return => return Ok(true),
+                    Op::Compare { rel, lhs, rhs } => self.compared(*rel, lhs, rhs, base, stack),
+                    Op::Relation(expr) => self.related(expr, base, stack),
+                    _ => break,
+                };
+                if !holds {
+                    undo(&mut stack.cells, &mut stack.trail, start.0);
+                    return Ok(false);
+                }
+                pc += 1;
+            }
+        }
         let mut search = Search { program: p, at, current, world };
-        let found = self.run(p, &mut search, &mut stacks, block, base, stack, want);
-        if !stacks.choices.is_empty() {
-            stacks.choices.clear();
+        let found = self.run(p, &mut search, pc, base, stack, start, want);
+        if !self.solver.choices.is_empty() {
+            self.solver.choices.clear();
         }
-        if !stacks.conts.is_empty() {
-            stacks.conts.clear();
+        if !self.solver.conts.is_empty() {
+            self.solver.conts.clear();
         }
-        if !stacks.scratch.is_empty() {
-            stacks.scratch.clear();
-        }
-        // (What `take` left behind owns nothing: no need to drop it.)
-        std::mem::forget(std::mem::replace(&mut self.solver, stacks));
         found
     }
 
@@ -154,16 +169,17 @@ impl Agent {
         &mut self,
         p: &Program,
         search: &mut Search<'_, '_, '_>,
-        s: &mut Stacks,
         block: u32,
         base: u32,
         stack: &mut Stack,
+        (start_trail, start_cells): (usize, usize),
         mut want: Want<'_>,
     ) -> Result<bool, Fault> {
         let program = search.program;
-        let Stacks { choices, conts, scratch } = s;
-        let start_trail = stack.trail.len();
-        let start_cells = stack.cells.len();
+        // Ops compiled while searching (a formula a variable stood for); pcs from the
+        // program's end on.
+        let mut scratch: Vec<Op> = Vec::new();
+        let scratch = &mut scratch;
         let (mut pc, mut base, mut cont) = (block, base, DONE);
         let mut any = false;
         loop {
@@ -192,27 +208,30 @@ impl Agent {
                             }
                         }
                     } else {
-                        let c = conts[cont as usize];
+                        let c = self.solver.conts[cont as usize];
                         match c.pc {
                             NOT_SOLVED => {
                                 // The `not`'s block holds: cut back to its barrier, then fail.
                                 let barrier = c.next as usize;
-                                let choice = &choices[barrier];
+                                let choice = &self.solver.choices[barrier];
                                 restore(
                                     stack,
-                                    conts,
+                                    &mut self.solver.conts,
                                     scratch,
                                     choice.trail,
                                     choice.cells,
                                     choice.conts,
                                     choice.scratch,
                                 );
-                                choices.truncate(barrier);
+                                self.solver.choices.truncate(barrier);
                                 false
                             }
                             COLLECTED => {
                                 let barrier = c.next as usize;
-                                let (cpc, cbase) = (choices[barrier].pc, choices[barrier].base);
+                                let (cpc, cbase) = (
+                                    self.solver.choices[barrier].pc,
+                                    self.solver.choices[barrier].base,
+                                );
                                 let Op::Collect { template, .. } = op_at(&program, scratch, cpc)
                                 else {
                                     unreachable!("a collect barrier")
@@ -222,7 +241,7 @@ impl Agent {
                                 });
                                 self.check_built(p, found.as_ref(), search.at)?;
                                 if let Alt::Collect { found: all, count } =
-                                    &mut choices[barrier].alt
+                                    &mut self.solver.choices[barrier].alt
                                 {
                                     *count += 1;
                                     all.extend(found);
@@ -240,7 +259,7 @@ impl Agent {
                     let evaluated =
                         eval.then(|| instantiate_at(pattern, base, &stack.cells, &mut self.work));
                     let (sig, rules) = (*sig, *rules);
-                    let mark = Marks::of(stack, conts, scratch);
+                    let mark = Marks::of(stack, &self.solver.conts, scratch);
                     match self.next_belief(
                         p,
                         search,
@@ -253,14 +272,13 @@ impl Agent {
                     )? {
                         Some(place) => {
                             let alt = Alt::Beliefs { after: place, evaluated };
-                            choices.push(mark.choice(alt, pc, base, cont));
+                            self.solver.choices.push(mark.choice(alt, pc, base, cont));
                             pc += 1;
                             true
                         }
                         None if rules => {
                             match self.next_rule(
-                                p, search, choices, conts, pattern, evaluated, base, sig, 0, pc,
-                                cont, mark, stack,
+                                p, search, pattern, evaluated, base, sig, 0, pc, cont, mark, stack,
                             )? {
                                 Some((p, b, c)) => {
                                     (pc, base, cont) = (p, b, c);
@@ -273,48 +291,30 @@ impl Agent {
                     }
                 }
                 Op::Compare { rel, lhs, rhs } => {
-                    let (l, r) = (
-                        lhs.value(base, &stack.cells, &mut self.work),
-                        rhs.value(base, &stack.cells, &mut self.work),
-                    );
-                    let holds = compare(*rel, &l, &r, &self.knowledge.symbols, &mut self.work);
                     pc += 1;
-                    holds
+                    self.compared(*rel, lhs, rhs, base, stack)
                 }
                 Op::Relation(expr) => {
-                    let Term::Struct(st) = expr else { unreachable!("a relation") };
-                    let [lhs, rhs] = st.args() else { unreachable!("two operands") };
-                    let functor = st.functor;
-                    let holds = relation_at(
-                        functor,
-                        lhs,
-                        rhs,
-                        base,
-                        &mut stack.cells,
-                        &mut stack.trail,
-                        &self.knowledge.symbols,
-                        &mut self.work,
-                    );
                     pc += 1;
-                    holds == Some(true)
+                    self.related(expr, base, stack)
                 }
                 Op::Not(inner) => {
                     let inner = *inner;
-                    let mark = Marks::of(stack, conts, scratch);
-                    let barrier = choices.len() as u32;
-                    choices.push(mark.choice(Alt::Not, pc, base, cont));
-                    cont = push_cont(conts, NOT_SOLVED, 0, barrier, 0);
+                    let mark = Marks::of(stack, &self.solver.conts, scratch);
+                    let barrier = self.solver.choices.len() as u32;
+                    self.solver.choices.push(mark.choice(Alt::Not, pc, base, cont));
+                    cont = push_cont(&mut self.solver.conts, NOT_SOLVED, 0, barrier, 0);
                     pc = inner;
                     true
                 }
                 Op::Or(alternatives) => {
                     let first = alternatives[0];
                     if alternatives.len() > 1 {
-                        let mark = Marks::of(stack, conts, scratch);
-                        choices.push(mark.choice(Alt::Or { next: 1 }, pc, base, cont));
+                        let mark = Marks::of(stack, &self.solver.conts, scratch);
+                        self.solver.choices.push(mark.choice(Alt::Or { next: 1 }, pc, base, cont));
                     }
-                    let depth = depth_of(conts, cont);
-                    cont = push_cont(conts, pc + 1, base, cont, depth);
+                    let depth = depth_of(&self.solver.conts, cont);
+                    cont = push_cont(&mut self.solver.conts, pc + 1, base, cont, depth);
                     pc = first;
                     true
                 }
@@ -351,11 +351,11 @@ impl Agent {
                         Err(_) => Vec::new(),
                     };
                     let answers = Arc::new(answers);
-                    let mark = Marks::of(stack, conts, scratch);
+                    let mark = Marks::of(stack, &self.solver.conts, scratch);
                     match self.next_answer(&answers, 0, stack) {
                         Some(next) => {
                             if next < answers.len() {
-                                choices.push(mark.choice(
+                                self.solver.choices.push(mark.choice(
                                     Alt::Answers { answers, next },
                                     pc,
                                     base,
@@ -370,9 +370,9 @@ impl Agent {
                 }
                 Op::Collect { query, .. } => {
                     let (query, here) = (query.clone(), pc);
-                    let mark = Marks::of(stack, conts, scratch);
-                    let barrier = choices.len() as u32;
-                    choices.push(mark.choice(
+                    let mark = Marks::of(stack, &self.solver.conts, scratch);
+                    let barrier = self.solver.choices.len() as u32;
+                    self.solver.choices.push(mark.choice(
                         Alt::Collect { found: Vec::new(), count: 0 },
                         here,
                         base,
@@ -385,7 +385,7 @@ impl Agent {
                             (self.emit(program, scratch, value, &stack.cells), 0)
                         }
                     };
-                    cont = push_cont(conts, COLLECTED, 0, barrier, 0);
+                    cont = push_cont(&mut self.solver.conts, COLLECTED, 0, barrier, 0);
                     (pc, base) = (qpc, qbase);
                     true
                 }
@@ -400,8 +400,8 @@ impl Agent {
                         | Term::List { .. } => false,
                         value => {
                             let block = self.emit(program, scratch, value, &stack.cells);
-                            let depth = depth_of(conts, cont);
-                            cont = push_cont(conts, pc + 1, base, cont, depth);
+                            let depth = depth_of(&self.solver.conts, cont);
+                            cont = push_cont(&mut self.solver.conts, pc + 1, base, cont, depth);
                             (pc, base) = (block, 0);
                             true
                         }
@@ -413,14 +413,14 @@ impl Agent {
             }
             // Backtrack: the newest choice resumes.
             loop {
-                let Some(choice) = choices.pop() else {
+                let Some(choice) = self.solver.choices.pop() else {
                     undo(&mut stack.cells, &mut stack.trail, start_trail);
                     stack.cells.truncate(start_cells);
                     return Ok(any);
                 };
                 restore(
                     stack,
-                    conts,
+                    &mut self.solver.conts,
                     scratch,
                     choice.trail,
                     choice.cells,
@@ -428,7 +428,7 @@ impl Agent {
                     choice.scratch,
                 );
                 let Choice { alt, pc: cpc, base: cbase, cont: ccont, .. } = choice;
-                let mark = Marks::of(stack, conts, scratch);
+                let mark = Marks::of(stack, &self.solver.conts, scratch);
                 let resumed = match alt {
                     Alt::Beliefs { after, evaluated } => {
                         let Op::Belief { pattern, sig, rules, .. } = op_at(&program, scratch, cpc)
@@ -447,7 +447,7 @@ impl Agent {
                             stack,
                         )? {
                             Some(place) => {
-                                choices.push(mark.choice(
+                                self.solver.choices.push(mark.choice(
                                     Alt::Beliefs { after: place, evaluated },
                                     cpc,
                                     cbase,
@@ -456,8 +456,8 @@ impl Agent {
                                 Some((cpc + 1, cbase, ccont))
                             }
                             None if rules => self.next_rule(
-                                p, search, choices, conts, pattern, evaluated, cbase, sig, 0, cpc,
-                                ccont, mark, stack,
+                                p, search, pattern, evaluated, cbase, sig, 0, cpc, ccont, mark,
+                                stack,
                             )?,
                             None => None,
                         }
@@ -468,8 +468,8 @@ impl Agent {
                         };
                         let sig = *sig;
                         self.next_rule(
-                            p, search, choices, conts, pattern, evaluated, cbase, sig, next, cpc,
-                            ccont, mark, stack,
+                            p, search, pattern, evaluated, cbase, sig, next, cpc, ccont, mark,
+                            stack,
                         )?
                     }
                     Alt::Or { next } => {
@@ -478,22 +478,22 @@ impl Agent {
                         };
                         let target = alternatives[next as usize];
                         if (next as usize) + 1 < alternatives.len() {
-                            choices.push(mark.choice(
+                            self.solver.choices.push(mark.choice(
                                 Alt::Or { next: next + 1 },
                                 cpc,
                                 cbase,
                                 ccont,
                             ));
                         }
-                        let depth = depth_of(conts, ccont);
-                        let c = push_cont(conts, cpc + 1, cbase, ccont, depth);
+                        let depth = depth_of(&self.solver.conts, ccont);
+                        let c = push_cont(&mut self.solver.conts, cpc + 1, cbase, ccont, depth);
                         Some((target, cbase, c))
                     }
                     Alt::Answers { answers, next } => match self.next_answer(&answers, next, stack)
                     {
                         Some(after) => {
                             if after < answers.len() {
-                                choices.push(mark.choice(
+                                self.solver.choices.push(mark.choice(
                                     Alt::Answers { answers, next: after },
                                     cpc,
                                     cbase,
@@ -541,6 +541,47 @@ impl Agent {
         }
     }
 
+    /// Whether comparison `lhs rel rhs` holds at `base`: two integers as they are, anything
+    /// else by the order of terms.
+    #[inline(always)]
+    fn compared(
+        &mut self,
+        rel: crate::Sym,
+        lhs: &Operand,
+        rhs: &Operand,
+        base: u32,
+        stack: &Stack,
+    ) -> bool {
+        match (lhs.int(base, &stack.cells), rhs.int(base, &stack.cells)) {
+            (Some(x), Some(y)) => compare_ints(rel, x, y),
+            _ => {
+                let (l, r) = (
+                    lhs.value(base, &stack.cells, &mut self.work),
+                    rhs.value(base, &stack.cells, &mut self.work),
+                );
+                compare(rel, &l, &r, &self.knowledge.symbols, &mut self.work)
+            }
+        }
+    }
+
+    /// Whether relation `expr` (`=`, `=..`) holds at `base`, binding in `stack`.
+    #[inline]
+    fn related(&mut self, expr: &Term, base: u32, stack: &mut Stack) -> bool {
+        let Term::Struct(st) = expr else { unreachable!("a relation") };
+        let [lhs, rhs] = st.args() else { unreachable!("two operands") };
+        let (cells, trail) = (&mut stack.cells, &mut stack.trail);
+        relation_at(
+            st.functor,
+            lhs,
+            rhs,
+            base,
+            cells,
+            trail,
+            &self.knowledge.symbols,
+            &mut self.work,
+        ) == Some(true)
+    }
+
     /// The next belief after `after` that matches `pattern` (read at `base`, or `evaluated`),
     /// bound in `stack`: its place. Each belief tried counts.
     #[allow(clippy::too_many_arguments)]
@@ -570,7 +611,7 @@ impl Agent {
             }
             let mark = stack.trail.len();
             let (cells, trail) = (&mut stack.cells, &mut stack.trail);
-            if unify_at(formula, base, &belief.term, 0, cells, trail, &mut self.work)
+            if match_ground(formula, base, &belief.term, cells, trail, &mut self.work)
                 && (annots.is_empty()
                     || unify_annots_at(
                         annots,
@@ -598,8 +639,6 @@ impl Agent {
         &mut self,
         p: &Program,
         search: &Search<'_, '_, '_>,
-        choices: &mut Vec<Choice>,
-        conts: &mut Vec<Cont>,
         pattern: &Term,
         evaluated: Option<Term>,
         base: u32,
@@ -624,7 +663,7 @@ impl Agent {
             }
             let rule = &program.rules[r as usize];
             let rule_base = stack.cells.len() as u32;
-            stack.cells.resize(stack.cells.len() + rule.vars as usize, None);
+            crate::unify::grow(&mut stack.cells, rule.vars);
             let trail = stack.trail.len();
             if unify_at(
                 &rule.head,
@@ -637,9 +676,9 @@ impl Agent {
             ) {
                 if i + 1 < rules.len() {
                     let alt = Alt::Rules { next: i as u32 + 1, evaluated };
-                    choices.push(mark.choice(alt, pc, base, cont));
+                    self.solver.choices.push(mark.choice(alt, pc, base, cont));
                 }
-                let depth = depth_of(conts, cont) + 1;
+                let depth = depth_of(&self.solver.conts, cont) + 1;
                 if depth as usize > self.quotas.rule_depth {
                     let place = format!(" in {}", self.describe(p, search.at));
                     return Err(self.over(
@@ -649,7 +688,7 @@ impl Agent {
                         &place,
                     ));
                 }
-                let c = push_cont(conts, pc + 1, base, cont, depth);
+                let c = push_cont(&mut self.solver.conts, pc + 1, base, cont, depth);
                 return Ok(Some((rule.body, rule_base, c)));
             }
             undo(&mut stack.cells, &mut stack.trail, trail);
@@ -737,6 +776,21 @@ fn op_at<'a>(program: &'a Program, scratch: &'a [Op], pc: u32) -> &'a Op {
     }
 }
 
+/// A comparison of two integers.
+#[inline(always)]
+fn compare_ints(rel: crate::Sym, x: i64, y: i64) -> bool {
+    use crate::symbol::op;
+    match rel {
+        op::LT => x < y,
+        op::LE => x <= y,
+        op::GT => x > y,
+        op::GE => x >= y,
+        op::EQ => x == y,
+        op::NE => x != y,
+        _ => false,
+    }
+}
+
 /// A comparison of two values: integers as they are, anything ground by the order of
 /// terms; false while an operand is unbound.
 #[inline]
@@ -745,6 +799,10 @@ fn compare(rel: crate::Sym, l: &Term, r: &Term, symbols: &crate::Symbols, work: 
     use std::cmp::Ordering::*;
     let order = match (l, r) {
         (Term::Int(x), Term::Int(y)) => x.cmp(y),
+        // Two atoms are equal when they are the same symbol.
+        (Term::Atom(x), Term::Atom(y)) if matches!(rel, op::EQ | op::NE) => {
+            return (x == y) == (rel == op::EQ);
+        }
         _ if l.is_ground() && r.is_ground() => order_counted(l, r, symbols, work),
         _ => return false,
     };

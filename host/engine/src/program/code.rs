@@ -22,6 +22,8 @@ use crate::unify::{Bindings, arithmetic, deref_at, instantiate_at, number};
 /// How to get one value of a formula being built, read at a frame's base.
 #[derive(Debug, Clone)]
 pub enum Operand {
+    /// An integer.
+    Int(i64),
     /// A ground term with nothing to evaluate.
     Const(Term),
     /// A variable's slot: its value, or the variable itself when unbound.
@@ -45,7 +47,14 @@ impl Operand {
     pub fn compile(term: &Term) -> Operand {
         match term {
             Term::Var(v) => Operand::Slot(*v),
+            Term::Int(i) => Operand::Int(*i),
             t if t.meta().ground && !t.meta().arith => Operand::Const(t.clone()),
+            // Arithmetic over constants (`-1`, `2 * 3`) is worked out once, at load.
+            t if t.meta().ground => match instantiate_at(t, 0, &Vec::new(), &mut 0) {
+                Term::Int(i) => Operand::Int(i),
+                value if !value.meta().arith => Operand::Const(value),
+                _ => Operand::Term(t.clone()),
+            },
             Term::Struct(s) if s.args().len() == 2 && op::is_arithmetic(s.functor) => {
                 let [x, y] = s.args() else { unreachable!("two arguments") };
                 let args = Box::new([Operand::compile(x), Operand::compile(y)]);
@@ -59,13 +68,33 @@ impl Operand {
     }
 
     fn is_simple(&self) -> bool {
-        matches!(self, Operand::Const(_) | Operand::Slot(_) | Operand::Arith { .. })
+        matches!(
+            self,
+            Operand::Int(_) | Operand::Const(_) | Operand::Slot(_) | Operand::Arith { .. }
+        )
+    }
+
+    /// The operand's value if it is an integer, read without building a term: the usual
+    /// loop bound and counter.
+    #[inline(always)]
+    pub fn int(&self, base: u32, cells: &Bindings) -> Option<i64> {
+        match self {
+            Operand::Int(i) => Some(*i),
+            Operand::Slot(v) => match cells.get((base + v) as usize) {
+                Some(Some(Term::Int(i))) => Some(*i),
+                Some(Some(Term::Var(_))) => slot_int(*v, base, cells),
+                _ => None,
+            },
+            Operand::Arith { op, args, .. } => arith_int(*op, args, base, cells),
+            _ => None,
+        }
     }
 
     /// The operand's value in `cells`, read at `base`; `work` counts the nodes built.
     #[inline]
     pub fn value(&self, base: u32, cells: &Bindings, work: &mut u64) -> Term {
         match self {
+            Operand::Int(i) => Term::Int(*i),
             Operand::Const(t) => t.clone(),
             Operand::Slot(v) => match deref_at(&Term::Var(*v), base, cells) {
                 (Term::Var(cell), at) => Term::Var(at + cell),
@@ -73,6 +102,9 @@ impl Operand {
                 (value, at) => instantiate_at(value, at, cells, work),
             },
             Operand::Arith { op, args, term } => {
+                if let Some(value) = self.int(base, cells) {
+                    return Term::Int(value);
+                }
                 let (x, y) = (args[0].value(base, cells, work), args[1].value(base, cells, work));
                 if let (Term::Int(a), Term::Int(b)) = (&x, &y)
                     && let Some(value) = crate::unify::int_arithmetic(*op, *a, *b)
@@ -86,6 +118,30 @@ impl Operand {
             }
             Operand::Term(t) => instantiate_at(t, base, cells, work),
         }
+    }
+}
+
+/// An integer slot bound through other variables.
+#[inline(never)]
+fn slot_int(v: u32, base: u32, cells: &Bindings) -> Option<i64> {
+    match deref_at(&Term::Var(v), base, cells).0 {
+        Term::Int(i) => Some(*i),
+        _ => None,
+    }
+}
+
+/// Integer arithmetic over two operands, when both are integers and it stays one.
+#[inline]
+fn arith_int(op: Sym, args: &[Operand; 2], base: u32, cells: &Bindings) -> Option<i64> {
+    let (x, y) = (args[0].int(base, cells)?, args[1].int(base, cells)?);
+    match op {
+        op::ADD => x.checked_add(y),
+        op::SUB => x.checked_sub(y),
+        op::MUL => x.checked_mul(y),
+        // Truncated, as Java's `%` and `/`; by zero, no value (see `int_arithmetic`).
+        op::MOD => x.checked_rem(y),
+        op::INT_DIV => x.checked_div(y),
+        _ => None,
     }
 }
 
