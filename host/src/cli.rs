@@ -57,13 +57,18 @@ enum Command {
         /// Change a resource limit, as NAME=VALUE (repeatable). Names and defaults:
         /// fuel-per-call=100000000, fuel-per-cycle=200000000, fuel-for-load=1000000000 (about
         /// one fuel unit per wasm instruction), host-work-per-call=1000000 (beliefs looked at
-        /// or added for the strategy in one call), memory=67108864 and stack=524288 (bytes),
+        /// or added for the strategy in one call, and a unit for each 64 bytes of the terms it
+        /// sends), memory=67108864 and stack=524288 (bytes),
         /// log=1048576 (bytes of log per run), wall-clock-ms=5000 (safety net per call),
         /// component-bytes=33554432 (the largest component compiled),
         /// robot-commands-per-call=16 (actuator commands one Rust action may queue),
         /// plans=10000, intentions=1000, stack-depth=10000 (plans on one intention),
         /// events=10000 (pending), beliefs=1000000, beliefs-per-cycle=10000,
-        /// matches-per-cycle=10000000 (beliefs tried against contexts), term-nodes=10000.
+        /// matches-per-cycle=10000000 (beliefs tried against contexts), term-nodes=10000,
+        /// term-depth=100 (levels of nesting), term-bytes=1048576 (bytes in one term),
+        /// rule-depth=10000 (rule calls nested in one search), work-per-cycle=50000000 (the
+        /// engine's work in one cycle: instructions, beliefs and rules tried, nodes unified,
+        /// built or compared).
         #[arg(long = "limit", value_name = "NAME=VALUE", value_parser = parse_limit)]
         limits: Vec<(String, u64)>,
     },
@@ -528,6 +533,10 @@ const LIMITS: &[(&str, SetLimit)] = &[
     ("beliefs-per-cycle", |l, v| l.quotas.beliefs_per_cycle = v as usize),
     ("matches-per-cycle", |l, v| l.quotas.matches_per_cycle = v as usize),
     ("term-nodes", |l, v| l.quotas.term_nodes = v as usize),
+    ("term-depth", |l, v| l.quotas.term_depth = v as usize),
+    ("term-bytes", |l, v| l.quotas.term_bytes = v as usize),
+    ("rule-depth", |l, v| l.quotas.rule_depth = v as usize),
+    ("work-per-cycle", |l, v| l.quotas.work_per_cycle = v),
 ];
 
 fn parse_limit(text: &str) -> Result<(String, u64), String> {

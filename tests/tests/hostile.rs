@@ -402,12 +402,13 @@ fn patterns_from_a_guest_cannot_size_or_grow_the_host() {
 
 #[test]
 fn host_side_work_counts_against_a_budget() {
-    // 10,001 lookups in one call: over a budget of 5,000 belief-base operations.
+    // 10,001 lookups in one call: over a budget of 5,000 units of host work.
     let out = run_with("hostile-bad-term", "huge-var.json", &["host-work-per-call=5000"]);
     assert_eq!(
         fault_on(&out, "hostile_bad_term", "huge variable numbers and unknown names", 2, 2),
-        "strategy `hostile_bad_term` exceeded its budget of 5000 belief-base operations per call \
-         in action query_huge_var"
+        "strategy `hostile_bad_term` exceeded its budget of 5000 units of host work per call \
+         (belief-base operations, and a unit for each 64 bytes of the terms it sends) in action \
+         query_huge_var"
     );
 }
 

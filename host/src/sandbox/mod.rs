@@ -354,7 +354,7 @@ impl Runtime {
             .max_random_size(4096);
         let limits = limiter::StrategyLimiter::new(self.limits.memory_bytes);
         let mut state = GuestState::new(wasi.build(), limits, self.limits.log_bytes, pipes);
-        state.set_term_limit(self.limits.quotas.term_nodes);
+        state.set_term_limit(self.limits.quotas.term_nodes, self.limits.quotas.term_bytes);
         state.robot.command_cap = self.limits.robot_commands_per_call;
         state.clock = clock;
         state

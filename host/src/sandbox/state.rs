@@ -39,6 +39,7 @@ pub struct GuestState {
     pub(super) host_work_cap: u64,
     /// The most nodes a term from the guest may have.
     term_nodes: usize,
+    term_bytes: usize,
     /// The robot as the guest reaches it: the latest readings and the commands queued.
     pub(super) robot: RobotLink,
     /// What WASI's clocks read (set with `now_ms`).
@@ -67,25 +68,39 @@ impl GuestState {
             host_work: 0,
             host_work_cap: u64::MAX,
             term_nodes: usize::MAX,
+            term_bytes: usize::MAX,
             robot: RobotLink::default(),
             clock: Default::default(),
         }
     }
 
-    /// Limits the terms the guest may send to `nodes` nodes; the resource table (streams and
-    /// the like a guest can open) to a small size too.
-    pub(super) fn set_term_limit(&mut self, nodes: usize) {
+    /// Limits the terms the guest may send to `nodes` nodes and `bytes` bytes; the resource
+    /// table (streams and the like a guest can open) to a small size too.
+    pub(super) fn set_term_limit(&mut self, nodes: usize, bytes: usize) {
         self.term_nodes = nodes;
+        self.term_bytes = bytes;
         self.table.set_max_capacity(1024);
     }
 
-    /// Refuses a term over the size limit before any work is spent on it.
-    fn sized(&self, term: &types::Term) -> wasmtime::Result<()> {
+    /// Refuses a term over the size limits before any work is spent on it, and charges the
+    /// host work it costs: one unit for each 64 bytes, so that sending a large term again and
+    /// again runs out of the call's budget at the same call in every run.
+    fn sized(&mut self, term: &types::Term) -> wasmtime::Result<()> {
         if term.len() > self.term_nodes {
             let (n, limit) = (term.len(), self.term_nodes);
             return Err(trap(format!("sent a term of {n} nodes, over the limit of {limit}")));
         }
-        Ok(())
+        let text = |node: &types::Node| match node {
+            types::Node::Atom(s) | types::Node::Str(s) => s.len(),
+            types::Node::Compound(f) => f.name.len(),
+            _ => 0,
+        };
+        let bytes = term.iter().map(|n| 16 + text(n)).sum::<usize>();
+        if bytes > self.term_bytes {
+            let limit = self.term_bytes;
+            return Err(trap(format!("sent a term of {bytes} bytes, over the limit of {limit}")));
+        }
+        self.charge(bytes / 64)
     }
 
     /// A term the guest sends to be stored: interned.
@@ -117,7 +132,8 @@ impl GuestState {
         if self.host_work > self.host_work_cap {
             let cap = self.host_work_cap;
             return Err(trap(format!(
-                "exceeded its budget of {cap} belief-base operations per call"
+                "exceeded its budget of {cap} units of host work per call (belief-base \
+                 operations, and a unit for each 64 bytes of the terms it sends)"
             )));
         }
         Ok(())
