@@ -1,15 +1,24 @@
 #!/usr/bin/env python3
-"""profeta and python-agentspeak, side by side.
+"""profeta, Jason 3.2.2 and python-agentspeak 0.2.2, side by side.
 
-Runs each reference benchmark program (count, churn, query, plans, plans_same, concurrent:
-the Jason-dialect .asl files in ../shared/bench) on profeta (`profeta run FILE.asl`) and on
-python-agentspeak 0.2.2 (through ../shared/bench/pyrun.py), checks that every run printed the
-`done(...)` line a correct run prints at that size, and prints a Markdown table of the work each
-engine did per second of its measured loop (the `elapsed_ns(N)` the program prints itself).
+Runs every benchmark program (the six reference ones, count churn query plans plans_same
+concurrent, copies of ../shared/bench, and the eleven of bench/programs: findall_rules fib
+failure rules_list belief_chain alternatives intentions200 grid loops testgoals strings) on
+three engines:
 
-Each engine gets its own size (the bound of the program's measured loop, rewritten exactly as
-bench/src/lib.rs does) so that one run takes roughly 1 to 10 seconds; profeta is also run once at
-python-agentspeak's size, and both engines must print the same `done(...)` there.
+  profeta            `profeta run FILE.asl` (a release build),
+  Jason 3.2.2        `bench/jason.sh run FILE.asl` (the build bench/jason.sh makes),
+  python-agentspeak  ../shared/bench/pyrun.py in a virtualenv holding agentspeak 0.2.2,
+
+checks that every run printed the `done(...)` line a correct run prints at its size, and prints
+one Markdown table of the work each engine did per second of its measured loop (the
+`elapsed_ns(N)` the program prints itself), with the ratios profeta / Jason and profeta /
+python-agentspeak, the worst profeta / Jason ratio first.
+
+Each engine runs each program at its own size (the bound of the program's measured loop,
+rewritten exactly as bench/src/lib.rs does), chosen in SIZES below. The runs are interleaved:
+round 1 runs every program on every engine, then round 2, and so on, so that the machine's
+drift (other work, thermal state) falls on all engines alike.
 
 Standard library only: the virtualenv it creates holds python-agentspeak alone.
 """
@@ -20,6 +29,8 @@ import json
 import os
 import platform
 import re
+import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -31,20 +42,37 @@ from pathlib import Path
 AGENTSPEAK_VERSION = "0.2.2"
 
 ROOT = Path(__file__).resolve().parent.parent
+OWN_PROGRAMS = ROOT / "bench" / "programs"
+JASON_SH = ROOT / "bench" / "jason.sh"
+
+ENGINES = ("profeta", "jason", "python")
+ENGINE_LABEL = {"profeta": "profeta", "jason": "Jason", "python": "python-agentspeak"}
+
+# A run's measured loop should last at least this long on each engine at the full sizes (a note
+# says when it does not, so that SIZES can be raised): Jason's JIT needs several seconds to warm.
+MIN_SECONDS = {"profeta": 1.0, "jason": 5.0, "python": 1.0}
+MAX_SECONDS = {"profeta": 10.0, "jason": 30.0, "python": 10.0}
+
+# profeta's limits, raised so that no size below hits them: the programs end with .stopMAS (the
+# timeout guards against one that does not), and belief_chain keeps its whole chain on one
+# intention's stack (Jason does too; Jason has no limit on it). See programs/expected.md.
+PROFETA_LIMITS = [
+    "--max-cycles", "1000000000000000",
+    "--limit", "stack-depth=100000000",
+    "--limit", "plans=10000000",
+]
 
 
 class Program:
-    """One reference program: its loop knob (as in bench/src/lib.rs), its unit of work, and the
-    sizes each engine runs it at (full and --quick)."""
+    """One benchmark program: its loop knob, units of work per knob step and unit
+    (bench/src/lib.rs, `ALL`), and whether it is a copy of ../shared/bench."""
 
-    def __init__(self, name, knob, unit, python, profeta, quick_python, quick_profeta):
+    def __init__(self, name, knob, per_step, unit, reference):
         self.name = name
         self.knob = knob
+        self.per_step = per_step
         self.unit = unit
-        self.sizes = {
-            False: {"python": python, "profeta": profeta},
-            True: {"python": quick_python, "profeta": quick_profeta},
-        }
+        self.reference = reference
 
     def source(self, text, size):
         """`text` with the bound after the first occurrence of the knob set to `size`, nothing
@@ -60,39 +88,145 @@ class Program:
 
     def work(self, size):
         """Units of work a run at `size` does (bench/src/lib.rs, `Bench::work`)."""
-        if self.name in ("plans", "plans_same"):
-            return size * 1000
-        if self.name == "concurrent":
-            return size * 10
-        return size
+        return size * self.per_step
 
     def expected_done(self, size):
-        """The `done(...)` line a correct run at `size` prints, without spaces
-        (bench/src/lib.rs, `Bench::expected_done`)."""
-        if self.name == "query":
-            total = sum(3 * (c % 10000) for c in range(size))
-            return "done(query,%d,%d)" % (size, total)
-        if self.name == "concurrent":
-            return "done(concurrent,[%s])" % ",".join([str(size)] * 10)
-        return "done(%s,%d)" % (self.name, size)
+        """The `done(...)` line a correct run at `size` prints, without spaces, as Jason writes
+        terms.
+
+        KEEP IN SYNC with bench/src/lib.rs, `Bench::expected_done` (whose test checks the
+        formulas against the lines Jason 3.2.2 printed, bench/programs/expected.md)."""
+        n = size
+        name = self.name
+        if name == "query":
+            return "done(query,%d,%d)" % (n, sum(3 * (c % 10000) for c in range(n)))
+        if name == "concurrent":
+            return "done(concurrent,[%s])" % ",".join([str(n)] * 10)
+        if name == "findall_rules":
+            return "done(findall_rules,%d,%d)" % (n, n * 23400)
+        if name == "fib":
+            return "done(fib,%d,%d)" % (n, n * 610)
+        if name == "failure":
+            return "done(failure,%d,%d,%d,%d)" % (n, n, (n + 2) // 3, (n + 1) // 3)
+        if name == "rules_list":
+            return "done(rules_list,%d,%d)" % (n, n * 178)
+        if name == "belief_chain":
+            return "done(belief_chain,%d,1,0)" % n
+        if name == "alternatives":
+            # sum of i % 8 for i < n: 28 per full block of 8, then 0 + 1 + ... + (n % 8 - 1)
+            r = n % 8
+            return "done(alternatives,%d,%d)" % (n, (n // 8) * 28 + r * (r - 1) // 2)
+        if name == "intentions200":
+            return "done(intentions200,200,%d,%d)" % (n, n)
+        if name == "grid":
+            return "done(grid,%d,%d,114,270)" % (n, n * 114)
+        if name == "loops":
+            return "done(loops,%d,%d)" % (n, n * 22101)
+        if name == "testgoals":
+            # sum of 9 + r % 7 for r < n
+            r = n % 7
+            return "done(testgoals,%d,%d)" % (n, 9 * n + (n // 7) * 21 + r * (r - 1) // 2)
+        if name == "strings":
+            return 'done(strings,%d,%d,"%s")' % (n, n * 45, "abc" * 15)
+        return "done(%s,%d)" % (name, n)
 
 
-# Sizes: python-agentspeak does about 40,000 plan executions/s on count, 19,000 iterations/s on
-# churn, 55 on query, 97,000 plan executions/s on plans, 850 on plans_same and ~45,000 on
-# concurrent; profeta about 2,000,000/s on count, 550,000 iterations/s on query and 2,000,000
-# plan executions/s on plans_same (2026-12). Each full size aims at 1-4 s a run; raise
-# profeta's as it gets faster.
+# The programs, in the order of bench/src/lib.rs `ALL` (knob, units per step, unit: keep in sync).
 PROGRAMS = [
-    Program("count", "I < ", "plan executions", 120_000, 5_000_000, 2_000, 20_000),
-    Program("churn", "C < ", "iterations", 60_000, 2_000_000, 2_000, 20_000),
-    Program("query", "C < ", "iterations", 150, 1_000_000, 10, 1_000),
-    Program("plans", "R < ", "plan executions", 300, 5_000, 5, 20),
-    Program("plans_same", "R < ", "plan executions", 3, 3_000, 1, 20),
-    Program("concurrent", "K < ", "plan executions", 15_000, 500_000, 200, 2_000),
+    Program("count", "I < ", 1, "plan executions", True),
+    Program("churn", "C < ", 1, "iterations", True),
+    Program("query", "C < ", 1, "iterations", True),
+    Program("plans", "R < ", 1000, "plan executions", True),
+    Program("plans_same", "R < ", 1000, "plan executions", True),
+    Program("concurrent", "K < ", 10, "plan executions", True),
+    Program("findall_rules", "R < ", 1, "rounds", False),
+    Program("fib", "R < ", 1973, "plan executions", False),
+    Program("failure", "R < ", 1, "rounds", False),
+    Program("rules_list", "R < ", 1, "rounds", False),
+    Program("belief_chain", "N < ", 1, "links", False),
+    Program("alternatives", "I < ", 1, "calls", False),
+    Program("intentions200", "K < ", 200, "plan executions", False),
+    Program("grid", "R < ", 1, "rounds", False),
+    Program("loops", "R < ", 1, "rounds", False),
+    Program("testgoals", "R < ", 1, "rounds", False),
+    Program("strings", "R < ", 1, "rounds", False),
 ]
 BY_NAME = {p.name: p for p in PROGRAMS}
 
-ENGINE_LABEL = {"profeta": "profeta", "python": "python-agentspeak"}
+# Sizes (the loop bound, not the work: work = size x units per step), per program and engine,
+# for a full run and for --quick.
+#
+# Full sizes aim at a measured loop of about 2-3 s on profeta and python-agentspeak (inside 1-10 s
+# with room for the engine to get 3x faster or slower), and at 6 s or more on Jason (JIT warm).
+# The Jason sizes are those of jason-figures-2026-12-22.md (where Jason's loop ran 6.2 s or more
+# on a loaded 2-core machine), except count (8,000,000 -> 10,000,000) and churn (1,200,000 ->
+# 1,600,000), which ran 5.9 s and 4.6 s there on the same machine unloaded (2026-12-22). Rates
+# they were chosen from (2026-12-22, 2 cores, AMD EPYC), in units of work per second:
+#   profeta (commit 1f68508): count 3.9 M, churn 2.2 M, query 0.9 M, plans 6.3 M, plans_same
+#     4.5 M, concurrent 4.3 M, findall_rules 5.4 k, fib 3.1 M, failure 344 k, rules_list 11 k,
+#     belief_chain 870 k, alternatives 770 k, intentions200 4.1 M, grid 356, loops 10 k,
+#     testgoals 790 k, strings 52 k;
+#   python-agentspeak: count 43 k, churn 21 k, query 41, plans 71 k, plans_same 900,
+#     concurrent 44 k, findall_rules 54, fib 36 k, rules_list 66, belief_chain 10 k,
+#     alternatives 7.2 k, intentions200 35 k, testgoals 7.2 k, strings 790.
+# failure, grid and loops run on python-agentspeak at a small size, once: it cannot run them
+# right (PYTHON_CANNOT below), and the run only confirms that.
+# Raise a size when the run prints a note that a loop was shorter than MIN_SECONDS.
+#                 program:         (profeta,     Jason,      python)
+SIZES = {
+    False: {
+        "count":         (10_000_000, 10_000_000, 120_000),
+        "churn":         (5_000_000,  1_600_000,  60_000),
+        "query":         (2_000_000,  10_000,     150),
+        "plans":         (15_000,     4_000,      300),
+        "plans_same":    (10_000,     100,        3),
+        "concurrent":    (1_000_000,  700_000,    15_000),
+        "findall_rules": (12_000,     3_000,      150),
+        "fib":           (4_000,      1_600,      40),
+        "failure":       (800_000,    200_000,    30),
+        "rules_list":    (25_000,     10_000,     150),
+        "belief_chain":  (2_000_000,  18_000,     20_000),
+        "alternatives":  (2_000_000,  800_000,    20_000),
+        "intentions200": (50_000,     35_000,     500),
+        "grid":          (800,        80,         2),
+        "loops":         (25_000,     6_000,      3),
+        "testgoals":     (2_000_000,  800_000,    18_000),
+        "strings":       (120_000,    50_000,     2_000),
+    },
+    # --quick: a fraction of a second per run (Jason's is mostly its 0.5-1 s start-up); the
+    # whole script then takes about a minute. It checks that everything works; its figures
+    # say little (Jason's JIT is cold).
+    True: {
+        "count":         (20_000,     1_000,      2_000),
+        "churn":         (20_000,     1_000,      2_000),
+        "query":         (12_000,     100,        10),
+        "plans":         (20,         3,          5),
+        "plans_same":    (20,         2,          1),
+        "concurrent":    (2_000,      100,        200),
+        "findall_rules": (30,         3,          3),
+        "fib":           (20,         2,          2),
+        "failure":       (3_000,      30,         30),
+        "rules_list":    (100,        10,         10),
+        "belief_chain":  (3_000,      100,        100),
+        "alternatives":  (3_000,      100,        1_000),
+        "intentions200": (200,        5,          5),
+        "grid":          (4,          2,          2),
+        "loops":         (100,        3,          3),
+        "testgoals":     (3_000,      100,        1_000),
+        "strings":       (500,        20,         20),
+    },
+}
+
+# What python-agentspeak 0.2.2 cannot do (bench/programs/expected.md): the cell shows the label
+# instead of a rate, and a failed or wrong run of these is not an error of the comparison.
+PYTHON_CANNOT = {
+    "failure": ("cannot run", "no -!g failure handling (`recovery plans are ignored`): "
+                              "the first .fail ends the run"),
+    "grid": ("cannot run", "a conjunction as the query of .findall "
+                           "(`error: literal in boolean context`)"),
+    "loops": ("wrong answer", "later rounds build longer lists; the total changes from run to "
+                              "run (and some runs stop on an IndexError in .nth)"),
+}
 
 
 def say(message):
@@ -109,75 +243,109 @@ def parse_args(argv):
         prog="bench/compare.sh",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         description="""\
-Runs the reference benchmark programs (count, churn, query, plans, plans_same, concurrent) on
-profeta and on python-agentspeak %s, and prints a Markdown table: program, unit of work, the
-work each engine did, its operations per second (work / the median elapsed_ns of the measured
-loop, as the program prints it), and the ratio profeta / python-agentspeak.
+Runs the benchmark programs on profeta, on Jason 3.2.2 and on python-agentspeak %s, and prints
+one Markdown table: program, unit of work, each engine's operations per second (work / the
+median elapsed_ns of the measured loop, as the program prints it; the median loop time in
+parentheses), and the ratios profeta / Jason and profeta / python-agentspeak. The rows are
+sorted with the worst profeta / Jason ratio first; a line above the table gives the worst
+ratio against each peer, and the lines above it the date, the machine, the commit and the
+engines' versions.
+
+The programs: the six reference ones (count churn query plans plans_same concurrent, read from
+--programs) and the eleven of bench/programs (findall_rules fib failure rules_list
+belief_chain alternatives intentions200 grid loops testgoals strings).
 
 What it does, in order:
-  1. finds the programs and pyrun.py in --programs (default ../shared/bench beside the
-     repository) and warns if bench/programs/*.asl are no longer copies of them;
+  1. finds pyrun.py and the six reference programs in --programs (default ../shared/bench
+     beside the repository) and warns if bench/programs/*.asl are no longer copies of them;
   2. creates a virtualenv in ${XDG_CACHE_HOME:-~/.cache}/profeta/bench-venv (or --venv) and
      installs agentspeak==%s from PyPI into it, unless it is there already;
   3. builds profeta (cargo build --release -p profeta-host --bin profeta, in the target dir
-     cargo reports, so CARGO_TARGET_DIR is respected), unless the environment variable
-     PROFETA names an already-built profeta binary;
-  4. for each program, sets its loop bound (the number after the knob, e.g. `I < ` in
-     count.asl) to a size chosen per engine so that a run takes roughly 1-10 s, runs it
-     --repeat times on each engine and once more on profeta at python-agentspeak's size, and
-     checks every run's done(...) line against what a correct run prints at that size (and
-     that both engines print the same one at the same size).
+     cargo reports, so CARGO_TARGET_DIR is respected; with --build-head, of the committed
+     tree unpacked by git archive into a temporary folder), unless the environment variable
+     PROFETA names an already-built profeta binary; the binary is copied aside, so that a
+     build made during the comparison cannot change what is measured;
+  4. looks for Jason's build (bench/jason.sh where). Without one the Jason column is left
+     out, with a note saying how to build it (bench/jason.sh build SRC); that alone does not
+     change the exit code;
+  5. sets each program's loop bound (the number after its knob, e.g. `I < ` in count.asl) to
+     a size chosen per engine (SIZES in compare.py: about 2-3 s a run on profeta and
+     python-agentspeak, 6 s or more on Jason so that its JIT is warm), and runs --repeat
+     rounds; each round runs every program on every engine, so that the machine's drift
+     falls on all engines alike. Every run's done(...) line is checked against what a correct
+     run prints at that size (the formulas of bench/src/lib.rs).
+     python-agentspeak cannot run failure and grid, and gives wrong answers on loops
+     (bench/programs/expected.md): it runs them once at a small size, and the table says
+     "cannot run" / "wrong answer" there, which is not an error.
 
 A failed run (non-zero exit, timeout, no elapsed_ns or done line) or a wrong done(...) is
-reported on stderr with the program, the engine and the tail of its stderr; the other rows are
-still measured and printed, and the exit code is then 1. Progress goes to stderr, the table to
-stdout. Exit code 2: a setup problem (no programs, no virtualenv, no profeta).
+reported on stderr with the program, the engine, the expected and the printed line and the tail
+of its output; that engine is not run again on that program, its cell says FAILED or WRONG
+ANSWER, the other cells are still measured, and the exit code is then 1. Progress goes to
+stderr, the table to stdout. Exit code 2: a setup problem (no pyrun.py, no virtualenv, no
+profeta); 130: interrupted (the table has the rounds finished so far).
 """
         % (AGENTSPEAK_VERSION, AGENTSPEAK_VERSION),
         epilog="""\
 environment:
-  PROFETA          an already-built profeta binary to measure (no cargo build)
-  CARGO_TARGET_DIR where cargo builds profeta when PROFETA is not set
-  XDG_CACHE_HOME   the cache folder that holds profeta/bench-venv (default ~/.cache)
+  PROFETA            an already-built profeta binary to measure (no cargo build)
+  CARGO_TARGET_DIR   where cargo builds profeta when PROFETA is not set
+  XDG_CACHE_HOME     the cache folder that holds profeta/bench-venv (default ~/.cache)
+  PROFETA_JASON_DIR  Jason's build directory (bench/jason.sh --help)
+  JASON_JAVA_OPTS    more JVM options for Jason's runs (bench/jason.sh --help)
 
 examples:
   bench/compare.sh --quick
-  PROFETA=target/release/profeta bench/compare.sh --repeat 5 --markdown /tmp/compare.md
-  bench/compare.sh query plans_same""",
+  bench/compare.sh --repeat 3 --markdown /tmp/compare.md
+  PROFETA=target/release/profeta bench/compare.sh query plans_same
+  bench/compare.sh --engines profeta,jason --repeat 1""",
     )
     parser.add_argument(
         "programs_wanted",
         nargs="*",
         metavar="PROGRAM",
-        help="run only these programs (default: all six, in the order above)",
+        help="run only these programs (default: all %d)" % len(PROGRAMS),
     )
     parser.add_argument(
         "--programs",
         metavar="DIR",
         type=Path,
         default=ROOT.parent / "shared" / "bench",
-        help="the folder with the .asl programs and pyrun.py (default: ../shared/bench "
-        "relative to the repository root)",
+        help="the folder with pyrun.py and the six reference programs (count churn query plans "
+        "plans_same concurrent; default: ../shared/bench relative to the repository root); the "
+        "other programs are read from bench/programs",
     )
     parser.add_argument(
         "--repeat",
         metavar="N",
         type=int,
         default=3,
-        help="runs per program and engine; the table shows the median (default: 3)",
+        help="rounds: runs per program and engine; the table shows the median (default: 3)",
     )
     parser.add_argument(
         "--quick",
         action="store_true",
-        help="small sizes for both engines (runs of a fraction of a second; the whole script "
-        "takes well under a minute): checks that everything works, measures little",
+        help="small sizes on every engine and one round (unless --repeat is given): checks "
+        "that everything works in about a minute, measures little",
+    )
+    parser.add_argument(
+        "--engines",
+        metavar="LIST",
+        default=",".join(ENGINES),
+        help="the engines to run, comma-separated, among profeta, jason, python (default: "
+        "all three; profeta is always run)",
+    )
+    parser.add_argument(
+        "--build-head",
+        action="store_true",
+        help="build profeta from the committed tree (git archive HEAD, unpacked in a temporary "
+        "folder) rather than the working tree, e.g. while the working tree is mid-edit",
     )
     parser.add_argument(
         "--markdown",
         metavar="FILE",
         type=Path,
-        help="also write the table to FILE, after a line giving the date, the machine, the "
-        "profeta commit and the python-agentspeak and Python versions",
+        help="also write the lines above the table, the table and the notes to FILE",
     )
     parser.add_argument(
         "--timeout",
@@ -193,6 +361,7 @@ examples:
         help="the virtualenv for python-agentspeak (default: "
         "${XDG_CACHE_HOME:-~/.cache}/profeta/bench-venv)",
     )
+    repeat_given = any(a == "--repeat" or a.startswith("--repeat=") for a in argv)
     args = parser.parse_args(argv)
     unknown = [n for n in args.programs_wanted if n not in BY_NAME]
     if unknown:
@@ -200,6 +369,13 @@ examples:
             "unknown program %s: the programs are %s"
             % (", ".join(unknown), ", ".join(p.name for p in PROGRAMS))
         )
+    engines = [e.strip() for e in args.engines.split(",") if e.strip()]
+    bad = [e for e in engines if e not in ENGINES]
+    if bad:
+        parser.error("unknown engine %s: the engines are %s" % (", ".join(bad), ", ".join(ENGINES)))
+    args.engines = [e for e in ENGINES if e in engines or e == "profeta"]
+    if args.quick and not repeat_given:
+        args.repeat = 1
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
     if args.timeout <= 0:
@@ -215,29 +391,45 @@ def check_programs(programs_dir):
     """Stops unless `programs_dir` has pyrun.py; warns where bench/programs differs from it."""
     if not (programs_dir / "pyrun.py").is_file():
         fail_setup(
-            "python-agentspeak runs need ../shared/bench/pyrun.py (and the .asl programs beside "
-            "it), and %s has no pyrun.py; pass --programs DIR to name the folder that does"
+            "python-agentspeak runs need ../shared/bench/pyrun.py (and the six reference "
+            "programs beside it), and %s has no pyrun.py; pass --programs DIR to name the "
+            "folder that does, or --engines profeta,jason to leave python-agentspeak out"
             % programs_dir
         )
-    copies = ROOT / "bench" / "programs"
-    if not copies.is_dir():
-        say("warning: %s does not exist, so its copies of the programs cannot be checked" % copies)
+    check_copies(programs_dir)
+
+
+def check_copies(programs_dir):
+    if not OWN_PROGRAMS.is_dir():
+        say("warning: %s does not exist, so its copies of the programs cannot be checked"
+            % OWN_PROGRAMS)
         return
     theirs = {p.name for p in programs_dir.glob("*.asl")}
     # bench/programs also holds programs of its own (programs/expected.md), which have no
     # original: only the reference programs' copies are checked.
-    reference = {program.name + ".asl" for program in PROGRAMS}
-    ours = {p.name for p in copies.glob("*.asl")} & (reference | theirs)
+    reference = {program.name + ".asl" for program in PROGRAMS if program.reference}
+    ours = {p.name for p in OWN_PROGRAMS.glob("*.asl")} & (reference | theirs)
     for name in sorted(theirs | ours):
         if name not in ours:
-            say("warning: %s is not copied in %s" % (programs_dir / name, copies))
+            say("warning: %s is not copied in %s" % (programs_dir / name, OWN_PROGRAMS))
         elif name not in theirs:
-            say("warning: %s has no original in %s" % (copies / name, programs_dir))
-        elif (copies / name).read_bytes() != (programs_dir / name).read_bytes():
+            say("warning: %s has no original in %s" % (OWN_PROGRAMS / name, programs_dir))
+        elif (OWN_PROGRAMS / name).read_bytes() != (programs_dir / name).read_bytes():
             say(
                 "warning: %s differs from %s (this comparison runs the latter)"
-                % (copies / name, programs_dir / name)
+                % (OWN_PROGRAMS / name, programs_dir / name)
             )
+
+
+def program_path(args, program):
+    """Where a program is read from: the six reference programs from --programs (the shared
+    originals; bench/programs' copies when --programs has none), the others from
+    bench/programs."""
+    if program.reference:
+        shared = args.programs / (program.name + ".asl")
+        if shared.is_file():
+            return shared
+    return OWN_PROGRAMS / (program.name + ".asl")
 
 
 def default_venv():
@@ -283,22 +475,39 @@ def ensure_venv(path):
     return python
 
 
-def ensure_profeta():
-    """The profeta binary: $PROFETA if set, else a fresh release build."""
+def ensure_profeta(commit, keep_in):
+    """The profeta binary to measure, copied into `keep_in` (so that a build made while the
+    comparison runs cannot swap it), and how it came: $PROFETA if set, else a fresh release
+    build of the working tree, or, given a `commit`, of that commit (git archive COMMIT,
+    unpacked in a temporary folder: the working tree may be mid-edit)."""
     given = os.environ.get("PROFETA")
     if given:
         binary = Path(given)
         if not (binary.is_file() and os.access(binary, os.X_OK)):
             fail_setup("PROFETA=%s is not an executable file" % given)
-        return binary.resolve(), "PROFETA"
+        return keep_copy(binary.resolve(), keep_in), "PROFETA"
+    tree = ROOT
+    if commit:
+        tree = keep_in / ("tree-" + commit)
+        tree.mkdir()
+        say("unpacking the committed tree (git archive %s) into %s" % (commit, tree))
+        archive = subprocess.Popen(["git", "archive", "--format=tar", commit], cwd=ROOT,
+                                   stdout=subprocess.PIPE)
+        unpacked = subprocess.run(["tar", "-x", "-C", str(tree)], stdin=archive.stdout)
+        archive.stdout.close()
+        if archive.wait() != 0 or unpacked.returncode != 0:
+            fail_setup("git archive %s | tar -x failed" % commit)
     try:
-        say("building profeta: cargo build --release -p profeta-host --bin profeta")
+        say("building profeta in %s: cargo build --release -p profeta-host --bin profeta" % tree)
         build = ["cargo", "build", "--release", "-p", "profeta-host", "--bin", "profeta"]
-        if subprocess.run(build, cwd=ROOT, stdout=sys.stderr).returncode != 0:
-            fail_setup("the build of profeta failed (set PROFETA to measure a binary built before)")
+        if subprocess.run(build, cwd=tree, stdout=sys.stderr).returncode != 0:
+            fail_setup(
+                "the build of profeta failed (%s; set PROFETA to measure a binary built before)"
+                % ("commit %s" % commit if commit else
+                   "the working tree: --build-head builds the committed tree instead"))
         metadata = subprocess.run(
             ["cargo", "metadata", "--format-version", "1", "--no-deps"],
-            cwd=ROOT, capture_output=True, text=True, check=True,
+            cwd=tree, capture_output=True, text=True, check=True,
         )
     except FileNotFoundError:
         fail_setup("cargo is not on PATH: install rustup (https://rustup.rs) or set PROFETA")
@@ -308,7 +517,34 @@ def ensure_profeta():
     binary = target / "release" / ("profeta.exe" if os.name == "nt" else "profeta")
     if not binary.is_file():
         fail_setup("cargo built profeta but %s is not there" % binary)
-    return binary, "cargo build"
+    return keep_copy(binary, keep_in), "build-head" if commit else "cargo build"
+
+
+def keep_copy(binary, folder):
+    copy = folder / binary.name
+    shutil.copy2(binary, copy)
+    return copy
+
+
+def find_jason():
+    """Jason's build info (`bench/jason.sh where`: key=value lines) as a dict, or (None, why)."""
+    try:
+        result = subprocess.run(["bash", str(JASON_SH), "where"], capture_output=True, text=True)
+    except OSError as error:
+        return None, "cannot run %s: %s" % (JASON_SH, error)
+    if result.returncode != 0:
+        return None, (result.stderr.strip() or result.stdout.strip() or "bench/jason.sh where failed")
+    lines = result.stdout.strip().splitlines()
+    info = {"jar": lines[0] if lines else "?"}
+    for line in lines[1:]:
+        if "=" in line:
+            key, value = line.split("=", 1)
+            info[key] = value
+    java = first_line_of(["java", "-version"], stderr=True)
+    if java is None:
+        return None, "Jason is built (%s) but `java -version` fails: is a JDK >= 17 on PATH?" % info["jar"]
+    info["java"] = java
+    return info, None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -326,7 +562,7 @@ class RunError(Exception):
 
 def tail(text, lines=12):
     kept = text.strip().splitlines()[-lines:]
-    return "\n".join("    | " + l for l in kept) if kept else "    | (nothing)"
+    return "\n".join("    | " + l[:300] for l in kept) if kept else "    | (nothing)"
 
 
 def parse_output(stdout):
@@ -347,25 +583,34 @@ def parse_output(stdout):
 
 
 def run_once(command, cwd, timeout):
-    """Runs one engine on one file: (elapsed_ns, done, number of done lines), or RunError."""
+    """Runs one engine on one file: (elapsed_ns, done, number of done lines, stdout+stderr), or
+    RunError. The command runs in a session of its own, so that a timeout kills it with every
+    child (bench/jason.sh's JVM)."""
     started = time.monotonic()
     try:
-        result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired as expired:
-        err = expired.stderr or b""
-        err = err.decode(errors="replace") if isinstance(err, bytes) else err
-        raise RunError("timed out after %g s" % timeout, "; the tail of its stderr:\n" + tail(err))
+        child = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 stdin=subprocess.DEVNULL, text=True, start_new_session=True)
     except OSError as error:
         raise RunError("could not start %s: %s" % (command[0], error))
+    try:
+        stdout, stderr = child.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        kill_group(child)
+        stdout, stderr = child.communicate()
+        raise RunError("timed out after %g s" % timeout,
+                       "; the tail of its stderr:\n" + tail(stderr or ""))
+    except BaseException:  # ^C: do not leave a JVM behind
+        kill_group(child)
+        raise
     wall = time.monotonic() - started
-    where = result.stderr if result.stderr.strip() else result.stdout
-    which = "stderr" if result.stderr.strip() else "stdout (stderr was empty)"
-    if result.returncode != 0:
+    where = stderr if stderr.strip() else stdout
+    which = "stderr" if stderr.strip() else "stdout (stderr was empty)"
+    if child.returncode != 0:
         raise RunError(
-            "exited with code %d after %.1f s" % (result.returncode, wall),
+            "exited with code %d after %.1f s" % (child.returncode, wall),
             "; the tail of its %s:\n%s" % (which, tail(where)),
         )
-    elapsed, done, dones = parse_output(result.stdout)
+    elapsed, done, dones = parse_output(stdout)
     missing = [what for what, v in (("elapsed_ns(...)", elapsed), ("done(...)", done)) if v is None]
     if missing:
         raise RunError(
@@ -375,17 +620,45 @@ def run_once(command, cwd, timeout):
     return elapsed, done, dones
 
 
-class Measured:
+def kill_group(child):
+    """Kills a run started with start_new_session and everything in its session: killing its
+    process group is not enough, since coreutils' `timeout` (which bench/jason.sh runs the JVM
+    under) moves itself and the JVM to a process group of their own."""
+    victims = {child.pid}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            # pid (comm) state ppid pgrp session ...: comm may hold spaces, so split after ')'
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            if int(fields[3]) == child.pid:
+                victims.add(int(stat.parent.name))
+        except (OSError, IndexError, ValueError):
+            pass
+    for pid in victims:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+
+class Cell:
     """One engine's runs of one program at one size."""
 
-    def __init__(self, size):
+    def __init__(self, program, engine, size):
+        self.program = program
+        self.engine = engine
         self.size = size
         self.elapsed = []
-        self.done = None
-        self.error = None  # "failed" or "wrong done" once something went wrong
+        self.status = None  # None while fine; else the label the table shows instead of a rate
+        self.known = None  # python-agentspeak: (label, why) from PYTHON_CANNOT
+        self.path = None
+        self.done_lines = 0
 
     def median_ns(self):
-        return statistics.median(self.elapsed) if self.elapsed and not self.error else None
+        return statistics.median(self.elapsed) if self.elapsed and self.status is None else None
+
+    def rate(self):
+        median = self.median_ns()
+        return self.program.work(self.size) / (median / 1e9) if median else None
 
 
 class Comparison:
@@ -402,83 +675,112 @@ class Comparison:
         self.errors.append(message)
         say("ERROR: " + message + details)
 
+    def note(self, message):
+        if message not in self.notes:
+            self.notes.append(message)
+            say("note: " + message)
+
     def command(self, engine, path):
         if engine == "profeta":
-            # No cycle limit worth the name: the program ends with .stopMAS, the timeout guards.
-            return [str(self.profeta), "run", str(path), "--max-cycles", "1000000000000000"]
+            return [str(self.profeta), "run", str(path)] + PROFETA_LIMITS
+        if engine == "jason":
+            # jason.sh's own timeout stops the JVM a little before ours would kill everything.
+            return ["bash", str(JASON_SH), "run", "--timeout", "%g" % max(1.0, self.args.timeout - 10),
+                    str(path)]
         return [str(self.python), str(self.args.programs / "pyrun.py"), str(path)]
 
-    def measure(self, program, text, engine, size, repeat):
-        measured = Measured(size)
+    def cell(self, program, engine):
+        """A cell with its program file written at the engine's size (or a failed cell)."""
+        sizes = SIZES[self.args.quick][program.name]
+        size = sizes[ENGINES.index(engine)]
+        cell = Cell(program, engine, size)
+        if engine == "python" and program.name in PYTHON_CANNOT:
+            cell.known = PYTHON_CANNOT[program.name]
+        source_file = program_path(self.args, program)
         try:
-            source = program.source(text, size)
-        except ValueError as error:
-            measured.error = "failed"
+            source = program.source(source_file.read_text(), size)
+        except (OSError, ValueError) as error:
+            cell.status = "FAILED"
             self.error("%s, %s: %s" % (program.name, ENGINE_LABEL[engine], error))
-            return measured
-        # The file keeps the program's name: python-agentspeak names the agent after it.
+            return cell
+        # The file keeps the program's name: python-agentspeak and Jason name the agent after it.
         folder = self.workdir / ("%s-%s-%d" % (engine, program.name, size))
         folder.mkdir(exist_ok=True)
-        path = folder / (program.name + ".asl")
-        path.write_text(source)
-        expected = program.expected_done(size)
-        for i in range(repeat):
-            say(
-                "%s on %s, size %s (%s %s), run %d/%d"
-                % (program.name, ENGINE_LABEL[engine], "{:,}".format(size),
-                   "{:,}".format(program.work(size)), program.unit, i + 1, repeat)
-            )
-            try:
-                elapsed, done, dones = run_once(self.command(engine, path), folder, self.args.timeout)
-            except RunError as error:
-                measured.error = "failed"
-                self.error(
-                    "%s on %s at size %d: %s" % (program.name, ENGINE_LABEL[engine], size, error.message),
-                    error.details,
-                )
-                return measured
-            if done != expected:
-                measured.error = "wrong done"
-                self.error(
-                    "%s on %s at size %d printed a wrong result: expected %s, got %s"
-                    % (program.name, ENGINE_LABEL[engine], size, expected, done)
-                )
-                return measured
-            if dones > 1:
-                note = "%s on %s printed %d done(...) lines (the first is checked)" % (
-                    program.name, ENGINE_LABEL[engine], dones)
-                if note not in self.notes:
-                    self.notes.append(note)
-                    say("note: " + note)
-            measured.done = done
-            measured.elapsed.append(elapsed)
-            say(
-                "  elapsed %.3f s, %s %s/s"
-                % (elapsed / 1e9, sig3(program.work(size) / (elapsed / 1e9)), program.unit)
-            )
-        return measured
+        cell.path = folder / (program.name + ".asl")
+        cell.path.write_text(source)
+        return cell
 
-    def row(self, program):
-        sizes = program.sizes[self.args.quick]
-        repeat = self.args.repeat
+    def run(self, cell, round_number):
+        """One run of a cell (round `round_number`, from 1); records its time or its failure."""
+        program, engine, size = cell.program, cell.engine, cell.size
+        label = ENGINE_LABEL[engine]
+        if cell.status is not None:
+            return
+        if cell.known and round_number > 1:
+            return  # python-agentspeak on a program it cannot run: once is enough
+        say(
+            "round %d/%d: %s on %s, size %s (%s %s)"
+            % (round_number, self.args.repeat, program.name, label, "{:,}".format(size),
+               "{:,}".format(program.work(size)), program.unit)
+        )
+        expected = program.expected_done(size)
         try:
-            text = (self.args.programs / (program.name + ".asl")).read_text()
-        except OSError as error:
-            self.error("%s: cannot read the program: %s" % (program.name, error))
-            failed = Measured(0)
-            failed.error = "failed"
-            return program, failed, failed
-        python = self.measure(program, text, "python", sizes["python"], repeat)
-        profeta = self.measure(program, text, "profeta", sizes["profeta"], repeat)
-        # Same size, same answer: profeta once at python-agentspeak's size.
-        if sizes["profeta"] != sizes["python"]:
-            same = self.measure(program, text, "profeta", sizes["python"], 1)
-            if same.done is not None and python.done is not None and same.done != python.done:
-                self.error(
-                    "%s at size %d: profeta printed %s, python-agentspeak %s"
-                    % (program.name, sizes["python"], same.done, python.done)
-                )
-        return program, profeta, python
+            elapsed, done, dones = run_once(self.command(engine, cell.path), cell.path.parent,
+                                            self.args.timeout)
+        except RunError as error:
+            if cell.known:
+                cell.status = cell.known[0]
+                self.note("python-agentspeak on %s: %s, as expected (%s): %s"
+                          % (program.name, cell.known[0], cell.known[1], error.message))
+                say("  %s%s" % (error.message, error.details))
+                return
+            cell.status = "FAILED"
+            self.error("%s on %s at size %d: %s" % (program.name, label, size, error.message),
+                       error.details)
+            return
+        if done != expected:
+            if cell.known:
+                cell.status = cell.known[0]
+                self.note("python-agentspeak on %s at size %d: %s, as expected (%s): printed %s, "
+                          "a correct run prints %s"
+                          % (program.name, size, cell.known[0], cell.known[1], done, expected))
+                return
+            cell.status = "WRONG ANSWER"
+            self.error(
+                "%s on %s at size %d printed a WRONG done line: expected %s, got %s"
+                % (program.name, label, size, expected, done)
+            )
+            return
+        if cell.known:
+            self.note("python-agentspeak printed the right line on %s at size %d, which "
+                      "bench/programs/expected.md says it cannot (%s): update PYTHON_CANNOT and "
+                      "SIZES in bench/compare.py" % (program.name, size, cell.known[1]))
+            cell.status = cell.known[0] + " (but this run was right)"
+            return
+        if dones > 1:
+            self.note("%s on %s printed %d done(...) lines (the first is checked)"
+                      % (program.name, label, dones))
+        cell.elapsed.append(elapsed)
+        seconds = elapsed / 1e9
+        say("  elapsed %.3f s, %s %s/s" % (seconds, sig3(program.work(size) / seconds), program.unit))
+
+
+def measure(comparison, programs, engines):
+    """Runs the rounds; returns {program name: {engine: Cell}} and whether ^C stopped it."""
+    cells = {p.name: {e: comparison.cell(p, e) for e in engines} for p in programs}
+    rounds = comparison.args.repeat
+    try:
+        for r in range(1, rounds + 1):
+            for i, program in enumerate(programs):
+                # The engines take turns in a rotating order, so that none always runs right
+                # after another's (a JVM's exit, a cache full of another's data).
+                k = (r - 1 + i) % len(engines)
+                for engine in engines[k:] + engines[:k]:
+                    comparison.run(cells[program.name][engine], r)
+    except KeyboardInterrupt:
+        say("interrupted: the table has the runs finished so far")
+        return cells, True
+    return cells, False
 
 
 # ---------------------------------------------------------------------------------------------
@@ -486,40 +788,90 @@ class Comparison:
 
 
 def sig3(x):
-    """`x` to three significant figures, with thousands separators."""
+    """`x` to three significant figures, with k / M for thousands and millions."""
     if x == 0:
         return "0"
+    for scale, suffix in ((1e9, " G"), (1e6, " M"), (1e3, " k")):
+        if abs(x) >= scale:
+            return sig3_plain(x / scale) + suffix
+    return sig3_plain(x)
+
+
+def sig3_plain(x):
     rounded = float("%.3g" % x)
-    if rounded >= 100:
-        return "{:,}".format(int(round(rounded)))
+    if abs(rounded) >= 100:
+        return str(int(round(rounded)))
     return "%#.3g" % rounded  # 10.0, not 10
 
 
-def table(rows):
-    header = ["program", "unit of work", "profeta work", "profeta ops/s", "python work",
-              "python-agentspeak ops/s", "ratio (profeta / python)"]
+def ratio_text(r):
+    return sig3_plain(r) + "x" if r < 1000 else "{:,}".format(int(round(r))) + "x"
+
+
+def ratio(cells, peer):
+    mine = cells["profeta"].rate()
+    theirs = cells[peer].rate() if peer in cells else None
+    return mine / theirs if mine and theirs else None
+
+
+def sort_key(name, cells, peers):
+    """Worst first: rows where profeta failed, then the lowest ratio against the first peer
+    (Jason when it ran), then the rows without that ratio."""
+    bad = cells["profeta"].status is not None
+    first = ratio(cells, peers[0]) if peers else None
+    return (0 if bad else 1, first is None, first or 0.0, name)
+
+
+def table(programs, cells, engines, quick):
+    peers = [e for e in engines if e != "profeta"]
+    header = ["program", "unit"]
+    header += ["%s ops/s" % ENGINE_LABEL[e] for e in engines]
+    header += ["profeta / %s" % ENGINE_LABEL[p] for p in peers]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for program, profeta, python in rows:
-        cells = [program.name, program.unit]
-        rates = []
-        for m in (profeta, python):
-            work = program.work(m.size)
-            median = m.median_ns()
-            rate = work / (median / 1e9) if median else None
-            rates.append(rate)
-            cells.append("{:,}".format(work) if m.size else "-")
-            cells.append(sig3(rate) if rate else (m.error or "-"))
-        cells.append(sig3(rates[0] / rates[1]) if all(rates) else "-")
-        lines.append("| " + " | ".join(cells) + " |")
+    order = sorted(programs, key=lambda p: sort_key(p.name, cells[p.name], peers))
+    for program in order:
+        row = cells[program.name]
+        out = [program.name, program.unit]
+        for engine in engines:
+            cell = row[engine]
+            rate = cell.rate()
+            if rate:
+                out.append("%s (%.2f s)" % (sig3(rate), cell.median_ns() / 1e9))
+            elif cell.status:
+                out.append(cell.status)
+            else:
+                out.append("-")  # interrupted before it ran
+        for peer in peers:
+            r = ratio(row, peer)
+            out.append(ratio_text(r) if r else "-")
+        lines.append("| " + " | ".join(out) + " |")
     return "\n".join(lines) + "\n"
 
 
-def first_line_of(command):
+def headline(programs, cells, engines, jason_missing):
+    """The first line: the worst ratio against each peer."""
+    parts = ["profeta / Jason: not measured (Jason is not built)"] if jason_missing else []
+    for peer in [e for e in engines if e != "profeta"]:
+        ratios = [(ratio(cells[p.name], peer), p.name) for p in programs]
+        ratios = [(r, n) for r, n in ratios if r]
+        if ratios:
+            r, name = min(ratios)
+            parts.append("profeta / %s %s (%s)" % (ENGINE_LABEL[peer], ratio_text(r), name))
+        else:
+            parts.append("profeta / %s: no ratio" % ENGINE_LABEL[peer])
+    bad = [p.name for p in programs if cells[p.name]["profeta"].status is not None]
+    text = "Worst ratio: " + "; ".join(parts) + "."
+    if bad:
+        text += " profeta failed or gave a wrong answer on: %s." % ", ".join(bad)
+    return text
+
+
+def first_line_of(command, stderr=False):
     try:
         result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
     except OSError:
         return None
-    out = (result.stdout or result.stderr).strip()
+    out = ((result.stderr if stderr else result.stdout) or result.stdout or result.stderr).strip()
     return out.splitlines()[0] if result.returncode == 0 and out else None
 
 
@@ -531,72 +883,149 @@ def load_average():
         return None
 
 
-def header_line(args, profeta, how, python, load):
-    date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-    cpu = "unknown CPU"
+def nproc():
+    """What `nproc` prints: the processors this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 0
+
+
+def cpu_model():
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+                return line.split(":", 1)[1].strip()
     except OSError:
         pass
+    return platform.processor() or "unknown CPU"
+
+
+def repository_state(committed_only=False):
+    """The short commit, and the top folders with uncommitted changes to tracked files (none
+    with `committed_only`)."""
     commit = first_line_of(["git", "rev-parse", "--short", "HEAD"]) or "unknown"
-    if first_line_of(["git", "status", "--porcelain", "--untracked-files=no"]):
-        commit += " with uncommitted changes"
+    if committed_only:
+        return commit, []
+    try:
+        status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                                capture_output=True, text=True, cwd=ROOT).stdout
+    except OSError:
+        status = ""
+    dirty = sorted({"/".join(line[3:].split(" -> ")[-1].split("/")[:2])
+                    for line in status.splitlines() if line.strip()})
+    return commit, dirty
+
+
+def header_lines(args, engines, profeta, profeta_version, how, python, jason, state, load, started_at, seconds):
+    commit, dirty = state
+    tree = commit if not dirty else "%s with uncommitted changes in %s" % (commit, ", ".join(dirty))
+    lines = [
+        "Measured %s (started %s UTC, took %d min) on %s, %d cores (nproc), %s%s; commit %s."
+        % (started_at.strftime("%Y-%m-%d"), started_at.strftime("%H:%M"), round(seconds / 60),
+           platform.machine(), nproc(), cpu_model(),
+           "" if load is None else ", load average %.2f at the start" % load, tree),
+    ]
+    version = profeta_version
     if how == "cargo build":
-        built = "profeta %s, built by this script" % commit
+        built = "%s, release build of the working tree (commit %s) made by this script" % (version, tree)
+    elif how == "build-head":
+        built = "%s, release build of commit %s (git archive, --build-head) made by this script" % (version, commit)
     else:
         # The script cannot tell what tree a given binary was built from.
-        built = "profeta binary %s given by PROFETA (the repository is at %s)" % (profeta, commit)
-    python_version = first_line_of([str(python), "--version"]) or "Python ?"
-    load = "" if load is None else " (load average %.2f at the start)" % load
-    return (
-        "Measured %s on %s, %s, %d cores%s; %s; python-agentspeak %s on %s; "
-        "median of %d run%s per engine and program%s."
-        % (date, platform.machine(), cpu, os.cpu_count() or 0, load, built,
-           installed_agentspeak(python) or "?", python_version, args.repeat,
-           "" if args.repeat == 1 else "s", ", --quick sizes" if args.quick else "")
-    )
+        built = "%s, the binary %s given by PROFETA" % (version, os.environ.get("PROFETA"))
+    engines_text = ["%s (`profeta run FILE %s`)" % (built, " ".join(PROFETA_LIMITS))]
+    if "jason" in engines:
+        engines_text.append(
+            "Jason %s (%s, built %s with %s, JavaCC %s), run by bench/jason.sh on %s"
+            % (jason.get("version", "?"), jason["jar"], jason.get("built", "?"),
+               jason.get("javac", "javac ?"), jason.get("javacc", "?"), jason.get("java", "java ?")))
+    if "python" in engines:
+        engines_text.append(
+            "python-agentspeak %s on %s (pyrun.py)"
+            % (installed_agentspeak(python) or "?", first_line_of([str(python), "--version"]) or "Python ?"))
+    lines.append("Engines: " + "; ".join(engines_text) + ".")
+    lines.append(
+        "ops/s = units of work / the median (of %d run%s%s) of the measured loop's elapsed_ns, "
+        "which the program prints; that median in parentheses. Sizes per engine: SIZES in "
+        "bench/compare.py%s. The engines' runs were interleaved, round by round."
+        % (args.repeat, "" if args.repeat == 1 else "s",
+           "; python-agentspeak's 'cannot run' and 'wrong answer' come from one run" if "python" in engines else "",
+           " (--quick: small sizes, figures say little)" if args.quick else ""))
+    return lines
 
 
 def main(argv):
     args = parse_args(argv)
     args.programs = args.programs.resolve()
     started = time.monotonic()
-    check_programs(args.programs)
-    python = ensure_venv(args.venv or default_venv())
-    profeta, how = ensure_profeta()
-    say("profeta: %s; python-agentspeak: %s" % (profeta, python))
+    started_at = datetime.datetime.now(datetime.timezone.utc)
+    engines = list(args.engines)
+    pre_notes = []
+    python = None
+    if "python" in engines:
+        check_programs(args.programs)
+        python = ensure_venv(args.venv or default_venv())
+    elif (args.programs / "count.asl").is_file():
+        check_copies(args.programs)
+    jason = None
+    if "jason" in engines:
+        jason, why = find_jason()
+        if jason is None:
+            engines.remove("jason")
+            message = ("Jason is not built, so the table has no Jason column (bench/jason.sh "
+                       "where says: %s)" % why.rstrip("."))
+            say("NOTE: " + message)
+            pre_notes.append(message)
+    workdir_holder = tempfile.TemporaryDirectory(prefix="profeta-compare-")
+    workdir = Path(workdir_holder.name)
+    state = repository_state(committed_only=args.build_head)
+    profeta, how = ensure_profeta(state[0] if args.build_head else None, workdir)
+    profeta_version = first_line_of([str(profeta), "--version"]) or "profeta (version unknown)"
+    say("profeta: %s; Jason: %s; python-agentspeak: %s"
+        % (profeta, jason["jar"] if jason else "left out", python or "left out"))
     load = load_average()
     if load is not None and load > (os.cpu_count() or 1) / 2:
         say("note: the load average is %.2f on %d cores: other work will skew the figures"
             % (load, os.cpu_count() or 1))
     wanted = [p for p in PROGRAMS if not args.programs_wanted or p.name in args.programs_wanted]
-    rows, interrupted = [], False
-    with tempfile.TemporaryDirectory(prefix="profeta-compare-") as workdir:
-        comparison = Comparison(args, profeta, python, Path(workdir))
+    try:
+        comparison = Comparison(args, profeta, python, workdir)
+        comparison.notes.extend(pre_notes)
+        cells, interrupted = measure(comparison, wanted, engines)
+    finally:
+        workdir_holder.cleanup()
+    if not args.quick:
         for program in wanted:
-            try:
-                rows.append(comparison.row(program))
-            except KeyboardInterrupt:
-                say("interrupted: the table has the programs measured so far")
-                interrupted = True
-                break
-            except Exception as error:  # a bug here must not lose the other rows
-                comparison.error("%s: %s: %s" % (program.name, type(error).__name__, error))
-                failed = Measured(0)
-                failed.error = "failed"
-                rows.append((program, failed, failed))
-    text = table(rows)
+            for engine in engines:
+                cell = cells[program.name][engine]
+                median = cell.median_ns()
+                if median is None:
+                    continue
+                s = median / 1e9
+                if s < MIN_SECONDS[engine] or s > MAX_SECONDS[engine]:
+                    comparison.note(
+                        "%s on %s: the measured loop lasted %.2f s (median), outside %g-%g s: "
+                        "change its size in SIZES" % (program.name, ENGINE_LABEL[engine], s,
+                                                      MIN_SECONDS[engine], MAX_SECONDS[engine]))
+    seconds = time.monotonic() - started
+    lines = header_lines(args, engines, profeta, profeta_version, how, python, jason, state, load, started_at,
+                         seconds)
+    if repository_state(committed_only=args.build_head) != state:
+        comparison.note("the repository's %s changed during the run (it was %s at the build; "
+                        "the table is of that build)"
+                        % ("commit" if args.build_head else "commit or working tree", state[0]))
+    text = "\n".join(lines) + "\n\n" + headline(wanted, cells, engines, "jason" in args.engines and jason is None) + "\n\n"
+    text += table(wanted, cells, engines, args.quick)
+    notes = comparison.notes + ["error: " + e for e in comparison.errors]
+    if notes:
+        text += "\nNotes:\n" + "".join("- %s\n" % n for n in notes)
     sys.stdout.write(text)
     sys.stdout.flush()
     if args.markdown:
-        args.markdown.write_text(header_line(args, profeta, how, python, load) + "\n\n" + text)
+        args.markdown.write_text(text)
         say("wrote %s" % args.markdown)
-    for note in comparison.notes:
-        say("note: " + note)
-    say("took %.0f s" % (time.monotonic() - started))
+    say("took %.0f s" % seconds)
     if interrupted:
         return 130
     if comparison.errors:

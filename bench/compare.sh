@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Runs the reference benchmark programs (../shared/bench/*.asl) on profeta and on
-# python-agentspeak 0.2.2 and prints their speeds side by side as a Markdown table.
-# The work is done by compare.py beside this script (Python 3 standard library only);
-# `bench/compare.sh --help` explains every option.
+# Runs every benchmark program (the six reference ones, ../shared/bench/*.asl, and the eleven of
+# bench/programs) on profeta, on Jason 3.2.2 (through bench/jason.sh, when Jason is built) and on
+# python-agentspeak 0.2.2, each at sizes of its own, interleaved round by round, checks every
+# run's done(...) line, and prints one Markdown table of their speeds and the ratios profeta /
+# Jason and profeta / python-agentspeak, the worst first. The work is done by compare.py beside
+# this script (Python 3 standard library only); `bench/compare.sh --help` explains every option.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
