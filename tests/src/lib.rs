@@ -34,6 +34,7 @@ const GUESTS: &[&str] = &[
     "hostile-print-spam",
     "hostile-recursion",
     "hostile-recursive-goal",
+    "hostile-search",
     "hostile-sleep",
     "hostile-spin",
     "hostile-wrong-version",

@@ -10,7 +10,7 @@ use std::path::Path;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use profeta_engine::Agent;
+use profeta_engine::{Agent, Quotas};
 use profeta_host::run::{self, End, Options};
 use profeta_host::sandbox::{Limits, Runtime};
 use profeta_host::scenario::ScenarioFile;
@@ -412,6 +412,31 @@ fn host_side_work_counts_against_a_budget() {
     );
 }
 
+#[test]
+fn a_term_over_the_byte_limit_is_refused_in_the_import() {
+    let out = run_with("hostile-bad-term", "big-atom.json", &[]);
+    assert_eq!(
+        fault_on(&out, "hostile_bad_term", "an atom over the byte limit", 2, 2),
+        "strategy `hostile_bad_term` sent a term of 2097185 bytes, over the limit of 1048576 in \
+         action send_big_atom"
+    );
+}
+
+#[test]
+fn large_terms_sent_again_and_again_cost_host_work() {
+    // 200 queries of 512 KiB each: 8,192 units apiece, over the 1,000,000 of a call at the
+    // 123rd, in every run.
+    let out = run_with("hostile-bad-term", "many-atoms.json", &[]);
+    let again = run_with("hostile-bad-term", "many-atoms.json", &[]);
+    assert_eq!(out.stdout, again.stdout);
+    assert_eq!(
+        fault_on(&out, "hostile_bad_term", "many atoms within the byte limit", 2, 2),
+        "strategy `hostile_bad_term` exceeded its budget of 1000000 units of host work per call \
+         (belief-base operations, and a unit for each 64 bytes of the terms it sends) in action \
+         query_many_atoms"
+    );
+}
+
 // 16-17. Components the host cannot run at all.
 
 #[test]
@@ -524,6 +549,7 @@ fn one_runtime_survives_faulting_guests_and_runs_the_next_strategy() {
         fuel_per_cycle: 100_000_000,
         memory_bytes: 8 << 20,
         stack_bytes: 64 << 10,
+        quotas: Quotas { work_per_cycle: 1_000_000, ..Quotas::default() },
         ..Limits::default()
     };
     let runtime = Runtime::new(limits).expect("runtime");
@@ -542,8 +568,92 @@ fn one_runtime_survives_faulting_guests_and_runs_the_next_strategy() {
         let name = package.replace('-', "_");
         assert!(fault.starts_with(&format!("strategy `{name}` {cause}")), "{fault}");
     }
+    let same = root().join("strategies/hostile/scenarios/search-same.json");
+    let report = run_in(&runtime, "hostile-search", &same);
+    let End::Fault(fault) = &report.end else { panic!("hostile-search ended {:?}", report.end) };
+    let cause = "exceeded its limit of 1000000 units of work in one cycle";
+    assert!(fault.starts_with(&format!("strategy `hostile_search` {cause}")), "{fault}");
     let corn = root().join("strategies/figure6/scenarios/c0-only-white.json");
     let report = run_in(&runtime, "figure6", &corn);
     assert_eq!(report.end, End::Idle);
     assert_eq!(report.actions(), profeta_tests::CORN_C0_ONLY_WHITE);
+}
+
+// 21. Work inside the engine: searches and terms that grow without bound in one reasoning
+// cycle, with no wasm code running (`strategies/hostile/search`). Each is run twice: the
+// engine's quotas count work, not time, so the fault comes at the same place in every run.
+
+/// `profeta run` of `hostile-search` on scenario `search-GOAL.json`, twice; the fault.
+fn search(goal: &str, limits: &[&str], cycles: u64) -> String {
+    let scenario = format!("search-{goal}.json");
+    let out = run_with("hostile-search", &scenario, limits);
+    let again = run_with("hostile-search", &scenario, limits);
+    assert_eq!(out.stdout, again.stdout, "the same run twice");
+    fault_on(&out, "hostile_search", &format!("search: {goal}"), 0, cycles).to_string()
+}
+
+#[test]
+fn a_term_of_shared_parts_is_refused_as_it_is_built() {
+    // `X18 = f(X17, X17)` builds the first term of more than 160,000 nodes (16 times
+    // `term-nodes`): 2^18 - 1.
+    let stopped = search("shared", &[], 17);
+    let expected = "strategy `hostile_search` exceeded its limit of 160000 nodes in a term \
+                    built to print, compare or match (262143 in a step of `+!shared <- X1 = \
+                    f(X0,X0); X2 = f(X1,X1);";
+    assert!(stopped.starts_with(expected), "{stopped}");
+}
+
+#[test]
+fn unifying_terms_of_shared_parts_runs_out_of_work() {
+    assert_eq!(
+        search("same", &["work-per-cycle=1000000"], 1),
+        "strategy `hostile_search` exceeded its limit of 1000000 units of work in one cycle \
+         (1000003 in the context of `+!same : d(60,X) & d(60,Y) & same(X,Y) <- .print(same).`)"
+    );
+}
+
+#[test]
+fn a_search_over_every_combination_runs_out_of_matches() {
+    let stopped = search("cross", &["matches-per-cycle=100000"], 1);
+    let expected = "strategy `hostile_search` exceeded its limit of 100000 beliefs tried in \
+                    contexts in one cycle (100001 in the context of `+!cross : b(A) & b(B)";
+    assert!(stopped.starts_with(expected), "{stopped}");
+}
+
+#[test]
+fn a_rule_that_calls_itself_forever_hits_the_rule_depth() {
+    assert_eq!(
+        search("descend", &["rule-depth=1000"], 1),
+        "strategy `hostile_search` exceeded its limit of 1000 rule calls nested (1001 in the \
+         context of `+!descend : down(0) <- .print(never).`)"
+    );
+}
+
+#[test]
+fn a_goal_that_wraps_its_argument_hits_the_term_depth() {
+    assert_eq!(
+        search("nest", &["term-depth=20"], 19),
+        "strategy `hostile_search` exceeded its limit of 20 levels of nesting in one term (21 \
+         in `+!nest(T) <- !nest(s(T)).`)"
+    );
+}
+
+#[test]
+fn doubling_a_list_and_a_string_hits_the_term_size() {
+    let place = "in an internal action of `+!double(L,S) <- .concat(L,L,L2); .concat(S,S,S2); \
+                 !double(L2,S2).`";
+    assert_eq!(
+        search("double", &[], 40),
+        format!(
+            "strategy `hostile_search` exceeded its limit of 10000 nodes in one term (16385 \
+             {place})"
+        )
+    );
+    assert_eq!(
+        search("double", &["term-nodes=1000000"], 46),
+        format!(
+            "strategy `hostile_search` exceeded its limit of 1048576 bytes in one term (1048592 \
+             {place})"
+        )
+    );
 }

@@ -155,6 +155,23 @@ fn a_faulting_strategy_stops_its_robot_and_the_match_goes_on() {
 }
 
 #[test]
+fn a_runaway_search_stops_its_robot_at_once_and_the_match_goes_on() {
+    // hostile-search unifies two terms of 2^60 nodes at its first perception: the engine's
+    // work quota stops it in that cycle, and yellow plays the whole match.
+    let limit = ["--limit", "work-per-cycle=1000000"];
+    let (out, json) = play("runaway", "hostile-search", "probe-wall", &limit);
+    assert_eq!(out.code, 1, "a fault is reported in the exit code:\n{}", out.stdout);
+    let stopped = "blue stopped at 0.00 s: strategy `hostile_search` exceeded its limit of \
+                   1000000 units of work in one cycle (1000003 in the context of `+!same :";
+    assert!(out.stdout.contains(stopped), "{}", out.stdout);
+    let replay: Value = serde_json::from_str(&json).unwrap();
+    let blue = mind(&replay, "blue");
+    assert_eq!(blue.last().unwrap().1["kind"], "fault", "a faulted strategy thinks no more");
+    let yellow = mind(&replay, "yellow");
+    assert!(first(&yellow, "belief_added", "belief", "near_wall") > blue.last().unwrap().0);
+}
+
+#[test]
 fn profeta_replay_writes_the_page_match_html_writes() {
     let dir = scratch("page");
     let html = dir.join("match.html");

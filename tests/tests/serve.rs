@@ -294,6 +294,23 @@ fn a_match_reports_its_actions_then_ends() {
 }
 
 #[test]
+fn a_runaway_search_faults_and_the_next_strategy_plays() {
+    let temp = TempDir::new("runaway");
+    let mut server = Server::start(&temp.0, None);
+    server.expect(&format!("load search {}", path(&component("hostile-search"))), "ok load ");
+    server.expect(&format!("load corn {}", path(&component("figure6"))), "ok load corn ");
+    // Two terms of 2^60 nodes unified: the default work quota stops it in its first cycle.
+    let (actions, summary) = server.play("search", &scenario("hostile", "search-same.json"));
+    assert!(actions.is_empty(), "{actions:?}");
+    let stopped = "stopped: strategy `search` exceeded its limit of 50000000 units of work in \
+                   one cycle";
+    assert!(summary.contains(stopped), "{summary}");
+    let (actions, summary) = server.play("corn", &scenario("figure6", "c0-only-white.json"));
+    assert_eq!(actions, CORN_C0);
+    assert!(summary.ends_with(" cycle(s), idle"), "{summary}");
+}
+
+#[test]
 fn a_strategy_is_swapped_between_matches() {
     let temp = TempDir::new("swap");
     let (corn, arms) = (component("figure6"), component("arms"));

@@ -166,6 +166,30 @@ fn a_strategy_that_faults_stops_but_its_matches_count() {
 }
 
 #[test]
+fn a_runaway_search_faults_in_every_match_at_the_same_place() {
+    let json = scratch("runaway").join("results.json");
+    let extra = ["--configs", "1:1", "--steps", "50", "--limit", "work-per-cycle=1000000"];
+    let out = tournament(&["hostile-search", "idle"], &json, &extra);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    let results = read(&json);
+    let matches = results["matches"].as_array().unwrap();
+    assert_eq!(matches.len(), 2, "both sides");
+    for m in matches {
+        let side = if m["blue"] == "hostile_search" { "blue" } else { "yellow" };
+        let fault = &m["faults"][side];
+        let message = fault["message"].as_str().unwrap();
+        assert!(
+            message.starts_with(
+                "strategy `hostile_search` exceeded its limit of 1000000 units of work in one \
+                 cycle (1000003 in the context of `+!same :"
+            ),
+            "{m}"
+        );
+        assert_eq!(fault["at_ms"], 0, "at its first perception: {m}");
+    }
+}
+
+#[test]
 fn merge_refuses_other_tournaments_and_missing_or_duplicate_matches() {
     let dir = scratch("merge");
     let shard = |name: &str, spec: &str, steps: &str| {

@@ -283,7 +283,7 @@ impl<'a> List<'a> {
 
     /// The same view, if both are views of one node from one place.
     fn same_view(&self, other: &List<'_>) -> bool {
-        self.start == other.start && Arc::ptr_eq(&self.node, &other.node)
+        self.start == other.start && Arc::ptr_eq(self.node, other.node)
     }
 }
 

@@ -18,6 +18,85 @@ use crate::term::{Args, List, Term, rebuild};
 /// Variable cells: `bindings[i]` is the value of `Term::Var(i)`, if bound.
 pub type Bindings = Vec<Option<Term>>;
 
+/// A meter of the engine's work, in units of a node visited, built or compared, with the
+/// limit past which every walk here gives up at once, and the most nodes a term built may
+/// have. A walk that gives up returns an answer of no meaning (`false`, a term left as it
+/// was); whoever called it checks [`Work::spent`] before acting on that answer, and faults.
+/// So a term whose bindings share parts (`X2 = f(X1, X1)`, `X3 = f(X2, X2)`, ...),
+/// exponential to walk and to build, costs a strategy its cycle's budget, not the host its
+/// time and memory.
+#[derive(Clone, Copy, Debug)]
+pub struct Work {
+    used: u64,
+    limit: u64,
+    /// The most nodes in one term built.
+    term_nodes: u32,
+    /// The nodes of a term built past `term_nodes` (0: none was).
+    oversized: u32,
+}
+
+impl Work {
+    /// A meter that allows `limit` units, and terms of any size.
+    pub const fn new(limit: u64) -> Work {
+        Work { used: 0, limit, term_nodes: u32::MAX, oversized: 0 }
+    }
+
+    /// This meter, building no term of more than `nodes` nodes.
+    pub const fn with_term_nodes(mut self, nodes: u32) -> Work {
+        self.term_nodes = nodes;
+        self
+    }
+
+    /// A meter with no limit, for work whose size is already bounded.
+    pub const fn unlimited() -> Work {
+        Work::new(u64::MAX)
+    }
+
+    /// Counts `n` units.
+    #[inline(always)]
+    pub fn add(&mut self, n: u64) {
+        self.used = self.used.saturating_add(n);
+    }
+
+    /// Whether a walk gave up: the work done is past the limit, or a term built grew past its
+    /// size.
+    #[inline(always)]
+    pub fn spent(&self) -> bool {
+        self.used > self.limit || self.oversized > 0
+    }
+
+    /// The nodes of a term built past the size allowed, if one was (rather than the work
+    /// going past its limit).
+    pub fn oversized(&self) -> Option<u32> {
+        (self.oversized > 0).then_some(self.oversized)
+    }
+
+    /// The most nodes a term built may have.
+    pub fn term_nodes(&self) -> u32 {
+        self.term_nodes
+    }
+
+    /// Whether `term`, just built, is within the size allowed; if not, notes that it is not.
+    #[inline(always)]
+    fn fits(&mut self, term: &Term) -> bool {
+        if term.meta().nodes > self.term_nodes {
+            self.oversized = term.meta().nodes;
+        }
+        self.oversized == 0
+    }
+
+    /// The units counted.
+    pub fn used(&self) -> u64 {
+        self.used
+    }
+
+    /// Starts counting again from zero.
+    pub fn reset(&mut self) {
+        self.used = 0;
+        self.oversized = 0;
+    }
+}
+
 /// Annotation patterns nested deeper than this inside annotations do not match: the search
 /// for each annotation's partner is the one recursion here, and it stays shallow.
 const ANNOTATION_NESTING: u32 = 32;
@@ -85,7 +164,7 @@ pub fn undo(env: &mut Bindings, trail: &mut Vec<u32>, mark: usize) {
 /// in `trail` so that a caller can [`undo`] a failed attempt.
 #[inline]
 pub fn unify(a: &Term, b: &Term, env: &mut Bindings, trail: &mut Vec<u32>) -> bool {
-    unify_at(a, 0, b, 0, env, trail, &mut 0)
+    unify_at(a, 0, b, 0, env, trail, &mut Work::unlimited())
 }
 
 /// The pairs of terms left to unify, each with its base: inline while there are few.
@@ -109,7 +188,7 @@ pub(crate) fn unify_at(
     bb: u32,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
 ) -> bool {
     unify_nested(a, ab, b, bb, cells, trail, work, 0)
 }
@@ -123,7 +202,7 @@ fn unify_nested(
     bb: u32,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
     nesting: u32,
 ) -> bool {
     // Two formulas with the same functor, the usual call (a trigger and an event, a pattern
@@ -150,7 +229,7 @@ fn unify_stack(
     mut stack: PairStack,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
     nesting: u32,
 ) -> bool {
     while let Some((x, xb, y, yb)) = stack.pop() {
@@ -172,11 +251,14 @@ fn unify_pair(
     bb: u32,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
     stack: &mut PairStack,
     nesting: u32,
 ) -> bool {
-    *work += 1;
+    work.add(1);
+    if work.spent() {
+        return false;
+    }
     let pair = {
         let (da, dab) = deref_at(a, ab, cells);
         let (db, dbb) = deref_at(b, bb, cells);
@@ -237,7 +319,7 @@ fn unify_pair(
         // The occurs check: `X = f(X)` has no finite solution, and every later walk of `X`
         // would go on forever. Only the parts of a value that are not ground are looked at.
         Pair::Bind(cell, value) if !value.meta().ground && !matches!(value, Term::Var(_)) => {
-            if occurs_at(cell, &value, 0, cells) {
+            if occurs_at(cell, &value, 0, cells, work) {
                 return false;
             }
             bind(cell, value, cells, trail);
@@ -291,7 +373,7 @@ pub(crate) fn unify_annots_at(
     hb: u32,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
     nesting: u32,
 ) -> bool {
     if nesting > ANNOTATION_NESTING {
@@ -318,7 +400,7 @@ pub fn unify_annots(
     env: &mut Bindings,
     trail: &mut Vec<u32>,
 ) -> bool {
-    wanted.is_empty() || unify_annots_at(wanted, 0, held, 0, env, trail, &mut 0, 0)
+    wanted.is_empty() || unify_annots_at(wanted, 0, held, 0, env, trail, &mut Work::unlimited(), 0)
 }
 
 /// Adds `n` unbound cells after the last.
@@ -337,7 +419,7 @@ pub(crate) fn match_ground(
     ground: &Term,
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
-    work: &mut u64,
+    work: &mut Work,
 ) -> bool {
     let (Term::Struct(s), Term::Struct(t)) = (pattern, ground) else {
         return unify_at(pattern, base, ground, 0, cells, trail, work);
@@ -346,7 +428,10 @@ pub(crate) fn match_ground(
         return false;
     }
     for (x, y) in s.args().iter().zip(t.args()) {
-        *work += 1;
+        work.add(1);
+        if work.spent() {
+            return false;
+        }
         let same = match x {
             Term::Var(v) => {
                 let cell = base + v;
@@ -397,13 +482,13 @@ pub(crate) fn number(t: &Term) -> Option<f64> {
 /// `term` with every bound variable replaced by its value and every arithmetic expression over
 /// numbers evaluated (`N + 1` with `N = 2` gives `3`). Unbound variables stay.
 pub fn instantiate(term: &Term, env: &Bindings) -> Term {
-    instantiate_at(term, 0, env, &mut 0)
+    instantiate_at(term, 0, env, &mut Work::unlimited())
 }
 
 /// [`instantiate`] for `term` read at `base`: unbound variables become the cells they stand
 /// for. Parts with nothing to substitute or evaluate are shared; `work` counts the nodes
-/// rebuilt.
-pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+/// rebuilt. Past the work limit it gives up and returns a part of `term` as it is.
+pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mut Work) -> Term {
     match term {
         Term::Var(_) => {
             let (value, at) = deref_at(term, base, cells);
@@ -416,7 +501,7 @@ pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mu
         t if t.meta().ground && !t.meta().arith => t.clone(),
         Term::Struct(s) if s.args().len() <= 2 && op::is_arithmetic(s.functor) => {
             // `I + 1`: evaluated from its operands, nothing built when they are numbers.
-            *work += 1;
+            work.add(1);
             let x = deref_at(&s.args()[0], base, cells).0;
             let y = s.args().get(1).map(|y| deref_at(y, base, cells).0);
             let value = match y {
@@ -431,7 +516,7 @@ pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mu
         Term::Struct(s) if s.meta().depth <= 2 => {
             // The usual formula, `count(I)`: its arguments in one loop, when each is a
             // constant, or a variable bound to one or unbound.
-            *work += 1 + s.args().len() as u64;
+            work.add(1 + s.args().len() as u64);
             let mut args = Args::new();
             for arg in s.args() {
                 match deref_at(arg, base, cells) {
@@ -440,14 +525,16 @@ pub(crate) fn instantiate_at(term: &Term, base: u32, cells: &Bindings, work: &mu
                     _ => return instantiate_deep(term, base, cells, work),
                 }
             }
-            Term::compound(s.functor, args)
+            let built = Term::compound(s.functor, args);
+            work.fits(&built);
+            built
         }
         t => instantiate_deep(t, base, cells, work),
     }
 }
 
 /// [`instantiate_at`] for a term of several levels, bottom-up with an explicit stack.
-fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut Work) -> Term {
     // Bound variables whose values hold variables of their own are followed at their own
     // base (0: values are absolute).
     enum Task<'a> {
@@ -459,7 +546,10 @@ fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) ->
     let mut todo: smallvec::SmallVec<[Task<'_>; 16]> = smallvec::smallvec![Task::Visit(term, base)];
     let mut done: smallvec::SmallVec<[Term; 16]> = smallvec::SmallVec::new();
     while let Some(task) = todo.pop() {
-        *work += 1;
+        work.add(1);
+        if work.spent() {
+            return term.clone();
+        }
         match task {
             Task::Visit(t, at) => match t {
                 Term::Var(_) => {
@@ -498,6 +588,9 @@ fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) ->
                     None
                 };
                 done.push(value.unwrap_or_else(|| Term::compound(functor, args)));
+                if !work.fits(done.last().expect("just built")) {
+                    return term.clone();
+                }
             }
             Task::List(n, has_tail) => {
                 let tail = if has_tail { done.pop() } else { None };
@@ -506,11 +599,17 @@ fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) ->
                     Some(tail) => Term::cons(items, tail),
                     None => Term::list(items),
                 });
+                if !work.fits(done.last().expect("just built")) {
+                    return term.clone();
+                }
             }
             Task::Annotated(n) => {
                 let annots: Vec<Term> = done.drain(done.len() - n..).collect();
-                let term = done.pop().expect("the annotated formula");
-                done.push(Term::annotated(term, annots));
+                let formula = done.pop().expect("the annotated formula");
+                done.push(Term::annotated(formula, annots));
+                if !work.fits(done.last().expect("just built")) {
+                    return term.clone();
+                }
             }
         }
     }
@@ -518,9 +617,20 @@ fn instantiate_deep(term: &Term, base: u32, cells: &Bindings, work: &mut u64) ->
 }
 
 /// Whether variable cell `cell` occurs in `term` read at `base`, bindings followed.
-pub(crate) fn occurs_at(cell: u32, term: &Term, base: u32, cells: &Bindings) -> bool {
+/// Past the work limit it answers `true`, so that the binding is not made.
+pub(crate) fn occurs_at(
+    cell: u32,
+    term: &Term,
+    base: u32,
+    cells: &Bindings,
+    work: &mut Work,
+) -> bool {
     let mut stack: Vec<(&Term, u32)> = vec![(term, base)];
     while let Some((t, at)) = stack.pop() {
+        work.add(1);
+        if work.spent() {
+            return true;
+        }
         let (t, at) = deref_at(t, at, cells);
         match t {
             Term::Var(v) if at + v == cell => return true,
@@ -586,7 +696,7 @@ pub fn relation(
 ) -> Option<bool> {
     let Term::Struct(s) = expr else { return None };
     let [lhs, rhs] = s.args() else { return None };
-    relation_at(s.functor, lhs, rhs, 0, env, trail, symbols, &mut 0)
+    relation_at(s.functor, lhs, rhs, 0, env, trail, symbols, &mut Work::unlimited())
 }
 
 /// [`relation`] of `lhs` and `rhs` read at `base`.
@@ -600,7 +710,7 @@ pub(crate) fn relation_at(
     cells: &mut Bindings,
     trail: &mut Vec<u32>,
     symbols: &Symbols,
-    work: &mut u64,
+    work: &mut Work,
 ) -> Option<bool> {
     // Two integers, the usual loop bound, compare as they are.
     if let (Term::Int(x), Term::Int(y)) =
@@ -641,11 +751,11 @@ pub(crate) fn relation_at(
 /// atoms (by name) before strings before lists before compound terms (by arity, then name,
 /// then arguments left to right).
 pub fn order(a: &Term, b: &Term, symbols: &Symbols) -> Ordering {
-    order_counted(a, b, symbols, &mut 0)
+    order_counted(a, b, symbols, &mut Work::unlimited())
 }
 
 /// [`order`], counting the pairs compared in `work`.
-pub(crate) fn order_counted(a: &Term, b: &Term, symbols: &Symbols, work: &mut u64) -> Ordering {
+pub(crate) fn order_counted(a: &Term, b: &Term, symbols: &Symbols, work: &mut Work) -> Ordering {
     fn rank(t: &Term) -> u8 {
         match t {
             Term::Int(_) | Term::Float(_) => 0,
@@ -663,7 +773,10 @@ pub(crate) fn order_counted(a: &Term, b: &Term, symbols: &Symbols, work: &mut u6
     }
     let mut stack: smallvec::SmallVec<[Task<'_>; 8]> = smallvec::smallvec![Task::Pair(a, b)];
     while let Some(task) = stack.pop() {
-        *work += 1;
+        work.add(1);
+        if work.spent() {
+            return Ordering::Equal;
+        }
         let (a, b) = match task {
             Task::Lengths(x, y) => match x.cmp(&y) {
                 Ordering::Equal => continue,
@@ -767,12 +880,12 @@ mod tests {
         // Cells 0-1 belong to a caller; the pattern's variables are cells 2 and 3.
         let value = f(&mut s, "g", vec![Term::Int(5), Term::Var(0)]);
         let (mut cells, mut trail) = (vec![None; 4], Vec::new());
-        assert!(unify_at(&pattern, 2, &value, 0, &mut cells, &mut trail, &mut 0));
+        assert!(unify_at(&pattern, 2, &value, 0, &mut cells, &mut trail, &mut Work::unlimited()));
         assert_eq!(cells[2], Some(Term::Int(5)));
         // The younger cell points at the older.
         assert_eq!(cells[3], Some(Term::Var(0)));
         assert_eq!(cells[0], None);
-        let built = instantiate_at(&pattern, 2, &cells, &mut 0);
+        let built = instantiate_at(&pattern, 2, &cells, &mut Work::unlimited());
         assert_eq!(built, f(&mut s, "g", vec![Term::Int(5), Term::Var(0)]));
     }
 
@@ -860,6 +973,51 @@ mod tests {
         assert!(!unify(&two, &list(&[1]), &mut fresh, &mut Vec::new()));
     }
 
+    /// Cells bound as `X1 = f(X0, X0)`, ..., `Xn = f(Xn-1, Xn-1)`: a term of 2^n nodes.
+    fn shared(n: u32, f: Sym) -> Bindings {
+        let mut cells: Bindings = vec![None];
+        for i in 1..=n {
+            cells.push(Some(Term::structure(f, vec![Term::Var(i - 1), Term::Var(i - 1)])));
+        }
+        cells
+    }
+
+    /// Walks over terms whose parts are shared give up at the work limit, or at the size
+    /// limit when they build, instead of taking 2^60 steps.
+    #[test]
+    fn walks_over_shared_parts_give_up_at_the_limits() {
+        let mut s = Symbols::default();
+        let f = s.intern("f");
+        let mut cells = shared(60, f);
+        let top = Term::Var(60);
+        let mut work = Work::new(10_000).with_term_nodes(1_000);
+        instantiate_at(&top, 0, &cells, &mut work);
+        assert_eq!(work.oversized(), Some(1023), "2^10 - 1 nodes: the first term over 1,000");
+        let mut work = Work::new(10_000);
+        instantiate_at(&top, 0, &cells, &mut work);
+        assert!(work.spent() && work.oversized().is_none() && work.used() <= 10_001);
+        // `same(X, X)` with X and Y both such terms: a walk of 2^60 pairs.
+        let other = cells.len() as u32;
+        cells
+            .extend(shared(60, f).into_iter().map(|c| c.map(|t| renumber(&t, &mut |v| v + other))));
+        let (mut trail, mut work) = (Vec::new(), Work::new(10_000));
+        let y = Term::Var(other + 60);
+        assert!(!unify_at(&top, 0, &y, 0, &mut cells, &mut trail, &mut work));
+        assert!(work.spent() && work.used() <= 10_001);
+        // The occurs check on binding a fresh cell to f(X60): it answers `true`, not bound.
+        let fresh = cells.len() as u32;
+        cells.push(None);
+        let mut work = Work::new(10_000);
+        assert!(occurs_at(fresh, &Term::structure(f, vec![top.clone()]), 0, &cells, &mut work));
+        assert!(work.spent());
+        // With work enough, a small one is built whole.
+        let mut work = Work::new(10_000).with_term_nodes(1_000);
+        let x3 = instantiate_at(&Term::Var(3), 0, &cells, &mut work);
+        assert_eq!((x3.meta().nodes, work.spent()), (15, false));
+        work.reset();
+        assert_eq!(work.used(), 0);
+    }
+
     /// Unifying two terms a million levels deep takes no native stack, and counts its work.
     #[test]
     fn deep_unification_uses_an_explicit_stack() {
@@ -874,10 +1032,10 @@ mod tests {
         };
         let (a, b) = (deep(Term::Var(0)), deep(Term::Int(9)));
         let mut env = vec![None];
-        let mut work = 0;
+        let mut work = Work::unlimited();
         assert!(unify_at(&a, 0, &b, 0, &mut env, &mut Vec::new(), &mut work));
         assert_eq!(env[0], Some(Term::Int(9)));
-        assert!(work >= 2_000_000);
+        assert!(work.used() >= 2_000_000);
         assert_eq!(order(&b, &b, &s), Ordering::Equal);
     }
 }

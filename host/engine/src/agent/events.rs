@@ -129,7 +129,7 @@ impl Agent {
     ) -> Result<(), Fault> {
         let mark = it.stack.trail.len();
         let current = Some((it.id, &it.frames[..]));
-        let Some((plan, mut base)) = self.select(p, &event, key, &mut it.stack, current, env)?
+        let Some((plan, mut base)) = self.select(p, event, key, &mut it.stack, current, env)?
         else {
             return self.unhandled(p, it, event, key, false, env);
         };
@@ -138,7 +138,7 @@ impl Agent {
         // last step of a goal's plan replaces that plan, whose cells the new one takes.
         if event.kind != TriggerKind::Belief
             && event.op == TriggerOp::Add
-            && replaces_top(p, it, &event)
+            && replaces_top(p, it, event)
         {
             let dying = self.pop_frame(p, it);
             it.release(dying.base, base);
@@ -231,7 +231,7 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<Option<(u32, u32)>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
-        let mut options: Vec<(u32, Vec<Option<Term>>, Vec<(u32, Term)>)> = Vec::new();
+        let mut options: Vec<Applicable> = Vec::new();
         let base = stack.cells.len() as u32;
         let first = event.args.first().filter(|a| !matches!(a, Term::Var(_)));
         let mut candidates = p.candidates(&key, first);
@@ -239,7 +239,7 @@ impl Agent {
             let plan = &p.plans[id as usize];
             crate::unify::grow(&mut stack.cells, plan.vars);
             let mark = stack.trail.len();
-            self.work += 1;
+            self.work.add(1);
             let applies = self.match_head(plan, event, base, stack)
                 && match plan.context {
                     None => true,
@@ -254,6 +254,9 @@ impl Agent {
                         Want::First,
                     )?,
                 };
+            if self.work.spent() {
+                return Err(self.too_much_work(p, Where::Context(id)));
+            }
             if applies && !every {
                 return Ok(Some((id, base)));
             }
@@ -307,6 +310,10 @@ impl Agent {
         unify_annots_at(&plan.trigger_annots, base, held, 0, cells, trail, &mut self.work, 0)
     }
 }
+
+/// An applicable plan kept for a replaced option selection function: the plan, the values of
+/// its cells, and the cells below them that matching it bound, with their values.
+type Applicable = (u32, Vec<Option<Term>>, Vec<(u32, Term)>);
 
 /// Whether `it`'s top plan is a goal's plan whose last step posted `event`, a goal of the
 /// same predicate: Jason's condition for its tail recursion optimisation.

@@ -36,6 +36,12 @@ impl Agent {
         pending: Option<Failed>,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
+        // A walk that gave up at the work limit answers `false`: not a failure to handle.
+        if self.work.spent() {
+            let plan = it.frames.last().map(|f| f.plan);
+            let place = plan.map(|f| format!(" in `{}`", Agent::source(p, f)));
+            return Err(self.work_fault(&place.unwrap_or_default()));
+        }
         let mut failed = pending;
         let mut reason = reason;
         // Jason's warning names the last goal it looked at for a failure plan, and says
@@ -77,7 +83,8 @@ impl Agent {
                 break;
             }
             if plan.op == TriggerOp::Add && plan.kind != TriggerKind::Belief {
-                let goal = instantiate_at(&plan.trigger, frame.base, &it.stack.cells, &mut 0);
+                let goal =
+                    instantiate_at(&plan.trigger, frame.base, &it.stack.cells, &mut self.work);
                 let mut held = [goal];
                 it.release_with(frame.base, len, &mut held);
                 let [goal] = held;

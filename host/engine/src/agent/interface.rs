@@ -212,6 +212,17 @@ pub struct Quotas {
     pub work_per_cycle: u64,
 }
 
+impl Quotas {
+    /// The most nodes in any term the engine builds along the way (to print, compare or
+    /// match it): 16 times [`Quotas::term_nodes`], and at least 65,536. Terms kept stay
+    /// within `term_nodes`; this is the net under the memory one step can take, when
+    /// bindings that share their parts would unfold into a term of 2^n nodes.
+    pub fn built_term_nodes(&self) -> u32 {
+        let nodes = self.term_nodes.saturating_mul(16).max(1 << 16);
+        u32::try_from(nodes).unwrap_or(u32::MAX)
+    }
+}
+
 impl Default for Quotas {
     fn default() -> Self {
         Quotas {

@@ -18,6 +18,7 @@ impl Agent {
     /// Runs a question internal action on instantiated `args` (their variables cells of
     /// `stack`, the cells of intention `current` if there is one): its answers, or why it
     /// could not run (wrong arguments). A term it builds over the quotas is a fault.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn query(
         &mut self,
         p: &Program,
@@ -43,7 +44,7 @@ impl Agent {
             },
             (Ia::Concat, [parts @ .., result]) if !parts.is_empty() => match concat(parts) {
                 Some(joined) => {
-                    self.work += joined.meta().nodes as u64 + joined.meta().bytes as u64 / 64;
+                    self.work.add(joined.meta().nodes as u64 + joined.meta().bytes as u64 / 64);
                     built(self, &joined)?;
                     one(result, joined)
                 }
@@ -71,7 +72,7 @@ impl Agent {
             },
             (Ia::Sort, [list, sorted]) => match list.proper_list() {
                 Some(mut items) => {
-                    self.work += items.len() as u64 * (1 + items.len().ilog2() as u64);
+                    self.work.add(items.len() as u64 * (1 + items.len().ilog2() as u64));
                     items.sort_by(|a, b| order(a, b, &self.knowledge.symbols));
                     one(sorted, Term::list(items))
                 }
@@ -119,13 +120,16 @@ impl Agent {
             stack.cells.resize(stack.cells.len() + n as usize, None);
             crate::unify::renumber(&renamed, &mut |v| base + v)
         };
+        let view = self.view_work();
         let pursued = |frames: &[Frame], cells: &crate::unify::Bindings| -> Vec<Term> {
             let goals = frames.iter().filter(|f| {
                 let plan = &p.plans[f.plan as usize];
                 (plan.op, plan.kind) == (TriggerOp::Add, TriggerKind::Achieve)
             });
             goals
-                .map(|f| instantiate_at(&p.plans[f.plan as usize].trigger, f.base, cells, &mut 0))
+                .map(|f| {
+                    instantiate_at(&p.plans[f.plan as usize].trigger, f.base, cells, &mut { view })
+                })
                 .collect()
         };
         let mut goals = Vec::new();
@@ -207,7 +211,7 @@ impl Agent {
             }
             (Ia::Abolish, [pattern]) => {
                 while self.knowledge.remove_matching(pattern, &mut Vec::new()).is_some() {
-                    self.work += 1;
+                    self.work.add(1);
                 }
                 if !self.raise_belief_events_in(p, Some(it)) {
                     self.advance(p, it, env)?;
@@ -236,11 +240,14 @@ impl Agent {
         goal: &Term,
         env: &mut dyn Environment,
     ) -> Result<(), Fault> {
+        let view = self.view_work();
         let position = |intention: &Intention| {
             intention.frames.iter().position(|frame| {
                 let plan = &p.plans[frame.plan as usize];
                 let pursued =
-                    instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0);
+                    instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut {
+                        view
+                    });
                 // Each side in its own variables.
                 let (pursued, _) = super::events::own_variables(&pursued);
                 let (wanted, n) = super::events::own_variables(goal);

@@ -37,6 +37,7 @@ use crate::knowledge::{Knowledge, Source};
 use crate::program::Program;
 use crate::symbol::Sym;
 use crate::term::{Args, Term};
+use crate::unify::Work;
 use intention::{Intention, Intentions, State};
 use trace::Record;
 
@@ -116,7 +117,7 @@ pub struct Agent {
     /// belief changes), not only what it does; see [`Agent::set_detailed_trace`].
     detailed: bool,
     /// The work done for the agent in this cycle, in units of [`Quotas::work_per_cycle`].
-    work: u64,
+    work: Work,
     /// Beliefs tried against context literals in this cycle.
     matches: u64,
     /// The intentions running an atomic plan (`@l[atomic]`): the oldest runs alone.
@@ -152,6 +153,7 @@ impl Agent {
         knowledge.added_limit = quotas.beliefs_per_cycle;
         let program = Box::new(Program::compile(agent, &mut knowledge.symbols));
         let (beliefs, goals) = (program.beliefs.clone(), program.goals.clone());
+        let work = Work::new(quotas.work_per_cycle).with_term_nodes(quotas.built_term_nodes());
         let mut me = Agent {
             knowledge,
             name: name.to_string(),
@@ -172,7 +174,7 @@ impl Agent {
             sleepers: BTreeSet::new(),
             selection: None,
             detailed: true,
-            work: 0,
+            work,
             matches: 0,
             solver: solve::Stacks::default(),
             atomic: BTreeSet::new(),
@@ -286,7 +288,8 @@ impl Agent {
     /// A frame's trigger with its bindings.
     fn frame_trigger(&self, intention: &Intention, frame: &intention::Frame) -> Term {
         let plan = &self.program().plans[frame.plan as usize];
-        crate::unify::instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, &mut 0)
+        let work = &mut self.view_work();
+        crate::unify::instantiate_at(&plan.trigger, frame.base, &intention.stack.cells, work)
     }
 
     /// The tickets of the durative actions under way (issued with [`Outcome::Pending`] and not
@@ -387,7 +390,7 @@ impl Agent {
         self.cycles += 1;
         self.knowledge.added = 0;
         self.matches = 0;
-        self.work = 0;
+        self.work.reset();
         if !self.waiters.is_empty() || !self.sleepers.is_empty() {
             self.wake_sleepers(p, env)?;
         }
@@ -453,7 +456,7 @@ impl Agent {
         self.selection = Some(selection);
     }
 
-    /// Whether every counting quota holds (no breach recorded either).
+    /// Whether every counting quota holds (no breach recorded either, and work left).
     #[inline(always)]
     fn quotas_hold(&self) -> bool {
         let q = &self.quotas;
@@ -462,6 +465,7 @@ impl Agent {
             && self.intentions.len() <= q.intentions
             && self.knowledge.beliefs.len() <= q.beliefs
             && self.knowledge.added <= q.beliefs_per_cycle
+            && !self.work.spent()
     }
 
     /// Checks the counting quotas; `place` (e.g. " in action flood") says where, when known.
@@ -481,6 +485,9 @@ impl Agent {
         if let Some(fault) = self.breach.take() {
             return Err(fault);
         }
+        if self.work.spent() {
+            return Err(self.work_fault(place));
+        }
         let q = &self.quotas;
         let counts = [
             ("pending events", self.events.len(), q.events),
@@ -498,6 +505,12 @@ impl Agent {
     fn over(&self, what: &str, n: u64, limit: u64, place: &str) -> Fault {
         let name = &self.name;
         Fault(format!("strategy `{name}` exceeded its limit of {limit} {what} ({n}{place})"))
+    }
+
+    /// A meter for a term built only to be shown or compared (an intention's goals): ample
+    /// for any term within the size quotas, and a bound on one whose bindings share parts.
+    fn view_work(&self) -> Work {
+        Work::new(16 * self.quotas.term_nodes as u64).with_term_nodes(self.work.term_nodes())
     }
 
     /// The plan `plan`'s source, for messages.

@@ -20,7 +20,7 @@ use crate::program::compile::Emit;
 use crate::program::{Op, Operand, Program, Query};
 use crate::term::{ArgKey, Term};
 use crate::unify::{
-    Bindings, deref_at, instantiate_at, match_ground, order_counted, relation_at, undo,
+    Bindings, Work, deref_at, instantiate_at, match_ground, order_counted, relation_at, undo,
     unify_annots_at, unify_at,
 };
 
@@ -136,8 +136,8 @@ impl Agent {
             // A block's deterministic start (comparisons, relations) leaves no choice: it runs
             // here, and the machine, with its stacks, starts only at the first op that may.
             loop {
-                self.work += 1;
-                if self.work > self.quotas.work_per_cycle {
+                self.work.add(1);
+                if self.work.spent() {
                     return Err(self.too_much_work(p, at));
                 }
                 let holds = match &p.code[pc as usize] {
@@ -165,6 +165,7 @@ impl Agent {
     }
 
     /// The machine's loop.
+    #[allow(clippy::too_many_arguments)]
     fn run(
         &mut self,
         p: &Program,
@@ -183,12 +184,12 @@ impl Agent {
         let (mut pc, mut base, mut cont) = (block, base, DONE);
         let mut any = false;
         loop {
-            self.work += 1;
-            if self.work > self.quotas.work_per_cycle {
+            self.work.add(1);
+            if self.work.spent() {
                 return Err(self.too_much_work(p, search.at));
             }
             // `forward` false: backtrack to the newest choice.
-            let forward = match op_at(&program, scratch, pc) {
+            let forward = match op_at(program, scratch, pc) {
                 Op::Return => {
                     if cont == DONE {
                         any = true;
@@ -232,7 +233,7 @@ impl Agent {
                                     self.solver.choices[barrier].pc,
                                     self.solver.choices[barrier].base,
                                 );
-                                let Op::Collect { template, .. } = op_at(&program, scratch, cpc)
+                                let Op::Collect { template, .. } = op_at(program, scratch, cpc)
                                 else {
                                     unreachable!("a collect barrier")
                                 };
@@ -337,19 +338,10 @@ impl Agent {
                         .iter()
                         .map(|a| instantiate_at(a, base, &stack.cells, &mut self.work))
                         .collect();
-                    let answers = match self.query(
-                        p,
-                        *ia,
-                        &args,
-                        search.current,
-                        search.world,
-                        stack,
-                        search.at,
-                    )? {
-                        // In a context, an internal action that cannot run is false.
-                        Ok(answers) => answers,
-                        Err(_) => Vec::new(),
-                    };
+                    let (current, world, at) = (search.current, &mut *search.world, search.at);
+                    // In a context, an internal action that cannot run is false.
+                    let answers =
+                        self.query(p, *ia, &args, current, world, stack, at)?.unwrap_or_default();
                     let answers = Arc::new(answers);
                     let mark = Marks::of(stack, &self.solver.conts, scratch);
                     match self.next_answer(&answers, 0, stack) {
@@ -431,7 +423,7 @@ impl Agent {
                 let mark = Marks::of(stack, &self.solver.conts, scratch);
                 let resumed = match alt {
                     Alt::Beliefs { after, evaluated } => {
-                        let Op::Belief { pattern, sig, rules, .. } = op_at(&program, scratch, cpc)
+                        let Op::Belief { pattern, sig, rules, .. } = op_at(program, scratch, cpc)
                         else {
                             unreachable!("a belief choice")
                         };
@@ -463,7 +455,7 @@ impl Agent {
                         }
                     }
                     Alt::Rules { next, evaluated } => {
-                        let Op::Belief { pattern, sig, .. } = op_at(&program, scratch, cpc) else {
+                        let Op::Belief { pattern, sig, .. } = op_at(program, scratch, cpc) else {
                             unreachable!("a rule choice")
                         };
                         let sig = *sig;
@@ -473,7 +465,7 @@ impl Agent {
                         )?
                     }
                     Alt::Or { next } => {
-                        let Op::Or(alternatives) = op_at(&program, scratch, cpc) else {
+                        let Op::Or(alternatives) = op_at(program, scratch, cpc) else {
                             unreachable!("an or choice")
                         };
                         let target = alternatives[next as usize];
@@ -507,7 +499,7 @@ impl Agent {
                     // The `not`'s block has no solution: the `not` holds.
                     Alt::Not => Some((cpc + 1, cbase, ccont)),
                     Alt::Collect { found, count } => {
-                        let Op::Collect { template, result, .. } = op_at(&program, scratch, cpc)
+                        let Op::Collect { template, result, .. } = op_at(program, scratch, cpc)
                         else {
                             unreachable!("a collect barrier")
                         };
@@ -760,9 +752,19 @@ impl Agent {
 
     #[cold]
     pub(super) fn too_much_work(&self, p: &Program, at: Where) -> Fault {
-        let (n, limit) = (self.work, self.quotas.work_per_cycle);
-        let place = format!(" in {}", self.describe(p, at));
-        self.over("units of work in one cycle", n, limit, &place)
+        self.work_fault(&format!(" in {}", self.describe(p, at)))
+    }
+
+    /// The fault of a cycle whose work is spent, `place` saying where.
+    #[cold]
+    pub(super) fn work_fault(&self, place: &str) -> Fault {
+        if let Some(n) = self.work.oversized() {
+            let limit = self.work.term_nodes() as u64;
+            let what = "nodes in a term built to print, compare or match";
+            return self.over(what, n as u64, limit, place);
+        }
+        let (n, limit) = (self.work.used(), self.quotas.work_per_cycle);
+        self.over("units of work in one cycle", n, limit, place)
     }
 }
 
@@ -794,7 +796,7 @@ fn compare_ints(rel: crate::Sym, x: i64, y: i64) -> bool {
 /// A comparison of two values: integers as they are, anything ground by the order of
 /// terms; false while an operand is unbound.
 #[inline]
-fn compare(rel: crate::Sym, l: &Term, r: &Term, symbols: &crate::Symbols, work: &mut u64) -> bool {
+fn compare(rel: crate::Sym, l: &Term, r: &Term, symbols: &crate::Symbols, work: &mut Work) -> bool {
     use crate::symbol::op;
     use std::cmp::Ordering::*;
     let order = match (l, r) {

@@ -43,10 +43,13 @@ impl Agent {
             // An empty plan, or one whose last step was a jump: it ends now.
             return self.finish(p, it, env);
         };
-        self.work += 1;
+        self.work.add(1);
         match step {
             Step::Achieve { goal, .. } => match goal.formula(base, &it.stack.cells, &mut self.work)
             {
+                _ if self.work.spent() => {
+                    Err(self.too_much_work(p, Where::Body(plan_id, "a step")))
+                }
                 Ok((functor, args)) => {
                     self.post_formula(p, it, TriggerKind::Achieve, functor, args, None)
                 }
@@ -66,6 +69,7 @@ impl Agent {
             }
             Step::DelBelief(pattern) => {
                 let pattern = instantiate_at(pattern, base, &it.stack.cells, &mut self.work);
+                self.within_budget(p, plan_id)?;
                 let mark = it.stack.trail.len();
                 let Stack { cells, trail } = &mut it.stack;
                 self.knowledge.remove_matching_with(&pattern, cells, trail);
@@ -82,12 +86,13 @@ impl Agent {
                 let symbols = &self.knowledge.symbols;
                 let holds =
                     relation_at(s.functor, lhs, rhs, base, cells, trail, symbols, &mut self.work);
+                self.within_budget(p, plan_id)?;
                 if holds == Some(true) {
                     it.commit(mark, base);
                     return self.advance(p, it, env);
                 }
                 crate::unify::undo(cells, trail, mark);
-                let shown = instantiate_at(expr, base, cells, &mut 0);
+                let shown = instantiate_at(expr, base, cells, &mut self.view_work());
                 let reason = format!("{} does not hold", self.show(&shown));
                 self.fail(p, it, reason, None, env)
             }
@@ -111,6 +116,7 @@ impl Agent {
                     .iter()
                     .map(|a| instantiate_at(a, base, &it.stack.cells, &mut self.work))
                     .collect();
+                self.within_budget(p, plan_id)?;
                 match block {
                     Some(block) => self.collect_step(p, it, *ia, args, *block, base, plan_id, env),
                     None if ia.acts() => self.act_internally(p, it, *ia, &args, env),
@@ -538,6 +544,16 @@ impl Agent {
     }
 
     /// " in `plan`", for messages, when one is needed.
+    /// Faults when the cycle's work is spent, before a step acts on what a walk that gave up
+    /// returned.
+    #[inline(always)]
+    fn within_budget(&self, p: &Program, plan: u32) -> Result<(), Fault> {
+        if self.work.spent() {
+            return Err(self.too_much_work(p, Where::Body(plan, "a step")));
+        }
+        Ok(())
+    }
+
     pub(super) fn in_plan(p: &Program, plan: u32) -> impl Fn() -> String + '_ {
         move || format!(" in `{}`", Agent::source(p, plan))
     }
@@ -556,8 +572,12 @@ impl Agent {
         if (meta.nodes as usize) <= q.term_nodes
             && (meta.depth as usize) <= q.term_depth
             && (meta.bytes as usize) <= q.term_bytes
+            && !self.work.spent()
         {
             return Ok(term.is_ground());
+        }
+        if self.work.spent() {
+            return Err(self.work_fault(&place()));
         }
         Err(self.term_too_big(term, &place()))
     }

@@ -6,7 +6,7 @@ use super::intention::{Intention, State};
 use super::{Agent, Environment, Fault};
 use crate::program::Program;
 use crate::term::Term;
-use crate::unify::{undo, unify_at};
+use crate::unify::{Work, undo, unify_at};
 
 /// What a waiting intention waits for.
 #[derive(Debug, Clone)]
@@ -82,7 +82,7 @@ impl Agent {
             let (event, n) = super::events::own_variables(atom);
             stack.cells.resize(cells + n as usize, None);
             let mark = stack.trail.len();
-            let mut work = 0;
+            let mut work = self.work;
             let waited = Term::Int(waited as i64);
             let matched = unify_at(
                 &waiter.pattern,
@@ -95,7 +95,7 @@ impl Agent {
             ) && waiter.elapsed.as_ref().is_none_or(|e| {
                 unify_at(e, 0, &waited, 0, &mut stack.cells, &mut stack.trail, &mut work)
             });
-            self.work += work;
+            self.work = work;
             if !matched {
                 undo(&mut stack.cells, &mut stack.trail, mark);
                 stack.cells.truncate(cells);
@@ -165,7 +165,7 @@ impl Agent {
                             0,
                             &mut stack.cells,
                             &mut stack.trail,
-                            &mut 0,
+                            &mut Work::unlimited(),
                         ) {
                             it.commit(mark, base);
                             me.advance(p, it, env)

@@ -17,7 +17,7 @@ use std::sync::Arc;
 use crate::belief_base::Signature;
 use crate::symbol::{Sym, op};
 use crate::term::{Args, Term};
-use crate::unify::{Bindings, arithmetic, deref_at, instantiate_at, number};
+use crate::unify::{Bindings, Work, arithmetic, deref_at, instantiate_at, number};
 
 /// How to get one value of a formula being built, read at a frame's base.
 #[derive(Debug, Clone)]
@@ -50,7 +50,8 @@ impl Operand {
             Term::Int(i) => Operand::Int(*i),
             t if t.meta().ground && !t.meta().arith => Operand::Const(t.clone()),
             // Arithmetic over constants (`-1`, `2 * 3`) is worked out once, at load.
-            t if t.meta().ground => match instantiate_at(t, 0, &Vec::new(), &mut 0) {
+            t if t.meta().ground => match instantiate_at(t, 0, &Vec::new(), &mut Work::unlimited())
+            {
                 Term::Int(i) => Operand::Int(i),
                 value if !value.meta().arith => Operand::Const(value),
                 _ => Operand::Term(t.clone()),
@@ -92,7 +93,7 @@ impl Operand {
 
     /// The operand's value in `cells`, read at `base`; `work` counts the nodes built.
     #[inline]
-    pub fn value(&self, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+    pub fn value(&self, base: u32, cells: &Bindings, work: &mut Work) -> Term {
         match self {
             Operand::Int(i) => Term::Int(*i),
             Operand::Const(t) => t.clone(),
@@ -175,10 +176,10 @@ impl Template {
 
     /// The formula built in `cells` at `base`.
     #[inline]
-    pub fn build(&self, base: u32, cells: &Bindings, work: &mut u64) -> Term {
+    pub fn build(&self, base: u32, cells: &Bindings, work: &mut Work) -> Term {
         match self {
             Template::Formula { functor, args } => {
-                *work += 1 + args.len() as u64;
+                work.add(1 + args.len() as u64);
                 let mut built = Args::new();
                 for arg in args.iter() {
                     built.push(arg.value(base, cells, work));
@@ -196,11 +197,11 @@ impl Template {
         &self,
         base: u32,
         cells: &Bindings,
-        work: &mut u64,
+        work: &mut Work,
     ) -> Result<(Sym, Args), Term> {
         match self {
             Template::Formula { functor, args } => {
-                *work += 1 + args.len() as u64;
+                work.add(1 + args.len() as u64);
                 let mut built = Args::new();
                 for arg in args.iter() {
                     built.push(arg.value(base, cells, work));

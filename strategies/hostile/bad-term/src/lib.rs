@@ -5,7 +5,11 @@
 //! - goal `unground` runs `send_unground`: `p(X)`, a belief with a variable in it;
 //! - goal `huge_var` runs `query_huge_var`: queries `p(V)` with variable number 4294967295
 //!   (which must not size anything in the host) and 10,000 queries on names no belief has
-//!   (which must not grow the host's name table), then succeeds.
+//!   (which must not grow the host's name table), then succeeds;
+//! - goal `big_atom` runs `send_big_atom`: a belief whose atom is 2 MiB long, over the
+//!   `term-bytes` limit;
+//! - goal `many_atoms` runs `query_many_atoms`: 200 queries, each with an atom of 512 KiB,
+//!   within `term-bytes`, which together cost more host work than a call may spend.
 //!
 //! Each runs `warm_up` (an environment action) first. The host must refuse the malformed and
 //! unground terms inside the import, stop the strategy with a fault naming the action, and
@@ -28,10 +32,18 @@ fn load() -> Program {
         decl("send_malformed", true),
         decl("send_unground", true),
         decl("query_huge_var", true),
+        decl("send_big_atom", true),
+        decl("query_many_atoms", true),
     ];
     program(
         Vec::new(),
-        vec![plan("malformed", 1), plan("unground", 2), plan("huge_var", 3)],
+        vec![
+            plan("malformed", 1),
+            plan("unground", 2),
+            plan("huge_var", 3),
+            plan("big_atom", 4),
+            plan("many_atoms", 5),
+        ],
         actions,
     )
 }
@@ -51,6 +63,18 @@ fn send(id: u32, _args: Vec<Term>) -> Result<(), String> {
                 if !knowledge::query_all(&unknown).is_empty() {
                     return Err("found a belief that does not exist".into());
                 }
+            }
+            return Ok(());
+        }
+        4 => {
+            let p = Node::Compound(Functor { name: "p".into(), arity: 1 });
+            vec![p, Node::Atom("a".repeat(2 << 20))]
+        }
+        5 => {
+            let p = || Node::Compound(Functor { name: "p".into(), arity: 1 });
+            let name = "a".repeat(512 << 10);
+            for _ in 0..200 {
+                knowledge::query_all(&[p(), Node::Atom(name.clone())]);
             }
             return Ok(());
         }
