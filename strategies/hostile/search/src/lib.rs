@@ -1,8 +1,8 @@
 //! Plans that make the engine do unbounded work inside one reasoning cycle, with no wasm code
 //! running, so that fuel never sees it (`search.asl`):
 //!
-//! - `shared`: a term of 2^30 nodes built by unification, its parts shared, then passed to an
-//!   action: stopped by the `term-nodes` quota when the engine builds it;
+//! - `shared`: a term of 2^30 nodes built by unification, its parts shared, then printed:
+//!   stopped when a term built to be compared grows past 16 times `term-nodes`;
 //! - `same`: two terms of 2^60 nodes, their parts shared, unified: stopped by `work-per-cycle`;
 //! - `cross`: a context tried over 10^10 combinations of beliefs: stopped by
 //!   `matches-per-cycle`;
@@ -12,8 +12,8 @@
 //!   `term-bytes` when the nodes allowed are many.
 //!
 //! The scenario picks the goal (`strategies/hostile/scenarios/search-*.json`); in a match, the
-//! first perception of the robot's pose starts `same`. The host must
-//! stop each with a fault naming the quota and the plan, at the same cycle in every run.
+//! first perception of the robot's pose starts `same`. The host must stop each with a fault
+//! naming the quota and the plan, at the same cycle in every run.
 
 /// The program of `search.asl`.
 pub fn strategy() -> profeta_sdk::Strategy {
