@@ -159,8 +159,11 @@ BY_NAME = {p.name: p for p in PROGRAMS}
 # Full sizes aim at a measured loop of about 2-3 s on profeta and python-agentspeak (inside 1-10 s
 # with room for the engine to get 3x faster or slower), and at 6 s or more on Jason (JIT warm).
 # The Jason sizes are those of jason-figures-2026-12-22.md (where Jason's loop ran 6.2 s or more
-# on a loaded 2-core machine), except count (8,000,000 -> 10,000,000) and churn (1,200,000 ->
-# 1,600,000), which ran 5.9 s and 4.6 s there on the same machine unloaded (2026-12-22). Rates
+# on a loaded 2-core machine), except count (8,000,000 -> 10,000,000), churn (1,200,000 ->
+# 1,600,000), failure (200,000 -> 400,000), testgoals (800,000 -> 1,000,000) and strings
+# (50,000 -> 70,000), whose loops lasted 4.5 to 5.9 s at the old sizes in later runs on the same
+# machine (2026-12-22, compare.sh --repeat 3: failure 4.5 s, strings 5.0 s, testgoals 5.6 s;
+# failure still 5.5 s at 300,000). Rates
 # they were chosen from (2026-12-22, 2 cores, AMD EPYC), in units of work per second:
 #   profeta (commit 1f68508): count 3.9 M, churn 2.2 M, query 0.9 M, plans 6.3 M, plans_same
 #     4.5 M, concurrent 4.3 M, findall_rules 5.4 k, fib 3.1 M, failure 344 k, rules_list 11 k,
@@ -183,15 +186,15 @@ SIZES = {
         "concurrent":    (1_000_000,  700_000,    15_000),
         "findall_rules": (12_000,     3_000,      150),
         "fib":           (4_000,      1_600,      40),
-        "failure":       (800_000,    200_000,    30),
+        "failure":       (800_000,    400_000,    30),
         "rules_list":    (25_000,     10_000,     150),
         "belief_chain":  (2_000_000,  18_000,     20_000),
         "alternatives":  (2_000_000,  800_000,    20_000),
         "intentions200": (50_000,     35_000,     500),
         "grid":          (800,        80,         2),
         "loops":         (25_000,     6_000,      3),
-        "testgoals":     (2_000_000,  800_000,    18_000),
-        "strings":       (120_000,    50_000,     2_000),
+        "testgoals":     (2_000_000,  1_000_000,  18_000),
+        "strings":       (120_000,    70_000,     2_000),
     },
     # --quick: a fraction of a second per run (Jason's is mostly its 0.5-1 s start-up); the
     # whole script then takes about a minute. It checks that everything works; its figures
@@ -339,7 +342,8 @@ examples:
         "--build-head",
         action="store_true",
         help="build profeta from the committed tree (git archive HEAD, unpacked in a temporary "
-        "folder) rather than the working tree, e.g. while the working tree is mid-edit",
+        "folder) rather than the working tree, e.g. while the working tree is mid-edit (in the "
+        "same target dir: its release/profeta is then HEAD's build until the next cargo build)",
     )
     parser.add_argument(
         "--markdown",
