@@ -34,7 +34,6 @@ const GUESTS: &[&str] = &[
     "hostile-print-spam",
     "hostile-recursion",
     "hostile-recursive-goal",
-    "hostile-search",
     "hostile-sleep",
     "hostile-spin",
     "hostile-wrong-version",
@@ -83,6 +82,13 @@ pub fn conformance_component(name: &str) -> PathBuf {
 pub fn bench_component(name: &str) -> PathBuf {
     static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
     example_component(&BUILT, "bench-programs", name)
+}
+
+/// The component of `strategies/hostile/search` example `name` (`search`, `match_same`, ...),
+/// building them all on first use.
+pub fn search_component(name: &str) -> PathBuf {
+    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    example_component(&BUILT, "hostile-search", name)
 }
 
 /// Example `name` of crate `package` (one component per example), building all of them once

@@ -14,7 +14,7 @@ use profeta_engine::{Agent, Quotas};
 use profeta_host::run::{self, End, Options};
 use profeta_host::sandbox::{Limits, Runtime};
 use profeta_host::scenario::ScenarioFile;
-use profeta_tests::{Outcome, component, profeta, root, scenario};
+use profeta_tests::{Outcome, component, profeta, root, scenario, search_component};
 
 /// A scenario of the hostile corpus (`strategies/hostile/scenarios/`).
 fn hostile_scenario(file: &str) -> String {
@@ -413,12 +413,17 @@ fn host_side_work_counts_against_a_budget() {
 }
 
 #[test]
-fn a_term_over_the_byte_limit_is_refused_in_the_import() {
+fn a_term_over_the_byte_limit_is_refused_in_the_import_at_the_same_place_every_time() {
+    // A 16 MiB atom sent 1,000 times: refused at the first, in each of five runs.
     let out = run_with("hostile-bad-term", "big-atom.json", &[]);
+    for _ in 1..5 {
+        let again = run_with("hostile-bad-term", "big-atom.json", &[]);
+        assert_eq!((again.code, &again.stdout), (out.code, &out.stdout));
+    }
     assert_eq!(
         fault_on(&out, "hostile_bad_term", "an atom over the byte limit", 2, 2),
-        "strategy `hostile_bad_term` sent a term of 2097185 bytes, over the limit of 1048576 in \
-         action send_big_atom"
+        "strategy `hostile_bad_term` sent a term of 16777249 bytes, over the limit of 1048576 \
+         in action send_big_atom"
     );
 }
 
@@ -533,7 +538,12 @@ fn a_sleeping_action_is_refused_at_once() {
 
 /// Loads `package` in `runtime` and runs it on `scenario_path` to its end.
 fn run_in(runtime: &Runtime, package: &str, scenario_path: &Path) -> run::Report {
-    let mut guest = runtime.load_file(&component(package)).expect("loads");
+    run_file_in(runtime, &component(package), scenario_path)
+}
+
+/// [`run_in`] for the component at `wasm`.
+fn run_file_in(runtime: &Runtime, wasm: &Path, scenario_path: &Path) -> run::Report {
+    let mut guest = runtime.load_file(wasm).expect("loads");
     let quotas = runtime.limits().quotas.clone();
     let mut agent = Agent::with_quotas(guest.name(), guest.program(), quotas).expect("valid");
     let file = ScenarioFile::read(scenario_path).expect("scenario reads");
@@ -569,10 +579,10 @@ fn one_runtime_survives_faulting_guests_and_runs_the_next_strategy() {
         assert!(fault.starts_with(&format!("strategy `{name}` {cause}")), "{fault}");
     }
     let same = root().join("strategies/hostile/scenarios/search-same.json");
-    let report = run_in(&runtime, "hostile-search", &same);
-    let End::Fault(fault) = &report.end else { panic!("hostile-search ended {:?}", report.end) };
+    let report = run_file_in(&runtime, &search_component("search"), &same);
+    let End::Fault(fault) = &report.end else { panic!("search ended {:?}", report.end) };
     let cause = "exceeded its limit of 1000000 units of work in one cycle";
-    assert!(fault.starts_with(&format!("strategy `hostile_search` {cause}")), "{fault}");
+    assert!(fault.starts_with(&format!("strategy `search` {cause}")), "{fault}");
     let corn = root().join("strategies/figure6/scenarios/c0-only-white.json");
     let report = run_in(&runtime, "figure6", &corn);
     assert_eq!(report.end, End::Idle);
@@ -583,13 +593,21 @@ fn one_runtime_survives_faulting_guests_and_runs_the_next_strategy() {
 // cycle, with no wasm code running (`strategies/hostile/search`). Each is run twice: the
 // engine's quotas count work, not time, so the fault comes at the same place in every run.
 
-/// `profeta run` of `hostile-search` on scenario `search-GOAL.json`, twice; the fault.
+/// `profeta run` of the hostile search component on scenario `search-SCENARIO.json`.
+fn run_search(scenario: &str, limits: &[&str]) -> Outcome {
+    let wasm = search_component("search");
+    let scenario = hostile_scenario(&format!("search-{scenario}.json"));
+    let mut args = vec!["run", wasm.to_str().unwrap(), "--scenario", &scenario];
+    limits.iter().for_each(|l| args.extend(["--limit", l]));
+    profeta(&args)
+}
+
+/// [`run_search`] twice, on the scenario that posts `goal`; the fault.
 fn search(goal: &str, limits: &[&str], cycles: u64) -> String {
-    let scenario = format!("search-{goal}.json");
-    let out = run_with("hostile-search", &scenario, limits);
-    let again = run_with("hostile-search", &scenario, limits);
+    let out = run_search(goal, limits);
+    let again = run_search(goal, limits);
     assert_eq!(out.stdout, again.stdout, "the same run twice");
-    fault_on(&out, "hostile_search", &format!("search: {goal}"), 0, cycles).to_string()
+    fault_on(&out, "search", &format!("search: {goal}"), 0, cycles).to_string()
 }
 
 #[test]
@@ -597,7 +615,7 @@ fn a_term_of_shared_parts_is_refused_as_it_is_built() {
     // `X18 = f(X17, X17)` builds the first term of more than 160,000 nodes (16 times
     // `term-nodes`): 2^18 - 1.
     let stopped = search("shared", &[], 17);
-    let expected = "strategy `hostile_search` exceeded its limit of 160000 nodes in a term \
+    let expected = "strategy `search` exceeded its limit of 160000 nodes in a term \
                     built to print, compare or match (262143 in a step of `+!shared <- X1 = \
                     f(X0,X0); X2 = f(X1,X1);";
     assert!(stopped.starts_with(expected), "{stopped}");
@@ -607,7 +625,7 @@ fn a_term_of_shared_parts_is_refused_as_it_is_built() {
 fn unifying_terms_of_shared_parts_runs_out_of_work() {
     assert_eq!(
         search("same", &["work-per-cycle=1000000"], 1),
-        "strategy `hostile_search` exceeded its limit of 1000000 units of work in one cycle \
+        "strategy `search` exceeded its limit of 1000000 units of work in one cycle \
          (1000003 in the context of `+!same : d(60,X) & d(60,Y) & same(X,Y) <- .print(same).`)"
     );
 }
@@ -615,7 +633,7 @@ fn unifying_terms_of_shared_parts_runs_out_of_work() {
 #[test]
 fn a_search_over_every_combination_runs_out_of_matches() {
     let stopped = search("cross", &["matches-per-cycle=100000"], 1);
-    let expected = "strategy `hostile_search` exceeded its limit of 100000 beliefs tried in \
+    let expected = "strategy `search` exceeded its limit of 100000 beliefs tried in \
                     contexts in one cycle (100001 in the context of `+!cross : b(A) & b(B)";
     assert!(stopped.starts_with(expected), "{stopped}");
 }
@@ -624,8 +642,20 @@ fn a_search_over_every_combination_runs_out_of_matches() {
 fn a_rule_that_calls_itself_forever_hits_the_rule_depth() {
     assert_eq!(
         search("descend", &["rule-depth=1000"], 1),
-        "strategy `hostile_search` exceeded its limit of 1000 rule calls nested (1001 in the \
+        "strategy `search` exceeded its limit of 1000 rule calls nested (1001 in the \
          context of `+!descend : down(0) <- .print(never).`)"
+    );
+}
+
+#[test]
+fn a_rule_of_twelve_literals_runs_999_deep_and_faults_a_million_deep() {
+    let out = run_search("deep-999", &[]);
+    assert_eq!(out.code, 0, "{}", out.stdout);
+    assert_eq!(out.stdout.lines().next(), Some("deep(999)"));
+    assert_eq!(
+        search("deep", &[], 1),
+        "strategy `search` exceeded its limit of 10000 rule calls nested (10001 in the context \
+         of `+!deep(N) : r(N) <- .print(deep(N)).`)"
     );
 }
 
@@ -633,7 +663,7 @@ fn a_rule_that_calls_itself_forever_hits_the_rule_depth() {
 fn a_goal_that_wraps_its_argument_hits_the_term_depth() {
     assert_eq!(
         search("nest", &["term-depth=20"], 19),
-        "strategy `hostile_search` exceeded its limit of 20 levels of nesting in one term (21 \
+        "strategy `search` exceeded its limit of 20 levels of nesting in one term (21 \
          in `+!nest(T) <- !nest(s(T)).`)"
     );
 }
@@ -645,14 +675,14 @@ fn doubling_a_list_and_a_string_hits_the_term_size() {
     assert_eq!(
         search("double", &[], 40),
         format!(
-            "strategy `hostile_search` exceeded its limit of 10000 nodes in one term (16385 \
+            "strategy `search` exceeded its limit of 10000 nodes in one term (16385 \
              {place})"
         )
     );
     assert_eq!(
         search("double", &["term-nodes=1000000"], 46),
         format!(
-            "strategy `hostile_search` exceeded its limit of 1048576 bytes in one term (1048592 \
+            "strategy `search` exceeded its limit of 1048576 bytes in one term (1048592 \
              {place})"
         )
     );

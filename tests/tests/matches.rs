@@ -1,6 +1,6 @@
 //! `profeta match`: whole matches on the simulated table, read back from their replays.
 
-use profeta_tests::{Outcome, component, profeta};
+use profeta_tests::{Outcome, component, profeta, search_component};
 use serde_json::Value;
 
 /// A scratch directory for one test's files.
@@ -154,21 +154,51 @@ fn a_faulting_strategy_stops_its_robot_and_the_match_goes_on() {
     assert!(first(&yellow, "belief_added", "belief", "recovered") > *fault);
 }
 
+/// The faults of the hostile search components (`strategies/hostile/search`), each starting
+/// with its goal, under `--limit`: the component, its limit, the start of its fault.
+const RUNAWAYS: [(&str, &str, &str); 4] = [
+    (
+        "match_same",
+        "work-per-cycle=1000000",
+        "exceeded its limit of 1000000 units of work in one cycle (1000003 in the context of \
+         `+!same :",
+    ),
+    ("match_deep", "rule-depth=1000", "exceeded its limit of 1000 rule calls nested (1001"),
+    ("match_nest", "term-depth=20", "exceeded its limit of 20 levels of nesting in one term"),
+    ("match_double", "term-nodes=1000", "exceeded its limit of 1000 nodes in one term"),
+];
+
 #[test]
 fn a_runaway_search_stops_its_robot_at_once_and_the_match_goes_on() {
-    // hostile-search unifies two terms of 2^60 nodes at its first perception: the engine's
-    // work quota stops it in that cycle, and yellow plays the whole match.
-    let limit = ["--limit", "work-per-cycle=1000000"];
-    let (out, json) = play("runaway", "hostile-search", "probe-wall", &limit);
-    assert_eq!(out.code, 1, "a fault is reported in the exit code:\n{}", out.stdout);
-    let stopped = "blue stopped at 0.00 s: strategy `hostile_search` exceeded its limit of \
-                   1000000 units of work in one cycle (1000003 in the context of `+!same :";
-    assert!(out.stdout.contains(stopped), "{}", out.stdout);
-    let replay: Value = serde_json::from_str(&json).unwrap();
-    let blue = mind(&replay, "blue");
-    assert_eq!(blue.last().unwrap().1["kind"], "fault", "a faulted strategy thinks no more");
-    let yellow = mind(&replay, "yellow");
-    assert!(first(&yellow, "belief_added", "belief", "near_wall") > blue.last().unwrap().0);
+    for (name, limit, fault) in RUNAWAYS {
+        let blue = search_component(name);
+        let replay = scratch("runaway").join(format!("{name}.json"));
+        let yellow = component("probe-wall");
+        let out = profeta(&[
+            "match",
+            "--blue",
+            blue.to_str().unwrap(),
+            "--yellow",
+            yellow.to_str().unwrap(),
+            "--limit",
+            limit,
+            "--replay",
+            replay.to_str().unwrap(),
+        ]);
+        assert_eq!(out.code, 1, "a fault is reported in the exit code:\n{}", out.stdout);
+        // Within the first tenth of a second: a few cycles' work, whatever the quota.
+        let stopped = format!(" s: strategy `{name}` {fault}");
+        let line = out.stdout.lines().find(|l| l.contains(&stopped));
+        let at = line.and_then(|l| l.trim().strip_prefix("blue stopped at "));
+        let seconds: f64 = at.and_then(|a| a.split(' ').next()?.parse().ok()).unwrap_or(99.0);
+        assert!(seconds < 0.1, "{stopped}\n{}", out.stdout);
+        let replay: Value =
+            serde_json::from_str(&std::fs::read_to_string(&replay).unwrap()).unwrap();
+        let blue = mind(&replay, "blue");
+        assert_eq!(blue.last().unwrap().1["kind"], "fault", "a faulted strategy thinks no more");
+        let yellow = mind(&replay, "yellow");
+        assert!(first(&yellow, "belief_added", "belief", "near_wall") > blue.last().unwrap().0);
+    }
 }
 
 #[test]

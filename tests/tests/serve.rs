@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 
 use profeta_host::sandbox::{ComponentCache, Limits, Runtime};
 use profeta_host::serve::{Output, serve};
-use profeta_tests::{component, profeta, root, scenario};
+use profeta_tests::{component, profeta, root, scenario, search_component};
 
 /// How long any one expected answer may take before the test fails. Generous: a `load`
 /// compiles a component with Cranelift, which on a cold cache and a loaded 2-core machine has
@@ -297,7 +297,7 @@ fn a_match_reports_its_actions_then_ends() {
 fn a_runaway_search_faults_and_the_next_strategy_plays() {
     let temp = TempDir::new("runaway");
     let mut server = Server::start(&temp.0, None);
-    server.expect(&format!("load search {}", path(&component("hostile-search"))), "ok load ");
+    server.expect(&format!("load search {}", path(&search_component("search"))), "ok load ");
     server.expect(&format!("load corn {}", path(&component("figure6"))), "ok load corn ");
     // Two terms of 2^60 nodes unified: the default work quota stops it in its first cycle.
     let (actions, summary) = server.play("search", &scenario("hostile", "search-same.json"));

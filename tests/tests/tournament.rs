@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use profeta_tests::{Outcome, component, profeta};
+use profeta_tests::{Outcome, component, profeta, search_component};
 use serde_json::Value;
 
 /// A scratch directory for one test's files.
@@ -166,27 +166,42 @@ fn a_strategy_that_faults_stops_but_its_matches_count() {
 }
 
 #[test]
-fn a_runaway_search_faults_in_every_match_at_the_same_place() {
+fn runaway_searches_fault_in_every_match_and_the_tournament_goes_on() {
     let json = scratch("runaway").join("results.json");
-    let extra = ["--configs", "1:1", "--steps", "50", "--limit", "work-per-cycle=1000000"];
-    let out = tournament(&["hostile-search", "idle"], &json, &extra);
+    let runaways = ["match_same", "match_deep", "match_nest", "match_double"];
+    let mut args = vec!["tournament".to_string()];
+    args.extend(runaways.iter().map(|r| search_component(r).display().to_string()));
+    args.push(component("corn2010").display().to_string());
+    let limits = ["work-per-cycle=1000000", "rule-depth=1000", "term-depth=20", "term-nodes=1000"];
+    limits.iter().for_each(|l| args.extend(["--limit".to_string(), l.to_string()]));
+    args.extend(["--configs", "1:1", "--steps", "2600", "--json"].map(String::from));
+    args.push(json.display().to_string());
+    let out = profeta(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert_eq!(out.code, 1, "{}", out.stderr);
     let results = read(&json);
     let matches = results["matches"].as_array().unwrap();
-    assert_eq!(matches.len(), 2, "both sides");
+    assert_eq!(matches.len(), 20, "5 strategies, every pair on both sides");
+    let causes = [
+        ("match_same", "1000000 units of work in one cycle"),
+        ("match_deep", "1000 rule calls nested"),
+        ("match_nest", "20 levels of nesting in one term"),
+        ("match_double", "1000 nodes in one term"),
+    ];
     for m in matches {
-        let side = if m["blue"] == "hostile_search" { "blue" } else { "yellow" };
-        let fault = &m["faults"][side];
-        let message = fault["message"].as_str().unwrap();
-        assert!(
-            message.starts_with(
-                "strategy `hostile_search` exceeded its limit of 1000000 units of work in one \
-                 cycle (1000003 in the context of `+!same :"
-            ),
-            "{m}"
-        );
-        assert_eq!(fault["at_ms"], 0, "at its first perception: {m}");
+        for side in ["blue", "yellow"] {
+            let fault = &m["faults"][side];
+            match causes.iter().find(|(name, _)| m[side] == *name) {
+                Some((name, cause)) => {
+                    let message = fault["message"].as_str().unwrap_or_default();
+                    let expected = format!("strategy `{name}` exceeded its limit of {cause}");
+                    assert!(message.starts_with(&expected), "{m}");
+                }
+                None => assert!(fault.is_null(), "corn2010 plays on: {m}"),
+            }
+        }
     }
+    let corn = matches.iter().filter(|m| grams_of(m, "corn2010") > 0).count();
+    assert_eq!(corn, 8, "corn2010 scores in each of its matches");
 }
 
 #[test]

@@ -24,6 +24,13 @@ b(1). b(2). b(3). b(4). b(5). b(6). b(7). b(8). b(9). b(10).
     <- .print(never).
 +!cross <- .print(none).
 
+// `deep(N)`: a rule of 12 literals that calls itself N deep. At 999 it runs (a solver that
+// recursed natively once a literal would have overflowed the host's stack); at a million it
+// goes past the rule-depth quota.
+r(0).
+r(N) :- N > 0 & M = N - 1 & M >= 0 & M < N & true & true & true & true & true & true & true & r(M).
++!deep(N) : r(N) <- .print(deep(N)).
+
 // `descend`: a rule that calls itself forever, one level deeper each time.
 down(N) :- down(N + 1).
 +!descend : down(0) <- .print(never).
@@ -33,6 +40,3 @@ down(N) :- down(N + 1).
 
 // `double`: a list and a string that double at each step.
 +!double(L, S) <- .concat(L, L, L2); .concat(S, S, S2); !double(L2, S2).
-
-// In a match (where the robot's pose is perceived), `same` at the first perception.
-+pose(_, _, _) : not searched <- +searched; !same.

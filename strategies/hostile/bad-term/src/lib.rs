@@ -6,8 +6,8 @@
 //! - goal `huge_var` runs `query_huge_var`: queries `p(V)` with variable number 4294967295
 //!   (which must not size anything in the host) and 10,000 queries on names no belief has
 //!   (which must not grow the host's name table), then succeeds;
-//! - goal `big_atom` runs `send_big_atom`: a belief whose atom is 2 MiB long, over the
-//!   `term-bytes` limit;
+//! - goal `big_atom` runs `send_big_atom`: a belief whose atom is 16 MiB long, over the
+//!   `term-bytes` limit, sent again and again;
 //! - goal `many_atoms` runs `query_many_atoms`: 200 queries, each with an atom of 512 KiB,
 //!   within `term-bytes`, which together cost more host work than a call may spend.
 //!
@@ -68,7 +68,11 @@ fn send(id: u32, _args: Vec<Term>) -> Result<(), String> {
         }
         4 => {
             let p = Node::Compound(Functor { name: "p".into(), arity: 1 });
-            vec![p, Node::Atom("a".repeat(2 << 20))]
+            let term = [p, Node::Atom("a".repeat(16 << 20))];
+            for _ in 0..1000 {
+                knowledge::add_belief(&term);
+            }
+            return Ok(());
         }
         5 => {
             let p = || Node::Compound(Functor { name: "p".into(), arity: 1 });

@@ -9,15 +9,38 @@
 //! - `descend`: a rule calling itself forever: stopped by `rule-depth`;
 //! - `nest`: a goal whose argument grows a level each time: stopped by `term-depth`;
 //! - `double`: a list and a string doubled at each step: stopped by `term-nodes`, or
-//!   `term-bytes` when the nodes allowed are many.
+//!   `term-bytes` when the nodes allowed are many;
 //!
-//! The scenario picks the goal (`strategies/hostile/scenarios/search-*.json`); in a match, the
-//! first perception of the robot's pose starts `same`. The host must stop each with a fault
-//! naming the quota and the plan, at the same cycle in every run.
+//! - `deep(N)`: a rule of 12 literals calling itself N deep: it runs at 999, and a million
+//!   goes past `rule-depth`.
+//!
+//! Each is a component of its own, an example of this crate: `search` runs the goal a
+//! scenario posts (`strategies/hostile/scenarios/search-*.json`); `match_same`, `match_deep`,
+//! `match_nest` and `match_double` start with one, for a match or a tournament, which post no
+//! goal. The host must stop each with a fault naming the quota and the plan, at the same
+//! cycle in every run, and go on.
 
-/// The program of `search.asl`.
-pub fn strategy() -> profeta_sdk::Strategy {
+use profeta_sdk::Strategy;
+
+/// The program of `search.asl`, whose goals come from outside.
+pub fn strategy() -> Strategy {
     profeta_sdk::include_asl!("search.asl")
 }
 
-profeta_sdk::export_strategy!(strategy);
+/// The program of `search.asl` with `!goal.` as its initial goal.
+pub fn starting_with(goal: &str) -> Strategy {
+    let source = format!("{}\n!{goal}.\n", include_str!("../search.asl"));
+    let agent = profeta_sdk::syntax::parse_agent(&source).expect("search.asl parses");
+    Strategy::from_agent(agent)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_starting_goal_is_the_program_and_one_goal_more() {
+        let plain = super::strategy().compile().program;
+        let started = super::starting_with("deep(1000000)").compile().program;
+        assert_eq!((plain.plans.len(), plain.goals.len()), (started.plans.len(), 0));
+        assert_eq!(started.goals.len(), 1);
+    }
+}
