@@ -1,12 +1,13 @@
-//! The engine alone on the six reference programs: operations per second at the programs'
-//! own sizes, each program timed by its own `.nano_time` as in `../shared/bench`. The
-//! baseline, measured in the same run, is the same program at a tenth of the size: the ratio
-//! shows how flat the cost per operation stays as a run grows.
+//! The engine alone on the benchmark programs: operations per second at the programs' own
+//! sizes, each program timed by its own `.nano_time` as in `../shared/bench`. The baseline,
+//! measured in the same run, is the same program at a tenth of the size: the ratio shows how
+//! flat the cost per operation stays as a run grows. `trace x` is the cost of the detailed
+//! trace (what a match records), the same program's time with it on over its time with it off.
 //!
 //! `cargo bench -p profeta-bench --bench engine [-- NAME... ] [--size N]`
 
 use profeta_bench::counting::{self, Counting};
-use profeta_bench::{ALL, Bench, run_engine};
+use profeta_bench::{ALL, Bench, run_engine_traced};
 
 /// Counts allocations, to show how many a unit of work costs.
 #[global_allocator]
@@ -20,29 +21,33 @@ fn main() {
         .filter(|b| names.is_empty() || names.contains(&b.name.to_string()))
         .collect();
     println!(
-        "{:<11} {:>11} {:>16} {:>14} {:>16} {:>7} {:>10}",
-        "program", "work", "unit", "ops/s", "ops/s at 1/10", "ratio", "allocs/op"
+        "{:<14} {:>11} {:>16} {:>14} {:>16} {:>7} {:>10} {:>8}",
+        "program", "work", "unit", "ops/s", "ops/s at 1/10", "ratio", "allocs/op", "trace x"
     );
     for bench in chosen {
         let size = size.unwrap_or(bench.default_size);
         let small = (size / 10).max(1);
-        let (base, _) = measure(&bench, small);
-        let (rate, allocs) = measure(&bench, size);
+        let (base, _) = measure(&bench, small, false);
+        let (rate, allocs) = measure(&bench, size, false);
+        let (traced, _) = measure(&bench, size, true);
         let work = bench.work(size);
         println!(
-            "{:<11} {work:>11} {:>16} {rate:>14.0} {base:>16.0} {:>6.2}x {allocs:>10.1}",
+            "{:<14} {work:>11} {:>16} {rate:>14.0} {base:>16.0} {:>6.2}x {allocs:>10.1} {:>7.2}x",
             bench.name,
             bench.unit,
-            rate / base
+            rate / base,
+            rate / traced
         );
     }
 }
 
-/// Runs `bench` at `size` and returns its operations per second and allocations per
-/// operation (the whole run's, setup included), after checking its answer.
-fn measure(bench: &Bench, size: u64) -> (f64, f64) {
+/// Runs `bench` at `size` (with the detailed trace if `traced`) and returns its operations per
+/// second and allocations per operation (the whole run's, setup included), after checking its
+/// answer.
+fn measure(bench: &Bench, size: u64, traced: bool) -> (f64, f64) {
     let before = counting::allocations();
-    let run = run_engine(&bench.source(size), u64::MAX).expect("the program runs");
+    let source = bench.source(size);
+    let run = run_engine_traced(&source, u64::MAX, traced).expect("the program runs");
     let allocs = (counting::allocations() - before) as f64 / bench.work(size) as f64;
     assert_eq!(run.done(), Some(bench.expected_done(size).as_str()), "{} at {size}", bench.name);
     let ns = run.elapsed_ns.expect("the program prints elapsed_ns") as f64;

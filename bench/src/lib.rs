@@ -290,9 +290,16 @@ impl Environment for Alone {
 ///
 /// Timing uses the wall clock: this measures the engine, it decides nothing a robot does.
 pub fn run_engine(source: &str, max_cycles: u64) -> Result<Run, String> {
+    run_engine_traced(source, max_cycles, false)
+}
+
+/// [`run_engine`], with the detailed trace (events, plans, intentions, belief changes: what a
+/// match records for its replay) on or off. With it on, the trace is taken, and so
+/// formatted, after every cycle, as a match does.
+pub fn run_engine_traced(source: &str, max_cycles: u64, detailed: bool) -> Result<Run, String> {
     let program = profeta_syntax::parse_agent(source).map_err(|e| e.message)?;
     let mut agent = Agent::new(&program).map_err(|e| e.to_string())?;
-    agent.set_detailed_trace(false);
+    agent.set_detailed_trace(detailed);
     let mut printed = Vec::new();
     let mut env = Alone(Instant::now());
     for _ in 0..max_cycles {

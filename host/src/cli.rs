@@ -306,6 +306,7 @@ pub fn main(
             let mut settings = crate::arena::Settings::new(config);
             (settings.seed, settings.noise_mm, settings.cycles_per_step) =
                 (seed, noise, cycles_per_step);
+            settings.replay = replay.is_some() || html.is_some();
             let files = crate::matches::Files { blue, yellow, replay, html };
             crate::matches::match_command(&files, &settings, &limits_with(&limits), out)
         }

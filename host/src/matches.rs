@@ -47,11 +47,12 @@ pub fn match_command(
     let names = [blue.guest.name(), yellow.guest.name()];
     let text = summary(&outcomes, names, settings);
     write!(out, "{text}").map_err(|e| e.to_string())?;
-    if let Some(path) = &files.replay {
-        write(path, &outcomes.replay.to_json())?;
+    let replay = outcomes.replay.as_ref();
+    if let (Some(path), Some(replay)) = (&files.replay, replay) {
+        write(path, &replay.to_json())?;
     }
-    if let Some(path) = &files.html {
-        write(path, &outcomes.replay.to_html())?;
+    if let (Some(path), Some(replay)) = (&files.html, replay) {
+        write(path, &replay.to_html())?;
     }
     Ok(if outcomes.faults.iter().any(Option::is_some) { FAULT } else { OK })
 }

@@ -238,7 +238,10 @@ impl Server {
         let started = Instant::now();
         let config = rest.first().copied().unwrap_or("1:1");
         let mut settings = match config.parse() {
-            Ok(config) => crate::arena::Settings::new(config),
+            // Only the score and the faults are reported: no replay to record.
+            Ok(config) => {
+                crate::arena::Settings { replay: false, ..crate::arena::Settings::new(config) }
+            }
             Err(e) => return self.say(&format!("error match: {e}")),
         };
         if let Some(seed) = rest.get(1) {

@@ -49,6 +49,14 @@ fn main() {
         score = outcomes.scores;
         pairs.pop();
     });
+    let mut pairs: Vec<_> = (0..3).map(|_| (load(blue), load(yellow))).collect();
+    let bare = best(3, || {
+        let (b, y) = pairs.last_mut().expect("a fresh pair");
+        let settings = Settings { replay: false, ..Settings::new(config) };
+        let outcomes = arena::play(b, y, &settings).expect("plays");
+        assert_eq!(outcomes.scores, score, "the same match, with or without its replay");
+        pairs.pop();
+    });
     let real = Duration::from_millis(u64::from(MATCH_MS));
     let faster = |d: Duration| real.as_secs_f64() / d.as_secs_f64();
 
@@ -65,4 +73,5 @@ fn main() {
     };
     row("table alone (physics, no strategies)", table);
     row("match: two strategies, replay recorded", full);
+    row("match: two strategies, no replay (as a tournament plays)", bare);
 }

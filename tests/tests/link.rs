@@ -28,7 +28,7 @@ fn direct(runtime: &Runtime, blue: &str, config: &str) -> Vec<Vec<MindEvent>> {
     let (mut b, mut y) = (enter(runtime, blue, Team::Blue), enter(runtime, "idle", Team::Yellow));
     let outcomes = arena::play(&mut b, &mut y, &settings).unwrap();
     let mut minds = vec![Vec::new(); STEPS as usize];
-    for step in outcomes.replay.steps {
+    for step in outcomes.replay.expect("a replay").steps {
         for robot in step.robots.into_iter().filter(|r| r.team == "blue") {
             minds[step.step as usize] = robot.mind;
         }

@@ -186,6 +186,8 @@ struct Group {
     /// The next place at the front (`+b`) and at the back (`+>b`).
     front: Place,
     back: Place,
+    /// Changes made to the group: a belief in or out, annotations changed.
+    revision: u64,
 }
 
 /// The beliefs under one index key, by place, each a handle to the group's own (so a lookup
@@ -299,7 +301,8 @@ impl Group {
     fn new() -> Group {
         let (beliefs, places, by_first) = Default::default();
         let beliefs = ByPlace::Few(beliefs);
-        Group { beliefs, places, by_first, indexed: false, unkeyed: 0, front: -1, back: 0 }
+        let (indexed, unkeyed, front, back, revision) = (false, 0, -1, 0, 0);
+        Group { beliefs, places, by_first, indexed, unkeyed, front, back, revision }
     }
 
     fn place_of(&self, term: &Term) -> Option<Place> {
@@ -321,6 +324,7 @@ impl Group {
     }
 
     fn insert_at(&mut self, place: Place, belief: Belief) {
+        self.revision += 1;
         let belief = Arc::new(belief);
         if self.indexed {
             self.index(place, &belief);
@@ -347,6 +351,7 @@ impl Group {
     }
 
     fn remove(&mut self, place: Place) -> Belief {
+        self.revision += 1;
         let belief = self.beliefs.remove(place).expect("a held place");
         if self.indexed {
             unindex_place(&mut self.places, term_hash(&belief.term), place);
@@ -383,6 +388,12 @@ impl BeliefBase {
     /// The number of the group of signature `sig`, if there is one.
     fn group_of(&self, (functor, arity): Signature) -> Option<usize> {
         self.index.get(functor, &arity).copied()
+    }
+
+    /// How many changes the beliefs of signature `sig` have seen (beliefs added, removed or
+    /// annotated): the same number means the same beliefs. 0 while there have been none.
+    pub fn revision(&self, sig: Signature) -> u64 {
+        self.group_of(sig).map_or(0, |g| self.groups[g].revision)
     }
 
     /// Adds a ground belief; false (and no change) if it is already held.
@@ -560,6 +571,9 @@ impl BeliefBase {
         if group.indexed || few.iter().skip(1).any(|(_, b)| is_new(b)) {
             return None;
         }
+        // Counted whether or not the slot is then given: a revision only has to change when
+        // the beliefs do.
+        group.revision += 1;
         few.first_mut().and_then(|(_, b)| Arc::get_mut(b))
     }
 

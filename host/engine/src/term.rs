@@ -1007,6 +1007,55 @@ fn write_atom(out: &mut String, name: &str) {
     }
 }
 
+/// Appends `i` in decimal, without the formatting machinery (traces print many numbers).
+fn write_int(out: &mut String, i: i64) {
+    let mut digits = [0u8; 20];
+    let mut at = digits.len();
+    let mut n = i.unsigned_abs();
+    loop {
+        at -= 1;
+        digits[at] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    if i < 0 {
+        out.push('-');
+    }
+    out.push_str(std::str::from_utf8(&digits[at..]).expect("ASCII digits"));
+}
+
+/// Whether `name` as a functor prints as `name(args)`: not an operator, a negation or a
+/// trigger in braces.
+fn plain_functor(name: &str, arity: usize) -> bool {
+    match arity {
+        1 => name != "-" && name != "not" && syntax::trigger_functor(name).is_none(),
+        2 => !INFIX.contains(&name),
+        _ => true,
+    }
+}
+
+/// Appends the formula `functor(args)` as [`write_term`] prints it, without building it.
+pub(crate) fn write_formula(out: &mut String, functor: Sym, args: &[Term], symbols: &Symbols) {
+    let name = symbols.name(functor);
+    if args.is_empty() {
+        return write_atom(out, name);
+    }
+    if !plain_functor(name, args.len()) {
+        return write_term(out, &Term::compound(functor, args.iter().cloned().collect()), symbols);
+    }
+    write_atom(out, name);
+    out.push('(');
+    for (i, arg) in args.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        write_term(out, arg, symbols);
+    }
+    out.push(')');
+}
+
 /// Appends `term` in AgentSpeak syntax, as `profeta_syntax` prints it (Jason's style), with
 /// an explicit stack.
 pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
@@ -1016,7 +1065,13 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
         Text(&'static str),
         Owned(String),
     }
-    let mut todo = vec![Task::Term(term, false)];
+    // Constants, the arguments of most formulas a trace shows, need no stack.
+    match term {
+        Term::Atom(a) => return write_atom(out, symbols.name(*a)),
+        Term::Int(i) => return write_int(out, *i),
+        _ => {}
+    }
+    let mut todo: smallvec::SmallVec<[Task<'_>; 16]> = smallvec::smallvec![Task::Term(term, false)];
     while let Some(task) = todo.pop() {
         let (t, nested) = match task {
             Task::Text(s) => {
@@ -1031,9 +1086,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
         };
         match t {
             Term::Atom(a) => write_atom(out, symbols.name(*a)),
-            Term::Int(i) => {
-                let _ = write!(out, "{i}");
-            }
+            Term::Int(i) => write_int(out, *i),
             Term::Float(x) => {
                 let _ = write!(out, "{x:?}");
             }

@@ -410,26 +410,25 @@ pub struct ElementId(pub u8);
 /// Number of field elements: 18 ears, 14 tomatoes, 12 oranges.
 pub const ELEMENT_COUNT: usize = CORN_POINTS.len() + TOMATO_POINTS.len() + ORANGE_POSITIONS.len();
 
+/// Every element's name, by id: written out, since perception and the replay name elements
+/// at every step.
+const ELEMENT_NAMES: [&str; ELEMENT_COUNT] = [
+    "c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", "c11", "c12", "c13", "c14",
+    "c15", "c16", "c17", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "t7", "t8", "t9", "t10", "t11",
+    "t12", "t13", "o0", "o1", "o2", "o3", "o4", "o5", "o6", "o7", "o8", "o9", "o10", "o11",
+];
+
 impl ElementId {
     /// A short stable name: `c0`..`c17` for ears, `t0`..`t13` for tomatoes, `o0`..`o11` for
     /// oranges (what a strategy's beliefs can use).
-    pub fn name(self) -> String {
-        let n = usize::from(self.0);
-        let corn = CORN_POINTS.len();
-        let tomatoes = corn + TOMATO_POINTS.len();
-        if n < corn {
-            format!("c{n}")
-        } else if n < tomatoes {
-            format!("t{}", n - corn)
-        } else {
-            format!("o{}", n - tomatoes)
-        }
+    pub fn name(self) -> &'static str {
+        ELEMENT_NAMES[usize::from(self.0)]
     }
 }
 
 impl fmt::Display for ElementId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.name())
+        f.write_str(self.name())
     }
 }
 

@@ -54,6 +54,11 @@ fn the_elements_sit_where_the_grid_says() {
     assert_eq!(ElementId(0).name(), "c0");
     assert_eq!(ElementId(18).name(), "t0");
     assert_eq!(ElementId(43).name(), "o11");
+    let names: Vec<String> = (0..ELEMENT_COUNT as u8).map(|i| ElementId(i).name().into()).collect();
+    let numbered = |prefix: &'static str, n: usize| (0..n).map(move |i| format!("{prefix}{i}"));
+    let expected: Vec<String> =
+        numbered("c", 18).chain(numbered("t", 14)).chain(numbered("o", 12)).collect();
+    assert_eq!(names, expected);
     for e in &elements {
         let m = field::mirror_element(e.id);
         assert_eq!(elements[usize::from(m.0)].position, mirror_point(&e.position), "{}", e.id);

@@ -69,7 +69,11 @@ pub fn readings(sensors: &Sensors, score: u32, frame: OwnFrame) -> Readings {
         position,
         heading,
         seen: (seen.into_iter())
-            .map(|(id, e)| Sighting { kind: e.kind, name: id.name(), at: frame.point(e.position) })
+            .map(|(id, e)| Sighting {
+                kind: e.kind,
+                name: id.name().to_string(),
+                at: frame.point(e.position),
+            })
             .collect(),
         opponent: sensors.opponent.map(|o| frame.point(o)),
         contact: sensors.contact,
@@ -221,7 +225,7 @@ mod tests {
         assert_eq!(r.seen.len(), 1);
         assert_eq!(
             (r.seen[0].name.as_str(), r.seen[0].at),
-            (mirrored.as_str(), Point2::new(2400.0, 128.0))
+            (mirrored, Point2::new(2400.0, 128.0))
         );
         assert_eq!((r.tank, r.score, r.time_left_ms, r.contact), (2, 400, 88_500, true));
         let blue = readings(&sensors, 0, OwnFrame::of(Team::Blue));

@@ -43,6 +43,7 @@ pub fn drive(
         pending: BTreeMap::new(),
         fault: None,
         mind: Vec::new(),
+        perception: Default::default(),
     };
     let (mut minds, mut log) = (Vec::new(), Vec::new());
     for _ in 0..steps.min(MATCH_STEPS) {

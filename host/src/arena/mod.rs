@@ -85,16 +85,20 @@ pub struct Settings {
     pub cycles_per_step: u32,
     /// Steps to play (9000 for the full 90 s).
     pub steps: u32,
+    /// Whether to record the replay (the table after every step and each robot's mind). A
+    /// tournament keeps only scores and faults, and plays without one.
+    pub replay: bool,
     /// Set from another thread to end the match early, between two steps (`profeta serve`'s
     /// `stop`); the replay then ends there.
     pub stop: Option<Arc<AtomicBool>>,
 }
 
 impl Settings {
-    /// A full match on `config`: exact sensors, seed 0, 4 cycles per step.
+    /// A full match on `config`: exact sensors, seed 0, 4 cycles per step, replay recorded.
     pub fn new(config: FieldConfig) -> Settings {
         let steps = MATCH_STEPS;
-        Settings { config, seed: 0, noise_mm: None, cycles_per_step: 4, steps, stop: None }
+        let (seed, cycles_per_step) = (0, 4);
+        Settings { config, seed, noise_mm: None, cycles_per_step, steps, stop: None, replay: true }
     }
 
     fn table_options(&self) -> TableOptions {
@@ -115,8 +119,8 @@ pub struct Outcomes {
     pub scores: Scores,
     /// For each team (blue first), the fault that stopped its strategy, with the match time.
     pub faults: [Option<(u32, String)>; 2],
-    /// The replay.
-    pub replay: Replay,
+    /// The replay, if [`Settings::replay`] asked for one.
+    pub replay: Option<Replay>,
 }
 
 impl Outcomes {
@@ -136,6 +140,8 @@ struct Side<'a> {
     fault: Option<(u32, String)>,
     /// What happened in the mind during the current step.
     mind: Vec<MindEvent>,
+    /// What the robot perceived last, to bring its beliefs in line with the next reading.
+    perception: perception::Perception,
 }
 
 /// The seed of the WASI randomness for `team`'s strategy in a match with `seed` (see
@@ -158,7 +164,10 @@ pub fn play(
     let names = [blue.guest.name().to_string(), yellow.guest.name().to_string()];
     let header =
         record::header(&settings.config.to_string(), settings.seed, [&names[0], &names[1]]);
-    let mut writer = ReplayWriter::new(header).map_err(|e| e.to_string())?;
+    let mut writer = match settings.replay {
+        true => Some(ReplayWriter::new(header).map_err(|e| e.to_string())?),
+        false => None,
+    };
     let mut table = Table::with_options(settings.config, settings.table_options());
     let side = |contender, team| Side {
         contender,
@@ -166,12 +175,15 @@ pub fn play(
         pending: BTreeMap::new(),
         fault: None,
         mind: Vec::new(),
+        perception: Default::default(),
     };
     let mut sides = [side(blue, Team::Blue), side(yellow, Team::Yellow)];
     for side in &mut sides {
         // `.random` draws from the match seed too, a stream per side.
         let team = side.frame.team();
         side.contender.agent.seed(strategy_seed(settings.seed, team));
+        // How the agent reasons is traced only for the replay's mind log.
+        side.contender.agent.set_detailed_trace(settings.replay);
     }
     for _ in 0..settings.steps.min(MATCH_STEPS) {
         if settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed)) {
@@ -189,14 +201,16 @@ pub fn play(
             think(side, &mut robot, &report, moment, settings.cycles_per_step);
         }
         let report = table.step();
-        let snapshot = table.snapshot();
         let [b, y] = &mut sides;
         let minds = [std::mem::take(&mut b.mind), std::mem::take(&mut y.mind)];
-        let agents = [&b.contender.agent, &y.contender.agent];
-        record::step(&mut writer, agents, minds, &snapshot, &report.scored)?;
+        if let Some(writer) = &mut writer {
+            let agents = [&b.contender.agent, &y.contender.agent];
+            record::step(writer, agents, minds, &table.snapshot(), &report.scored)?;
+        }
     }
     let [b, y] = sides;
-    Ok(Outcomes { scores: table.scores(), faults: [b.fault, y.fault], replay: writer.finish() })
+    let replay = writer.map(ReplayWriter::finish);
+    Ok(Outcomes { scores: table.scores(), faults: [b.fault, y.fault], replay })
 }
 
 /// What a side knows of the match at its turn, beside its robot's report.
@@ -240,7 +254,7 @@ fn think(
         }
         let reading = perception::Reading { sensors: &report.sensors, score, signals };
         let now = perception::beliefs(&reading, side.frame, &mut agent.knowledge.symbols);
-        perception::update(agent, &now);
+        side.perception.update(agent, &now);
         // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.
         let nanos = i64::from(time_ms) * 1_000_000;
         agent.set_clock(profeta_engine::Clock { ms: u64::from(time_ms), nanos });

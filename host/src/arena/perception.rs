@@ -56,7 +56,7 @@ pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) ->
     seen.sort_by_key(|(id, _)| *id);
     for (id, e) in seen {
         let p = frame.point(e.position);
-        let (kind, name) = (symbols.intern(e.kind.name()), symbols.intern(&id.name()));
+        let (kind, name) = (symbols.intern(e.kind.name()), symbols.intern(id.name()));
         put("seen", vec![Term::Atom(kind), Term::Atom(name), mm(p.x), mm(p.y)], symbols);
     }
     if let Some(o) = s.opponent {
@@ -90,15 +90,38 @@ fn whole_degrees(degrees: f64) -> i64 {
 /// Brings `agent`'s perception beliefs in line with `now`: for each perception functor,
 /// beliefs not perceived any more go first, then new ones are added (each raising its event).
 pub fn update(agent: &mut Agent, now: &[Term]) {
-    for (name, arity) in PERCEPTS {
-        let f = agent.knowledge.symbols.intern(name);
-        let held = agent.knowledge.query_all(&pattern(f, arity));
-        let perceived: Vec<&Term> = now.iter().filter(|t| is(t, f, arity)).collect();
-        for old in held.iter().filter(|b| !perceived.contains(b)) {
-            agent.forget(old);
-        }
-        for new in perceived.into_iter().filter(|p| !held.contains(p)) {
-            agent.perceive(new.clone());
+    Perception::default().update(agent, now);
+}
+
+/// [`update`] step after step for one agent, skipping the perception functors nothing has
+/// changed for: what the sensors say of them is what they said last time, and their beliefs
+/// are as the last update left them (the belief base's revision of the signature says so).
+/// Most readings of a robot that moves change its pose alone.
+#[derive(Default)]
+pub struct Perception {
+    /// For each of [`PERCEPTS`], what was perceived and the revision its beliefs were left at.
+    last: Vec<(Vec<Term>, u64)>,
+}
+
+impl Perception {
+    /// Brings `agent`'s perception beliefs in line with `now`, as [`update`] does.
+    pub fn update(&mut self, agent: &mut Agent, now: &[Term]) {
+        self.last.resize_with(PERCEPTS.len(), || (Vec::new(), u64::MAX));
+        for ((name, arity), last) in PERCEPTS.into_iter().zip(&mut self.last) {
+            let f = agent.knowledge.symbols.intern(name);
+            let sig = (f, arity as u32);
+            let perceived: Vec<Term> = now.iter().filter(|t| is(t, f, arity)).cloned().collect();
+            if last.1 == agent.knowledge.beliefs.revision(sig) && last.0 == perceived {
+                continue;
+            }
+            let held = agent.knowledge.query_all(&pattern(f, arity));
+            for old in held.iter().filter(|b| !perceived.contains(b)) {
+                agent.forget(old);
+            }
+            for new in perceived.iter().filter(|p| !held.contains(p)) {
+                agent.perceive(new.clone());
+            }
+            *last = (perceived, agent.knowledge.beliefs.revision(sig));
         }
     }
 }
@@ -213,5 +236,43 @@ mod tests {
         update(&mut agent, &now);
         let trace: Vec<String> = agent.take_trace().iter().map(|t| format!("{t:?}")).collect();
         assert_eq!(trace, [r#"BeliefRemoved("blocked")"#]);
+    }
+
+    /// Step after step, [`Perception`] leaves the beliefs [`update`] would, though it skips
+    /// the readings nothing changed for: a percept a plan took away comes back, and a belief
+    /// of a perception functor that a plan added goes, at the next reading.
+    #[test]
+    fn skipping_unchanged_readings_changes_nothing() {
+        let frame = OwnFrame::of(Team::Blue);
+        let (mut once, mut kept) = (empty_agent(), empty_agent());
+        let mut perception = Perception::default();
+        let readings = [sensors(250.0, 0.0), sensors(250.0, 0.0), sensors(400.0, 0.0)];
+        for (i, s) in readings.iter().chain(&readings).enumerate() {
+            for (agent, skipping) in [(&mut once, false), (&mut kept, true)] {
+                let reading = Reading { sensors: s, score: 0, signals: Signals::default() };
+                let now = beliefs(&reading, frame, &mut agent.knowledge.symbols);
+                match skipping {
+                    false => update(agent, &now),
+                    true => perception.update(agent, &now),
+                }
+                // What a plan might do between readings.
+                let symbols = &mut agent.knowledge.symbols;
+                let (tank, stray) = (
+                    Term::structure(symbols.intern("tank"), vec![Term::Int(1)]),
+                    Term::structure(symbols.intern("score"), vec![Term::Int(7)]),
+                );
+                match i {
+                    1 => agent.forget(&tank),
+                    4 => agent.perceive(stray),
+                    _ => {}
+                }
+            }
+            let (a, b) = (shown(&once), shown(&kept));
+            assert_eq!(a, b, "after reading {i}");
+            let (a, b) = (once.take_trace(), kept.take_trace());
+            assert_eq!(format!("{a:?}"), format!("{b:?}"), "after reading {i}");
+        }
+        assert!(shown(&kept).contains(&"tank(1)".to_string()), "the tank is perceived again");
+        assert!(!shown(&kept).contains(&"score(7)".to_string()), "not perceived: gone");
     }
 }

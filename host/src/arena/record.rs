@@ -28,7 +28,7 @@ pub fn header(config: &str, seed: u64, names: [&str; 2]) -> replay::Header {
     let elements = field::elements(config.parse().expect("a checked configuration"))
         .into_iter()
         .map(|e| replay::ElementInfo {
-            id: e.id.name(),
+            id: e.id.name().to_string(),
             kind: kind(e.kind),
             radius: e.kind.radius(),
         })
@@ -160,7 +160,7 @@ pub fn elements(snapshot: &Snapshot) -> Vec<replay::ElementState> {
                     (c.x, c.y, replay::Place::InBin(team.name().to_string()))
                 }
             };
-            replay::ElementState { id: e.id.name(), x, y, place }
+            replay::ElementState { id: e.id.name().to_string(), x, y, place }
         })
         .collect()
 }

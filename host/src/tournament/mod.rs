@@ -60,6 +60,7 @@ impl Rules {
         settings.noise_mm = self.noise_mm;
         settings.cycles_per_step = self.cycles_per_step;
         settings.steps = self.steps;
+        settings.replay = false;
         settings
     }
 }

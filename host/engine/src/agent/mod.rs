@@ -101,6 +101,8 @@ pub struct Agent {
     next_id: u64,
     cycles: u64,
     trace: Vec<Record>,
+    /// The last event the trace put into words (see [`trace::LastEvent`]).
+    last_event: trace::LastEvent,
     /// Set by `.stopMAS`: the agent does nothing more.
     stopped: bool,
     clock: Clock,
@@ -167,6 +169,7 @@ impl Agent {
             next_id: 1,
             cycles: 0,
             trace: Vec::new(),
+            last_event: Default::default(),
             stopped: false,
             clock: Clock::default(),
             random: 0,

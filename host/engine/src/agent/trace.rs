@@ -40,20 +40,50 @@ pub(super) fn show_event(
     args: &[Term],
 ) -> String {
     let trigger = syntax::Trigger { op, kind, atom: syntax::Term::Int(0) };
-    let mut out = trigger.prefix().to_string();
-    let atom = Term::compound(functor, args.iter().cloned().collect());
-    crate::term::write_term(&mut out, &atom, symbols);
+    let mut out = String::with_capacity(32);
+    out.push_str(trigger.prefix());
+    crate::term::write_formula(&mut out, functor, args, symbols);
     out
 }
 
+/// The last event put into words, and its words: the plan selected for an event is most
+/// often traced right after the event itself, and shown with the same words.
+#[derive(Debug, Default)]
+pub(super) struct LastEvent {
+    event: Option<(TriggerOp, TriggerKind, Sym, Args)>,
+    shown: String,
+}
+
+impl LastEvent {
+    /// The words for an event, from the last one's if it is the same.
+    fn show(
+        &mut self,
+        symbols: &Symbols,
+        op: TriggerOp,
+        kind: TriggerKind,
+        functor: Sym,
+        args: Args,
+    ) -> String {
+        let same = self
+            .event
+            .as_ref()
+            .is_some_and(|(o, k, f, a)| (*o, *k, *f) == (op, kind, functor) && a[..] == args[..]);
+        if !same {
+            self.shown = show_event(symbols, op, kind, functor, &args);
+            self.event = Some((op, kind, functor, args));
+        }
+        self.shown.clone()
+    }
+}
+
 impl Record {
-    fn format(self, symbols: &Symbols) -> Trace {
+    fn format(self, symbols: &Symbols, last: &mut LastEvent) -> Trace {
         match self {
             Record::Event { op, kind, functor, args } => {
-                Trace::Event(show_event(symbols, op, kind, functor, &args))
+                Trace::Event(last.show(symbols, op, kind, functor, args))
             }
             Record::PlanSelected { op, kind, functor, args, plan, intention } => {
-                let event = show_event(symbols, op, kind, functor, &args);
+                let event = last.show(symbols, op, kind, functor, args);
                 Trace::PlanSelected { event, plan: plan as usize, intention }
             }
             Record::Belief { op, belief } => {
@@ -85,9 +115,13 @@ impl Agent {
 
     /// Takes what happened since the last call, in words.
     pub fn take_trace(&mut self) -> Vec<Trace> {
-        let records = std::mem::take(&mut self.trace);
+        // The records' buffer stays, for the next cycle's.
         let symbols = &self.knowledge.symbols;
-        records.into_iter().map(|r| r.format(symbols)).collect()
+        let mut shown = Vec::with_capacity(self.trace.len());
+        for record in self.trace.drain(..) {
+            shown.push(record.format(symbols, &mut self.last_event));
+        }
+        shown
     }
 
     /// Whether anything happened since the last [`Agent::take_trace`] (most cycles of an
