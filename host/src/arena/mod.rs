@@ -253,7 +253,7 @@ fn think(
             agent.finish_action(ticket, result, &mut body)?;
         }
         let reading = perception::Reading { sensors: &report.sensors, score, signals };
-        let now = perception::beliefs(&reading, side.frame, &mut agent.knowledge.symbols);
+        let now = side.perception.beliefs(agent, &reading, side.frame);
         side.perception.update(agent, &now);
         // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.
         let nanos = i64::from(time_ms) * 1_000_000;

@@ -7,7 +7,7 @@
 
 use profeta_engine::{Agent, Sym, Symbols, Term};
 use profeta_link::Signals;
-use profeta_sim::Sensors;
+use profeta_sim::{ElementKind, Sensors};
 
 use super::frame::OwnFrame;
 
@@ -41,44 +41,76 @@ pub struct Reading<'a> {
 
 /// The perception beliefs for `reading`, seen in `frame`, in [`PERCEPTS`] order.
 pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) -> Vec<Term> {
-    let s = reading.sensors;
-    let mm = |v: f64| Term::Int(v.round() as i64);
-    let (at, degrees) = frame.pose(&s.pose);
-    let mut out = Vec::new();
-    let team = Term::Atom(symbols.intern(frame.team().name()));
-    let mut put = |name: &str, args: Vec<Term>, symbols: &mut Symbols| {
-        let f = symbols.intern(name);
-        out.push(if args.is_empty() { Term::Atom(f) } else { Term::structure(f, args) });
-    };
-    put("team", vec![team], symbols);
-    put("pose", vec![mm(at.x), mm(at.y), Term::Int(whole_degrees(degrees))], symbols);
-    let mut seen: Vec<_> = s.seen.iter().map(|e| (frame.element(e.element), e)).collect();
-    seen.sort_by_key(|(id, _)| *id);
-    for (id, e) in seen {
-        let p = frame.point(e.position);
-        let (kind, name) = (symbols.intern(e.kind.name()), symbols.intern(id.name()));
-        put("seen", vec![Term::Atom(kind), Term::Atom(name), mm(p.x), mm(p.y)], symbols);
+    Names::new(symbols).beliefs(reading, frame)
+}
+
+/// The names perception uses, interned once for an agent: at every step only numbers change.
+struct Names {
+    /// [`PERCEPTS`]' functors.
+    functors: [Sym; PERCEPTS.len()],
+    /// The teams' names.
+    teams: [Sym; 2],
+    /// The element kinds' names, in [`KINDS`] order.
+    kinds: [Sym; KINDS.len()],
+    /// Each element's name, by element id.
+    elements: Vec<Sym>,
+}
+
+/// The element kinds.
+const KINDS: [ElementKind; 4] =
+    [ElementKind::WhiteCorn, ElementKind::BlackCorn, ElementKind::Tomato, ElementKind::Orange];
+
+impl Names {
+    fn new(symbols: &mut Symbols) -> Names {
+        let functors = PERCEPTS.map(|(name, _)| symbols.intern(name));
+        let teams = profeta_sim::Team::ALL.map(|t| symbols.intern(t.name()));
+        let kinds = KINDS.map(|k| symbols.intern(k.name()));
+        let elements = (0..profeta_sim::field::ELEMENT_COUNT as u8)
+            .map(|i| symbols.intern(profeta_sim::ElementId(i).name()))
+            .collect();
+        Names { functors, teams, kinds, elements }
     }
-    if let Some(o) = s.opponent {
-        let o = frame.point(o);
-        put("opponent", vec![mm(o.x), mm(o.y)], symbols);
+
+    fn beliefs(&self, reading: &Reading<'_>, frame: OwnFrame) -> Vec<Term> {
+        let s = reading.sensors;
+        let mm = |v: f64| Term::Int(v.round() as i64);
+        let (at, degrees) = frame.pose(&s.pose);
+        let mut out = Vec::with_capacity(8 + s.seen.len());
+        let mut put = |percept: usize, args: Vec<Term>| {
+            let f = self.functors[percept];
+            out.push(if args.is_empty() { Term::Atom(f) } else { Term::structure(f, args) });
+        };
+        put(0, vec![Term::Atom(self.teams[frame.team().index()])]);
+        put(1, vec![mm(at.x), mm(at.y), Term::Int(whole_degrees(degrees))]);
+        let mut seen: Vec<_> = s.seen.iter().map(|e| (frame.element(e.element), e)).collect();
+        seen.sort_by_key(|(id, _)| *id);
+        for (id, e) in seen {
+            let p = frame.point(e.position);
+            let name = self.elements[usize::from(id.0)];
+            let kind = self.kinds[KINDS.iter().position(|k| *k == e.kind).expect("a kind")];
+            put(2, vec![Term::Atom(kind), Term::Atom(name), mm(p.x), mm(p.y)]);
+        }
+        if let Some(o) = s.opponent {
+            let o = frame.point(o);
+            put(3, vec![mm(o.x), mm(o.y)]);
+        }
+        if s.contact {
+            put(4, vec![]);
+        }
+        if s.blocked {
+            put(5, vec![]);
+        }
+        put(6, vec![Term::Int(s.tank.len() as i64)]);
+        put(7, vec![Term::Int(i64::from(reading.score))]);
+        put(8, vec![Term::Int(i64::from(s.time_left_ms.div_ceil(1000)))]);
+        if reading.signals.started {
+            put(9, vec![]);
+        }
+        if reading.signals.emergency_stop {
+            put(10, vec![]);
+        }
+        out
     }
-    if s.contact {
-        put("contact", vec![], symbols);
-    }
-    if s.blocked {
-        put("blocked", vec![], symbols);
-    }
-    put("tank", vec![Term::Int(s.tank.len() as i64)], symbols);
-    put("score", vec![Term::Int(i64::from(reading.score))], symbols);
-    put("time_left", vec![Term::Int(i64::from(s.time_left_ms.div_ceil(1000)))], symbols);
-    if reading.signals.started {
-        put("started", vec![], symbols);
-    }
-    if reading.signals.emergency_stop {
-        put("emergency_stop", vec![], symbols);
-    }
-    out
 }
 
 /// Degrees rounded into (-180, 180].
@@ -99,18 +131,36 @@ pub fn update(agent: &mut Agent, now: &[Term]) {
 /// Most readings of a robot that moves change its pose alone.
 #[derive(Default)]
 pub struct Perception {
+    /// The names, once the agent is known.
+    names: Option<Names>,
     /// For each of [`PERCEPTS`], what was perceived and the revision its beliefs were left at.
     last: Vec<(Vec<Term>, u64)>,
 }
 
 impl Perception {
-    /// Brings `agent`'s perception beliefs in line with `now`, as [`update`] does.
+    /// The perception beliefs for `reading`, as [`beliefs`] gives them.
+    pub fn beliefs(
+        &mut self,
+        agent: &mut Agent,
+        reading: &Reading<'_>,
+        frame: OwnFrame,
+    ) -> Vec<Term> {
+        let symbols = &mut agent.knowledge.symbols;
+        self.names.get_or_insert_with(|| Names::new(symbols)).beliefs(reading, frame)
+    }
+
+    /// Brings `agent`'s perception beliefs in line with `now` (in [`PERCEPTS`] order, as
+    /// [`beliefs`] gives them), as [`update`] does.
     pub fn update(&mut self, agent: &mut Agent, now: &[Term]) {
+        let symbols = &mut agent.knowledge.symbols;
+        let functors = self.names.get_or_insert_with(|| Names::new(symbols)).functors;
         self.last.resize_with(PERCEPTS.len(), || (Vec::new(), u64::MAX));
-        for ((name, arity), last) in PERCEPTS.into_iter().zip(&mut self.last) {
-            let f = agent.knowledge.symbols.intern(name);
+        let mut rest = now;
+        for (((_, arity), f), last) in PERCEPTS.into_iter().zip(functors).zip(&mut self.last) {
             let sig = (f, arity as u32);
-            let perceived: Vec<Term> = now.iter().filter(|t| is(t, f, arity)).cloned().collect();
+            let run = rest.iter().take_while(|t| is(t, f, arity)).count();
+            let (perceived, after) = rest.split_at(run);
+            rest = after;
             if last.1 == agent.knowledge.beliefs.revision(sig) && last.0 == perceived {
                 continue;
             }
@@ -121,8 +171,9 @@ impl Perception {
             for new in perceived.iter().filter(|p| !held.contains(p)) {
                 agent.perceive(new.clone());
             }
-            *last = (perceived, agent.knowledge.beliefs.revision(sig));
+            *last = (perceived.to_vec(), agent.knowledge.beliefs.revision(sig));
         }
+        debug_assert!(rest.is_empty(), "perception beliefs in PERCEPTS order");
     }
 }
 

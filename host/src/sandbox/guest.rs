@@ -72,13 +72,10 @@ impl Guest {
 
     /// Evaluates guard `id` in the guest.
     pub fn guard(&mut self, kb: &mut Knowledge, id: u32, args: &[Term]) -> Result<bool, Fault> {
-        let what = match self.program.guards.get(id as usize) {
-            Some(g) => format!("guard {}", g.name),
-            None => format!("guard #{id}"),
-        };
         let args = wit_args(args, kb);
         self.store.data_mut().robot.call = Call::Guard;
-        self.call(kb, &what, |b, s| b.profeta_strategy_agent().call_guard(s, id, &args))
+        let what = Called::Guard(id);
+        self.call(kb, what, |b, s| b.profeta_strategy_agent().call_guard(s, id, &args))
     }
 
     /// Runs Rust action `id` in the guest: `Ok(Err(reason))` is an ordinary action failure
@@ -91,13 +88,10 @@ impl Guest {
         id: u32,
         args: &[Term],
     ) -> Result<Result<(), String>, Fault> {
-        let what = match self.program.actions.get(id as usize) {
-            Some(a) => format!("action {}", a.name),
-            None => format!("action #{id}"),
-        };
         let args = wit_args(args, kb);
         self.store.data_mut().robot.call = Call::Action;
-        let result = self.call(kb, &what, |b, s| b.profeta_strategy_agent().call_act(s, id, &args));
+        let what = Called::Action(id);
+        let result = self.call(kb, what, |b, s| b.profeta_strategy_agent().call_act(s, id, &args));
         if !matches!(result, Ok(Ok(()))) {
             self.store.data_mut().robot.commands.clear();
         }
@@ -113,7 +107,7 @@ impl Guest {
         let load = |b: &bindings::RobotStrategy, s: &mut Store<GuestState>| {
             b.profeta_strategy_agent().call_load(s)
         };
-        let program = self.call(&mut Knowledge::default(), "load", load);
+        let program = self.call(&mut Knowledge::default(), Called::Load, load);
         self.limits.fuel_per_call = per_call;
         program
     }
@@ -124,7 +118,7 @@ impl Guest {
     fn call<R>(
         &mut self,
         kb: &mut Knowledge,
-        what: &str,
+        what: Called,
         f: impl FnOnce(&bindings::RobotStrategy, &mut Store<GuestState>) -> wasmtime::Result<R>,
     ) -> Result<R, Fault> {
         if let Some(fault) = &self.fault {
@@ -153,13 +147,14 @@ impl Guest {
     }
 
     /// The fault for a trap: which limit, or what the guest did, plus its panic message.
-    fn explain(&self, what: &str, error: wasmtime::Error, by_cycle: bool) -> Fault {
+    fn explain(&self, what: Called, error: wasmtime::Error, by_cycle: bool) -> Fault {
         let l = &self.limits;
         let name = &self.name;
+        let loading = what == Called::Load;
+        let what = self.describe(what);
         if let Some(misuse) = error.downcast_ref::<Misuse>() {
             return Fault(format!("strategy `{name}` in {what}: {misuse}"));
         }
-        let loading = what == "load";
         let cause = match error.downcast_ref::<wasmtime::Trap>() {
             // A full stdout/stderr pipe makes std's print! panic: that is the log budget.
             _ if self.store.data().output_full() => {
@@ -192,6 +187,33 @@ impl Guest {
         match panic {
             Some(p) => Fault(format!("strategy `{name}` {cause} in {what}: {}", p.message)),
             None => Fault(format!("strategy `{name}` {cause} in {what}")),
+        }
+    }
+}
+
+/// What a call into the guest runs, named in words only for a fault.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Called {
+    Load,
+    Guard(u32),
+    Action(u32),
+}
+
+impl Guest {
+    /// `what` in words: `load`, `guard near`, `action grab`.
+    fn describe(&self, what: Called) -> String {
+        let named = |kind: &str, id: u32, name: Option<&String>| match name {
+            Some(name) => format!("{kind} {name}"),
+            None => format!("{kind} #{id}"),
+        };
+        match what {
+            Called::Load => "load".into(),
+            Called::Guard(id) => {
+                named("guard", id, self.program.guards.get(id as usize).map(|g| &g.name))
+            }
+            Called::Action(id) => {
+                named("action", id, self.program.actions.get(id as usize).map(|a| &a.name))
+            }
         }
     }
 }
