@@ -554,6 +554,12 @@ impl Term {
         to_syntax(self, symbols)
     }
 
+    /// A hash of the term, the same for terms that are `==` (for sets of terms keyed by it:
+    /// the order of such a set must decide nothing).
+    pub fn fingerprint(&self) -> u64 {
+        term_hash(self)
+    }
+
     /// A printable view of this term in AgentSpeak syntax.
     pub fn show<'a>(&'a self, symbols: &'a Symbols) -> Show<'a> {
         Show { term: self, symbols }

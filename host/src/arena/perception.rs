@@ -165,15 +165,34 @@ impl Perception {
                 continue;
             }
             let held = agent.knowledge.query_all(&pattern(f, arity));
-            for old in held.iter().filter(|b| !perceived.contains(b)) {
+            let (in_held, in_perceived) = (TermSet::of(&held), TermSet::of(perceived));
+            for old in held.iter().filter(|b| !in_perceived.contains(b)) {
                 agent.forget(old);
             }
-            for new in perceived.iter().filter(|p| !held.contains(p)) {
+            for new in perceived.iter().filter(|p| !in_held.contains(p)) {
                 agent.perceive(new.clone());
             }
             *last = (perceived.to_vec(), agent.knowledge.beliefs.revision(sig));
         }
         debug_assert!(rest.is_empty(), "perception beliefs in PERCEPTS order");
+    }
+}
+
+/// Which terms a reading or the belief base holds, for membership only (nothing iterates it),
+/// so that a reading of thousands of sightings is compared in linear time.
+struct TermSet<'a>(std::collections::HashMap<u64, Vec<&'a Term>>);
+
+impl<'a> TermSet<'a> {
+    fn of(terms: &'a [Term]) -> TermSet<'a> {
+        let mut set = std::collections::HashMap::<u64, Vec<&Term>>::with_capacity(terms.len());
+        for t in terms {
+            set.entry(t.fingerprint()).or_default().push(t);
+        }
+        TermSet(set)
+    }
+
+    fn contains(&self, term: &Term) -> bool {
+        self.0.get(&term.fingerprint()).is_some_and(|ts| ts.contains(&term))
     }
 }
 
