@@ -28,7 +28,8 @@ fn main() {
         "{:<11} {:>10} {:>16} {:>18} {:>16} {:>7}",
         "program", "work", "unit", "component ops/s", "engine ops/s", "ratio"
     );
-    for bench in ALL {
+    // The reference programs: the ones `strategies/bench-programs` builds into components.
+    for bench in ALL.iter().filter(|b| b.reference) {
         let size = bench.default_size;
         let (name, compiled) =
             runtime.compile_file(&bench_component(bench.name)).expect("compiles");
