@@ -87,7 +87,7 @@ binary=$(bench_binary engine)
 # Instructions executed by one run, and the work it did at the given size.
 run() {
     local out
-    out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$binary" "$1" --size "$2" 2>&1)
+    out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$binary" "$1" --size "$2" --no-trace 2>&1)
     local refs work
     refs=$(echo "$out" | sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,)
     work=$(echo "$out" | awk -v p="$1" '$1 == p { print $2 }')

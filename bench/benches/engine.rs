@@ -4,7 +4,9 @@
 //! flat the cost per operation stays as a run grows. `trace x` is the cost of the detailed
 //! trace (what a match records), the same program's time with it on over its time with it off.
 //!
-//! `cargo bench -p profeta-bench --bench engine [-- NAME... ] [--size N]`
+//! `cargo bench -p profeta-bench --bench engine [-- NAME... ] [--size N] [--no-trace]`
+//!
+//! `--no-trace` leaves the traced run out (`bench/instructions.sh` counts the untraced runs).
 
 use profeta_bench::counting::{self, Counting};
 use profeta_bench::{ALL, Bench, run_engine_traced};
@@ -15,6 +17,7 @@ static ALLOCATOR: Counting = Counting;
 
 fn main() {
     let (names, size) = profeta_bench::bench_args();
+    let with_trace = !std::env::args().any(|a| a == "--no-trace");
     let chosen: Vec<Bench> = ALL
         .iter()
         .copied()
@@ -29,14 +32,17 @@ fn main() {
         let small = (size / 10).max(1);
         let (base, _) = measure(&bench, small, false);
         let (rate, allocs) = measure(&bench, size, false);
-        let (traced, _) = measure(&bench, size, true);
+        let trace_cost = if with_trace {
+            format!("{:.2}x", rate / measure(&bench, size, true).0)
+        } else {
+            "-".to_string()
+        };
         let work = bench.work(size);
         println!(
-            "{:<14} {work:>11} {:>16} {rate:>14.0} {base:>16.0} {:>6.2}x {allocs:>10.1} {:>7.2}x",
+            "{:<14} {work:>11} {:>16} {rate:>14.0} {base:>16.0} {:>6.2}x {allocs:>10.1} {trace_cost:>8}",
             bench.name,
             bench.unit,
             rate / base,
-            rate / traced
         );
     }
 }

@@ -322,7 +322,8 @@ pub fn run_engine_traced(source: &str, max_cycles: u64, detailed: bool) -> Resul
 /// A bench binary's arguments: program names to run (none: all) and `--size N`. Cargo's own
 /// `--bench` flag is ignored.
 pub fn bench_args() -> (Vec<String>, Option<u64>) {
-    let mut args = std::env::args().skip(1).filter(|a| a != "--bench");
+    // `--no-trace` is the engine bench's own flag (`no_trace_column`).
+    let mut args = std::env::args().skip(1).filter(|a| a != "--bench" && a != "--no-trace");
     let (mut names, mut size) = (Vec::new(), None);
     while let Some(arg) = args.next() {
         match arg.as_str() {
