@@ -27,14 +27,21 @@ impl Environment for World {
 
 /// What both engines show of themselves, as compared.
 trait Engine {
+    fn cycle(&mut self) -> Result<bool, Fault>;
     fn take_trace(&mut self) -> Vec<Trace>;
     fn intentions(&self) -> Vec<IntentionView>;
     fn knowledge(&self) -> &Knowledge;
+    fn is_idle(&self) -> bool;
+    fn next_wake(&self) -> Option<u64>;
+    fn set_clock(&mut self, clock: Clock);
 }
 
 macro_rules! engine {
     ($t:ty) => {
         impl Engine for $t {
+            fn cycle(&mut self) -> Result<bool, Fault> {
+                <$t>::cycle(self, &mut World)
+            }
             fn take_trace(&mut self) -> Vec<Trace> {
                 <$t>::take_trace(self)
             }
@@ -43,6 +50,15 @@ macro_rules! engine {
             }
             fn knowledge(&self) -> &Knowledge {
                 &self.knowledge
+            }
+            fn is_idle(&self) -> bool {
+                <$t>::is_idle(self)
+            }
+            fn next_wake(&self) -> Option<u64> {
+                <$t>::next_wake(self)
+            }
+            fn set_clock(&mut self, clock: Clock) {
+                <$t>::set_clock(self, clock)
             }
         }
     };
@@ -65,14 +81,23 @@ fn normal(text: &str) -> String {
     out
 }
 
-/// One cycle as compared: its result, its trace, the intentions after it.
-fn observe(engine: &mut dyn Engine, result: Result<bool, Fault>) -> String {
+/// One cycle as compared: its result, its trace (the entries `shown` keeps), the intentions
+/// after it.
+fn observe(
+    engine: &mut dyn Engine,
+    result: Result<bool, Fault>,
+    shown: fn(&Trace) -> bool,
+) -> String {
     let result = match result {
         Ok(worked) => format!("{worked}"),
         Err(fault) => format!("fault: {fault}"),
     };
-    let trace: Vec<String> =
-        engine.take_trace().iter().map(|t| normal(&format!("{t:?}"))).collect();
+    let trace: Vec<String> = engine
+        .take_trace()
+        .iter()
+        .filter(|t| shown(t))
+        .map(|t| normal(&format!("{t:?}")))
+        .collect();
     let intentions: Vec<String> = engine
         .intentions()
         .iter()
@@ -95,25 +120,36 @@ fn agree(source: &str, quotas: Quotas, cycles: usize) -> (usize, Option<String>)
     let program = profeta_syntax::parse_agent(source).unwrap_or_else(|e| panic!("{e}\n{source}"));
     let made = Agent::with_quotas("a", &program, quotas.clone());
     let reference = Reference::with_quotas("a", &program, quotas);
-    let (mut ours, mut theirs) = match (made, reference) {
-        (Ok(a), Ok(b)) => (a, b),
+    match (made, reference) {
+        (Ok(mut a), Ok(mut b)) => lockstep(&mut a, &mut b, cycles, |_| true, source),
         (Err(a), Err(b)) => {
             assert_eq!(a.to_string(), b.to_string(), "refused differently:\n{source}");
-            return (0, Some(a.to_string()));
+            (0, Some(a.to_string()))
         }
         (a, b) => panic!("one refuses, one runs: {:?} / {:?}\n{source}", a.err(), b.err()),
-    };
+    }
+}
+
+/// Runs `ours` and `theirs` side by side (see [`agree`]), comparing the trace entries `shown`
+/// keeps.
+fn lockstep(
+    ours: &mut dyn Engine,
+    theirs: &mut dyn Engine,
+    cycles: usize,
+    shown: fn(&Trace) -> bool,
+    source: &str,
+) -> (usize, Option<String>) {
     let mut history: Vec<String> = Vec::new();
     let mut now = 0;
     for n in 0..cycles {
-        let (a, b) = (ours.cycle(&mut World), theirs.cycle(&mut World));
+        let (a, b) = (ours.cycle(), theirs.cycle());
         let (fault, worked) =
             (a.as_ref().err().map(|f| f.0.clone()), *a.as_ref().unwrap_or(&false));
-        let (seen_a, seen_b) = (observe(&mut ours, a), observe(&mut theirs, b));
+        let (seen_a, seen_b) = (observe(ours, a, shown), observe(theirs, b, shown));
         if seen_a != seen_b {
             let recent = history.iter().rev().take(6).rev().cloned().collect::<Vec<_>>().join("\n");
             panic!(
-                "cycle {n} differs:\ninterpreter: {seen_a}\nreference:   {seen_b}\n\nbefore:\n{recent}\n\nprogram:\n{source}"
+                "cycle {n} differs:\nfirst:  {seen_a}\nsecond: {seen_b}\n\nbefore:\n{recent}\n\nprogram:\n{source}"
             );
         }
         history.push(seen_a);
@@ -133,8 +169,33 @@ fn agree(source: &str, quotas: Quotas, cycles: usize) -> (usize, Option<String>)
         }
     }
     let beliefs = |e: &dyn Engine| e.knowledge().beliefs.to_strings(&e.knowledge().symbols);
-    assert_eq!(beliefs(&ours), beliefs(&theirs), "beliefs at the end:\n{source}");
+    assert_eq!(beliefs(ours), beliefs(theirs), "beliefs at the end:\n{source}");
     (history.len(), None)
+}
+
+/// Whether only the detailed trace records `entry` (how the agent reasons, not what it does).
+fn is_detail(entry: &Trace) -> bool {
+    matches!(
+        entry,
+        Trace::Event(_)
+            | Trace::BeliefAdded(_)
+            | Trace::BeliefRemoved(_)
+            | Trace::PlanSelected { .. }
+            | Trace::IntentionStarted(_)
+            | Trace::IntentionEnded(_)
+            | Trace::IntentionSuspended { .. }
+            | Trace::IntentionResumed(_)
+    )
+}
+
+/// The interpreter with the detailed trace on and off decides the same, cycle by cycle: the
+/// trace is a hook that changes nothing else (what it records besides is compared too).
+fn trace_changes_nothing(source: &str, quotas: Quotas, cycles: usize) {
+    let program = profeta_syntax::parse_agent(source).unwrap_or_else(|e| panic!("{e}\n{source}"));
+    let Ok(mut traced) = Agent::with_quotas("a", &program, quotas.clone()) else { return };
+    let mut untraced = Agent::with_quotas("a", &program, quotas).expect("made once, made twice");
+    untraced.set_detailed_trace(false);
+    lockstep(&mut traced, &mut untraced, cycles, |t| !is_detail(t), source);
 }
 
 /// Every conformance program.
@@ -152,6 +213,7 @@ fn conformance_programs_run_alike() {
             // (The million-step tail recursion is compared for its first few thousand.)
             let (cycles, _) = agree(&source, Quotas::default(), 5_000);
             assert!(cycles > 0, "{} ran", path.display());
+            trace_changes_nothing(&source, Quotas::default(), 5_000);
             n += 1;
         }
     }
@@ -166,6 +228,7 @@ fn benchmark_programs_run_alike() {
         let (cycles, fault) = agree(&source, Quotas::default(), 2_000_000);
         assert_eq!(fault, None, "{}", bench.name);
         assert!(cycles > 10, "{} ran", bench.name);
+        trace_changes_nothing(&source, Quotas::default(), 2_000_000);
     }
 }
 
@@ -396,7 +459,8 @@ fn drawn_programs_run_alike() {
     let (mut cycles, mut faults) = (0, 0);
     for _ in 0..400 {
         let (source, quotas) = drawn_program(&mut draw);
-        let (run, fault) = agree(&source, quotas, 5_000);
+        let (run, fault) = agree(&source, quotas.clone(), 5_000);
+        trace_changes_nothing(&source, quotas, 5_000);
         assert!(run > 0, "refused at load: {fault:?}\n{source}");
         cycles += run;
         faults += usize::from(fault.is_some());
