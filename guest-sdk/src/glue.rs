@@ -40,28 +40,34 @@ pub fn load(build: fn() -> Strategy) -> wit::Program {
 
 /// `agent.guard`.
 #[doc(hidden)]
-pub fn guard(id: u32, args: Vec<wit::Term>) -> bool {
-    let args = terms_from_wit(&args);
+pub fn guard(id: u32, args: Vec<wit::Value>) -> bool {
+    let args = values_from_wit(&args);
     LOADED.with(|l| l.borrow().as_ref().is_some_and(|c| c.guard(id, &args)))
 }
 
 /// `agent.act`.
 #[doc(hidden)]
-pub fn act(id: u32, args: Vec<wit::Term>) -> Result<(), String> {
-    let args = terms_from_wit(&args);
+pub fn act(id: u32, args: Vec<wit::Value>) -> Result<(), String> {
+    let args = values_from_wit(&args);
     LOADED.with(|l| match l.borrow().as_ref() {
         Some(c) => c.act(id, &args),
         None => Err("strategy not loaded".into()),
     })
 }
 
-fn terms_from_wit(args: &[wit::Term]) -> Vec<Term> {
-    // The host only sends terms it flattened itself; a bad one becomes an unbound marker.
-    let read = |t: &wit::Term| {
-        let nodes: Vec<Node> = t.iter().map(node_from_wit).collect();
-        syntax::unflatten(&nodes, usize::MAX).unwrap_or(Term::Atom("$malformed".into()))
+fn values_from_wit(args: &[wit::Value]) -> Vec<Term> {
+    let read = |v: &wit::Value| match v {
+        wit::Value::Int(i) => Term::Int(*i),
+        wit::Value::Float(x) => Term::Float(*x),
+        wit::Value::Term(t) => term_from_wit(t),
     };
     args.iter().map(read).collect()
+}
+
+fn term_from_wit(term: &wit::Term) -> Term {
+    // The host only sends terms it flattened itself; a bad one becomes an unbound marker.
+    let nodes: Vec<Node> = term.iter().map(node_from_wit).collect();
+    syntax::unflatten(&nodes, usize::MAX).unwrap_or(Term::Atom("$malformed".into()))
 }
 
 /// Flattens a term into WIT nodes.
@@ -227,7 +233,7 @@ pub mod host {
     /// The first belief unifying with `pattern` (`Term::Var` are wildcards).
     pub fn query(pattern: &Term) -> Option<Term> {
         let found = knowledge::query(&term_to_wit(pattern))?;
-        terms_from_wit(&[found]).pop()
+        Some(term_from_wit(&found))
     }
 
     /// Adds a ground belief (raising `+b`); false if it was already held.

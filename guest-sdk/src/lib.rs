@@ -165,10 +165,10 @@ macro_rules! export_strategy {
                 fn load() -> wit::Program {
                     $crate::glue::load($build)
                 }
-                fn guard(id: u32, args: ::std::vec::Vec<wit::Term>) -> bool {
+                fn guard(id: u32, args: ::std::vec::Vec<wit::Value>) -> bool {
                     $crate::glue::guard(id, args)
                 }
-                fn act(id: u32, args: ::std::vec::Vec<wit::Term>) -> Result<(), String> {
+                fn act(id: u32, args: ::std::vec::Vec<wit::Value>) -> Result<(), String> {
                     $crate::glue::act(id, args)
                 }
             }

@@ -32,7 +32,7 @@ fn environment(action: &str) -> String {
 fn figure6_perceives_the_ear_colours() {
     let out = check("figure6");
     let lines: Vec<&str> = out.stdout.lines().collect();
-    assert_eq!(lines[0], "figure6: world profeta:strategy@0.2.0");
+    assert_eq!(lines[0], "figure6: world profeta:strategy@0.3.0");
     assert_eq!(
         lines[1],
         "10 plan(s), 1 initial belief(s), 1 initial goal(s), 5 action(s) (0 in Rust), 1 guard(s)"
@@ -72,7 +72,7 @@ fn figure6_perceives_the_ear_colours() {
 #[test]
 fn arms_reacts_to_a_belief_only_vision_adds() {
     let out = check("arms");
-    assert_eq!(out.stdout.lines().next(), Some("arms: world profeta:strategy@0.2.0"));
+    assert_eq!(out.stdout.lines().next(), Some("arms: world profeta:strategy@0.3.0"));
     let mut expected = vec![
         "warning[trigger-never-produced]: belief `object_seen/3` is never added by a plan, so \
          only perception can trigger plan 0: `+object_seen(Type,X,Y) <- !prepare_arm(Type); \

@@ -58,7 +58,7 @@ fn a_component_for_another_wit_version() {
     let line = one_error_line(&out);
     assert!(
         line.contains(
-            "hostile_wrong_version targets a different world than profeta:strategy@0.2.0"
+            "hostile_wrong_version targets a different world than profeta:strategy@0.3.0"
         ),
         "{line}"
     );

@@ -449,7 +449,7 @@ fn a_component_for_another_wit_version_is_refused() {
     let out = run("hostile-wrong-version", &[]);
     assert_eq!(
         refused(&out),
-        "hostile_wrong_version targets a different world than profeta:strategy@0.2.0: component \
+        "hostile_wrong_version targets a different world than profeta:strategy@0.3.0: component \
          imports instance `profeta:strategy/log@0.1.0`, but a matching implementation was not \
          found in the linker: instance export `write` has the wrong type: function \
          implementation is missing"

@@ -517,7 +517,7 @@ impl Term {
         if !matches!(self, Term::List { start, .. } if *start > 0) {
             return false;
         }
-        let mut stack: Vec<&Term> = vec![self];
+        let mut stack: Pending<&Term> = smallvec::smallvec![self];
         while let Some(t) = stack.pop() {
             match t {
                 Term::Var(_) => return false,
@@ -769,44 +769,44 @@ fn to_syntax(term: &Term, symbols: &Symbols) -> syntax::Term {
     done.pop().expect("one term")
 }
 
+/// The explicit stack of a walk over a term: inline for the usual term, whose walk never has
+/// more than a few dozen nodes pending, so that comparing or hashing one allocates nothing.
+pub(crate) type Pending<T> = smallvec::SmallVec<[T; 24]>;
+
 impl PartialEq for Term {
     /// Structural equality (`1` and `1.0` differ; lists compare item by item, however their
-    /// segments are cut), with an explicit stack.
+    /// segments are cut), with an explicit stack that only compound arguments go on.
     fn eq(&self, other: &Term) -> bool {
-        let mut stack: Vec<(&Term, &Term)> = vec![(self, other)];
-        while let Some((a, b)) = stack.pop() {
+        let mut stack: Pending<(&Term, &Term)> = Pending::new();
+        let (mut a, mut b) = (self, other);
+        loop {
             match (a, b) {
-                (Term::Atom(x), Term::Atom(y)) if x == y => {}
-                (Term::Int(x), Term::Int(y)) if x == y => {}
-                (Term::Float(x), Term::Float(y)) if x == y => {}
-                (Term::Str(x), Term::Str(y)) if x == y => {}
-                (Term::Var(x), Term::Var(y)) if x == y => {}
                 (Term::Struct(x), Term::Struct(y)) => {
-                    if Arc::ptr_eq(x, y) {
-                        continue;
+                    if !Arc::ptr_eq(x, y) {
+                        if x.functor != y.functor || x.args.len() != y.args.len() {
+                            return false;
+                        }
+                        if !pairs_eq(x.args.iter().zip(y.args.iter()), &mut stack) {
+                            return false;
+                        }
                     }
-                    if x.functor != y.functor || x.args.len() != y.args.len() {
-                        return false;
-                    }
-                    stack.extend(x.args.iter().zip(y.args.iter()));
                 }
                 (Term::List { .. }, Term::List { .. }) => {
                     let (x, y) = (a.as_list().expect("a list"), b.as_list().expect("a list"));
-                    if x.same_view(&y) {
-                        continue;
-                    }
-                    let (mut xs, mut ys) = (a.list_items(), b.list_items());
-                    loop {
-                        match (xs.next(), ys.next()) {
+                    if !x.same_view(&y) {
+                        let (mut xs, mut ys) = (a.list_items(), b.list_items());
+                        loop {
+                            match (xs.next(), ys.next()) {
+                                (Some(p), Some(q)) => stack.push((p, q)),
+                                (None, None) => break,
+                                _ => return false,
+                            }
+                        }
+                        match (xs.open_tail, ys.open_tail) {
+                            (None, None) => {}
                             (Some(p), Some(q)) => stack.push((p, q)),
-                            (None, None) => break,
                             _ => return false,
                         }
-                    }
-                    match (xs.open_tail, ys.open_tail) {
-                        (None, None) => {}
-                        (Some(p), Some(q)) => stack.push((p, q)),
-                        _ => return false,
                     }
                 }
                 (Term::Annotated(x), Term::Annotated(y)) => {
@@ -816,17 +816,60 @@ impl PartialEq for Term {
                     stack.push((&x.term, &y.term));
                     stack.extend(x.annots.iter().zip(y.annots.iter()));
                 }
-                _ => return false,
+                (a, b) => {
+                    if scalar_eq(a, b) != Some(true) {
+                        return false;
+                    }
+                }
+            }
+            match stack.pop() {
+                Some((x, y)) => (a, b) = (x, y),
+                None => return true,
             }
         }
-        true
     }
+}
+
+/// Compares the scalar pairs of `pairs` at once and leaves the compound ones on `stack`;
+/// false as soon as a pair differs.
+#[inline]
+fn pairs_eq<'a>(
+    pairs: impl Iterator<Item = (&'a Term, &'a Term)>,
+    stack: &mut Pending<(&'a Term, &'a Term)>,
+) -> bool {
+    for (x, y) in pairs {
+        match scalar_eq(x, y) {
+            Some(true) => {}
+            Some(false) => return false,
+            None => stack.push((x, y)),
+        }
+    }
+    true
+}
+
+/// `a == b` when either is a scalar (an atom, number, string or variable); `None` when both
+/// are compound.
+#[inline(always)]
+fn scalar_eq(a: &Term, b: &Term) -> Option<bool> {
+    Some(match (a, b) {
+        (Term::Atom(x), Term::Atom(y)) => x == y,
+        (Term::Int(x), Term::Int(y)) => x == y,
+        (Term::Float(x), Term::Float(y)) => x == y,
+        (Term::Str(x), Term::Str(y)) => x == y,
+        (Term::Var(x), Term::Var(y)) => x == y,
+        (Term::Struct(_) | Term::List { .. } | Term::Annotated(_), _)
+            if matches!(b, Term::Struct(_) | Term::List { .. } | Term::Annotated(_)) =>
+        {
+            return None;
+        }
+        _ => false,
+    })
 }
 
 /// A hash of a term, consistent with `==`, with an explicit stack.
 pub(crate) fn term_hash(term: &Term) -> u64 {
     let mut h = rustc_hash::FxHasher::default();
-    let mut stack: Vec<&Term> = vec![term];
+    let mut stack: Pending<&Term> = smallvec::smallvec![term];
     while let Some(t) = stack.pop() {
         match t {
             Term::Atom(a) => {

@@ -625,7 +625,7 @@ pub(crate) fn occurs_at(
     cells: &Bindings,
     work: &mut Work,
 ) -> bool {
-    let mut stack: Vec<(&Term, u32)> = vec![(term, base)];
+    let mut stack: crate::term::Pending<(&Term, u32)> = smallvec::smallvec![(term, base)];
     while let Some((t, at)) = stack.pop() {
         work.add(1);
         if work.spent() {

@@ -52,7 +52,7 @@
 //!         blue.beliefs = Some(vec![]);
 //!         yellow.beliefs = Some(vec![]);
 //!     }
-//!     let tomato = ElementState { id: "t0".into(), x: 1500.0, y: 1000.0, place: Place::Table };
+//!     let tomato = ElementInput { x: 1500.0, y: 1000.0, place: PlaceInput::Table };
 //!     writer.record(StepInput { robots: vec![blue, yellow], elements: vec![tomato] })?;
 //! }
 //! let replay = writer.finish();
@@ -80,7 +80,7 @@ pub use format::{
     Area, ElementInfo, ElementKind, ElementState, End, Header, Intention, IntentionState,
     MindEvent, Place, PlanInstance, Pose, RobotShape, RobotStep, ScoreChange, Step, Table, Team,
 };
-pub use writer::{RecordError, ReplayWriter, RobotInput, StepInput};
+pub use writer::{ElementInput, PlaceInput, RecordError, ReplayWriter, RobotInput, StepInput};
 
 /// The value of a replay's `format` field.
 pub const FORMAT: &str = "profeta-replay";

@@ -7,6 +7,29 @@ use std::fmt;
 use crate::format::{
     ElementState, End, Header, Intention, MindEvent, Place, Pose, RobotStep, ScoreChange, Step,
 };
+
+/// One element after one step: where it is, given by position, with no names to build or
+/// compare (the writer names it, from the header, when it records a change).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementInput {
+    /// Its centre, in mm (for a carried element, where it is in or under the robot).
+    pub x: f64,
+    /// Its centre, in mm.
+    pub y: f64,
+    /// Whether it lies on the table, is carried, or has been unloaded in a bin.
+    pub place: PlaceInput,
+}
+
+/// Where an element is; a team is its index in [`Header::teams`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlaceInput {
+    /// On the table.
+    Table,
+    /// Carried by this team's robot.
+    CarriedBy(usize),
+    /// In this team's bin.
+    InBin(usize),
+}
 use crate::{FORMAT, Replay, VERSION};
 
 /// The state of the match after one step, and what happened during it.
@@ -14,8 +37,8 @@ use crate::{FORMAT, Replay, VERSION};
 pub struct StepInput {
     /// Every robot, one per team, in any order.
     pub robots: Vec<RobotInput>,
-    /// Every element of [`Header::elements`], in any order.
-    pub elements: Vec<ElementState>,
+    /// Every element of [`Header::elements`], in that order.
+    pub elements: Vec<ElementInput>,
 }
 
 /// One robot after one step.
@@ -29,8 +52,9 @@ pub struct RobotInput {
     pub mind: Vec<MindEvent>,
     /// Its team's score changes during the step, in order.
     pub scored: Vec<ScoreChange>,
-    /// Its intentions now.
-    pub intentions: Vec<Intention>,
+    /// Its intentions now, or `None` when they are those of the last step given (a match
+    /// loop that knows nothing ran need not list them again; at the first step, none).
+    pub intentions: Option<Vec<Intention>>,
     /// Its whole belief base now. Needed when the step is a keyframe (see
     /// [`ReplayWriter::is_keyframe`]), ignored otherwise, so a match loop only prints its
     /// beliefs when they are used.
@@ -45,7 +69,7 @@ impl RobotInput {
             pose,
             mind: Vec::new(),
             scored: Vec::new(),
-            intentions: Vec::new(),
+            intentions: Some(Vec::new()),
             beliefs: None,
         }
     }
@@ -91,9 +115,7 @@ pub struct ReplayWriter {
     /// Per team, in header order: the last recorded pose and intentions, and the score.
     robots: Vec<Last>,
     /// Per element, in header order: the last recorded state.
-    elements: Vec<Option<ElementState>>,
-    /// Element ids to their index in the header.
-    element_index: BTreeMap<String, usize>,
+    elements: Vec<Option<ElementInput>>,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -111,12 +133,6 @@ impl ReplayWriter {
         Ok(ReplayWriter {
             robots: vec![Last::default(); header.teams.len()],
             elements: vec![None; header.elements.len()],
-            element_index: header
-                .elements
-                .iter()
-                .enumerate()
-                .map(|(i, e)| (e.id.clone(), i))
-                .collect(),
             header,
             steps: Vec::new(),
             next: 0,
@@ -149,17 +165,20 @@ impl ReplayWriter {
         let problem = |problem: String| RecordError::Step { step, problem };
 
         let robots = self.order_robots(input.robots, keyframe).map_err(problem)?;
-        let elements = self.order_elements(input.elements).map_err(problem)?;
+        self.check_elements(&input.elements).map_err(problem)?;
 
         let mut recorded = Step { step, keyframe, robots: Vec::new(), elements: Vec::new() };
         for (last, robot) in self.robots.iter_mut().zip(robots) {
             let pose_changed = last.pose != Some(robot.pose);
-            let intentions_changed = last.intentions.as_ref() != Some(&robot.intentions);
+            let intentions_changed = match robot.intentions {
+                Some(now) if last.intentions.as_ref() != Some(&now) => {
+                    last.intentions = Some(now);
+                    true
+                }
+                _ => false,
+            };
             last.pose = Some(robot.pose);
             last.score += robot.scored.iter().map(|s| s.points).sum::<i64>();
-            if intentions_changed {
-                last.intentions = Some(robot.intentions.clone());
-            }
             if !(keyframe
                 || pose_changed
                 || intentions_changed
@@ -175,13 +194,22 @@ impl ReplayWriter {
                 scored: robot.scored,
                 score: keyframe.then_some(last.score),
                 beliefs: if keyframe { robot.beliefs } else { None },
-                intentions: (keyframe || intentions_changed).then_some(robot.intentions),
+                intentions: (keyframe || intentions_changed)
+                    .then(|| last.intentions.clone().unwrap_or_default()),
             });
         }
-        for (last, element) in self.elements.iter_mut().zip(elements) {
-            if keyframe || last.as_ref() != Some(&element) {
-                *last = Some(element.clone());
-                recorded.elements.push(element);
+        let (infos, teams) = (&self.header.elements, &self.header.teams);
+        for ((last, element), info) in self.elements.iter_mut().zip(input.elements).zip(infos) {
+            if keyframe || *last != Some(element) {
+                *last = Some(element);
+                let team = |t: usize| teams[t].id.clone();
+                let place = match element.place {
+                    PlaceInput::Table => Place::Table,
+                    PlaceInput::CarriedBy(t) => Place::CarriedBy(team(t)),
+                    PlaceInput::InBin(t) => Place::InBin(team(t)),
+                };
+                let (id, x, y) = (info.id.clone(), element.x, element.y);
+                recorded.elements.push(ElementState { id, x, y, place });
             }
         }
 
@@ -242,35 +270,30 @@ impl ReplayWriter {
             .collect()
     }
 
-    /// The elements in header order, checked.
-    fn order_elements(&self, elements: Vec<ElementState>) -> Result<Vec<ElementState>, String> {
+    /// Checks that `elements` are the header's, in its order.
+    fn check_elements(&self, elements: &[ElementInput]) -> Result<(), String> {
         let infos = &self.header.elements;
-        let mut slots: Vec<Option<ElementState>> = vec![None; infos.len()];
-        for element in elements {
-            let Some(&i) = self.element_index.get(&element.id) else {
-                return Err(format!("unknown element {:?}", element.id));
-            };
-            if slots[i].is_some() {
-                return Err(format!("element {:?} given twice", element.id));
-            }
+        if elements.len() != infos.len() {
+            let (n, m) = (elements.len(), infos.len());
+            return Err(format!("{n} elements given, the header declares {m}"));
+        }
+        for (element, info) in elements.iter().zip(infos) {
             if !(element.x.is_finite() && element.y.is_finite()) {
                 return Err(format!(
                     "the position of {:?} is not finite: ({}, {})",
-                    element.id, element.x, element.y
+                    info.id, element.x, element.y
                 ));
             }
-            if let Place::CarriedBy(team) | Place::InBin(team) = &element.place
-                && !self.header.teams.iter().any(|t| &t.id == team)
+            if let PlaceInput::CarriedBy(t) | PlaceInput::InBin(t) = element.place
+                && t >= self.header.teams.len()
             {
-                return Err(format!("element {:?} is with unknown team {team:?}", element.id));
+                return Err(format!(
+                    "element {:?} is with team #{t}, which is not declared",
+                    info.id
+                ));
             }
-            slots[i] = Some(element);
         }
-        slots
-            .into_iter()
-            .zip(infos)
-            .map(|(slot, info)| slot.ok_or_else(|| format!("element {:?} is missing", info.id)))
-            .collect()
+        Ok(())
     }
 }
 

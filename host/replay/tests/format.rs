@@ -33,8 +33,8 @@ fn tiny_header() -> Header {
     }
 }
 
-fn tomato(place: Place) -> ElementState {
-    ElementState { id: "t0".into(), x: 1050.0, y: 628.0, place }
+fn tomato(place: PlaceInput) -> ElementInput {
+    ElementInput { x: 1050.0, y: 628.0, place }
 }
 
 fn robot(x: f64) -> RobotInput {
@@ -46,7 +46,7 @@ fn tiny() -> Replay {
     let mut writer = ReplayWriter::new(tiny_header()).unwrap();
     let mut first = robot(250.0);
     first.beliefs = Some(vec!["at_start".into()]);
-    first.intentions = vec![Intention {
+    first.intentions = Some(vec![Intention {
         id: 1,
         state: IntentionState::AwaitingAction,
         stack: vec![PlanInstance {
@@ -55,14 +55,16 @@ fn tiny() -> Replay {
             event: "+!go".into(),
             step: 0,
         }],
-    }];
+    }]);
     first.mind =
         vec![MindEvent::ActionIssued { id: 1, intention: 1, action: "go_to(1050,628)".into() }];
     let intentions = first.intentions.clone();
-    writer.record(StepInput { robots: vec![first], elements: vec![tomato(Place::Table)] }).unwrap();
+    writer
+        .record(StepInput { robots: vec![first], elements: vec![tomato(PlaceInput::Table)] })
+        .unwrap();
 
     let mut second = robot(250.0);
-    second.intentions = intentions.clone();
+    second.intentions = intentions;
     second.mind = vec![
         MindEvent::BeliefRemoved { belief: "at_start".into() },
         MindEvent::ActionFailed {
@@ -73,17 +75,15 @@ fn tiny() -> Replay {
     ];
     second.scored = vec![ScoreChange { points: -10, reason: "penalty".into() }];
     writer
-        .record(StepInput { robots: vec![second], elements: vec![tomato(Place::Table)] })
+        .record(StepInput { robots: vec![second], elements: vec![tomato(PlaceInput::Table)] })
         .unwrap();
 
+    // Not listed again: the same as the last step's, and written whole at the keyframe.
     let mut third = robot(250.0);
-    third.intentions = intentions;
+    third.intentions = None;
     third.beliefs = Some(vec![]);
     writer
-        .record(StepInput {
-            robots: vec![third],
-            elements: vec![tomato(Place::InBin("blue".into()))],
-        })
+        .record(StepInput { robots: vec![third], elements: vec![tomato(PlaceInput::InBin(0))] })
         .unwrap();
     writer.finish()
 }
@@ -217,9 +217,9 @@ fn what_is_not_a_replay_of_this_version_is_refused_clearly() {
 fn the_writer_refuses_inconsistent_input_and_lets_the_step_be_given_again() {
     let mut writer = ReplayWriter::new(tiny_header()).unwrap();
     assert!(writer.is_keyframe());
-    let element = || vec![tomato(Place::Table)];
+    let element = || vec![tomato(PlaceInput::Table)];
     let step =
-        |robots: Vec<RobotInput>, elements: Vec<ElementState>| StepInput { robots, elements };
+        |robots: Vec<RobotInput>, elements: Vec<ElementInput>| StepInput { robots, elements };
     let error =
         |writer: &mut ReplayWriter, input: StepInput| writer.record(input).unwrap_err().to_string();
 
@@ -251,17 +251,23 @@ fn the_writer_refuses_inconsistent_input_and_lets_the_step_be_given_again() {
     );
     assert_eq!(
         error(&mut writer, step(vec![ok.clone()], vec![])),
-        r#"replay step 0: element "t0" is missing"#
+        "replay step 0: 0 elements given, the header declares 1"
     );
     assert_eq!(
-        error(&mut writer, step(vec![ok.clone()], vec![tomato(Place::CarriedBy("red".into()))])),
-        r#"replay step 0: element "t0" is with unknown team "red""#
+        error(&mut writer, step(vec![ok.clone()], vec![tomato(PlaceInput::CarriedBy(1))])),
+        r#"replay step 0: element "t0" is with team #1, which is not declared"#
     );
     let mut extra = element();
-    extra.push(ElementState { id: "c9".into(), x: 0.0, y: 0.0, place: Place::Table });
+    extra.push(ElementInput { x: 0.0, y: 0.0, place: PlaceInput::Table });
     assert_eq!(
         error(&mut writer, step(vec![ok.clone()], extra)),
-        r#"replay step 0: unknown element "c9""#
+        "replay step 0: 2 elements given, the header declares 1"
+    );
+    let mut lost = element();
+    lost[0].y = f64::NAN;
+    assert!(
+        error(&mut writer, step(vec![ok.clone()], lost))
+            .starts_with(r#"replay step 0: the position of "t0" is not finite"#)
     );
     assert_eq!(writer.step(), 0, "nothing was recorded");
 

@@ -69,11 +69,7 @@ pub fn readings(sensors: &Sensors, score: u32, frame: OwnFrame) -> Readings {
         position,
         heading,
         seen: (seen.into_iter())
-            .map(|(id, e)| Sighting {
-                kind: e.kind,
-                name: id.name().to_string(),
-                at: frame.point(e.position),
-            })
+            .map(|(id, e)| Sighting { kind: e.kind, name: id.name(), at: frame.point(e.position) })
             .collect(),
         opponent: sensors.opponent.map(|o| frame.point(o)),
         contact: sensors.contact,
@@ -223,7 +219,7 @@ mod tests {
         assert_eq!(r.opponent, Some(Point2::new(2750.0, 1850.0)));
         let mirrored = profeta_sim::field::mirror_element(ElementId(3)).name();
         assert_eq!(r.seen.len(), 1);
-        assert_eq!((r.seen[0].name.as_str(), r.seen[0].at), (mirrored, Point2::new(2400.0, 128.0)));
+        assert_eq!((r.seen[0].name, r.seen[0].at), (mirrored, Point2::new(2400.0, 128.0)));
         assert_eq!((r.tank, r.score, r.time_left_ms, r.contact), (2, 400, 88_500, true));
         let blue = readings(&sensors, 0, OwnFrame::of(Team::Blue));
         assert!((blue.heading - 180.0).abs() < 1e-9, "heading in (-180, 180]: {}", blue.heading);

@@ -30,7 +30,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use profeta_engine::{Agent, Fault, Quotas};
-use profeta_replay::{MindEvent, Replay, ReplayWriter};
+use profeta_replay::{MindEvent, Replay};
 use profeta_sim::{
     CommandId, FieldConfig, MATCH_STEPS, Robot, RobotReport, Scores, SensorNoise, Table,
     TableOptions, Team,
@@ -164,8 +164,8 @@ pub fn play(
     let names = [blue.guest.name().to_string(), yellow.guest.name().to_string()];
     let header =
         record::header(&settings.config.to_string(), settings.seed, [&names[0], &names[1]]);
-    let mut writer = match settings.replay {
-        true => Some(ReplayWriter::new(header).map_err(|e| e.to_string())?),
+    let mut recorder = match settings.replay {
+        true => Some(record::Recorder::new(header)?),
         false => None,
     };
     let mut table = Table::with_options(settings.config, settings.table_options());
@@ -203,13 +203,13 @@ pub fn play(
         let report = table.step();
         let [b, y] = &mut sides;
         let minds = [std::mem::take(&mut b.mind), std::mem::take(&mut y.mind)];
-        if let Some(writer) = &mut writer {
+        if let Some(recorder) = &mut recorder {
             let agents = [&b.contender.agent, &y.contender.agent];
-            record::step(writer, agents, minds, &table.snapshot(), &report.scored)?;
+            recorder.step(agents, minds, &table.snapshot(), &report.scored)?;
         }
     }
     let [b, y] = sides;
-    let replay = writer.map(ReplayWriter::finish);
+    let replay = recorder.map(record::Recorder::finish);
     Ok(Outcomes { scores: table.scores(), faults: [b.fault, y.fault], replay })
 }
 
@@ -253,8 +253,7 @@ fn think(
             agent.finish_action(ticket, result, &mut body)?;
         }
         let reading = perception::Reading { sensors: &report.sensors, score, signals };
-        let now = side.perception.beliefs(agent, &reading, side.frame);
-        side.perception.update(agent, &now);
+        side.perception.perceive(agent, &reading, side.frame);
         // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.
         let nanos = i64::from(time_ms) * 1_000_000;
         agent.set_clock(profeta_engine::Clock { ms: u64::from(time_ms), nanos });

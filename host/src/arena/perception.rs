@@ -39,11 +39,6 @@ pub struct Reading<'a> {
     pub signals: Signals,
 }
 
-/// The perception beliefs for `reading`, seen in `frame`, in [`PERCEPTS`] order.
-pub fn beliefs(reading: &Reading<'_>, frame: OwnFrame, symbols: &mut Symbols) -> Vec<Term> {
-    Names::new(symbols).beliefs(reading, frame)
-}
-
 /// The names perception uses, interned once for an agent: at every step only numbers change.
 struct Names {
     /// [`PERCEPTS`]' functors.
@@ -60,6 +55,48 @@ struct Names {
 const KINDS: [ElementKind; 4] =
     [ElementKind::WhiteCorn, ElementKind::BlackCorn, ElementKind::Tomato, ElementKind::Orange];
 
+/// One argument of a perception belief, before it is a term: comparing two readings compares
+/// these, and terms are built only for a percept whose reading changed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Value {
+    Atom(Sym),
+    Int(i64),
+}
+
+/// What one percept reads: how many beliefs, and their arguments one after the other.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Percept {
+    count: usize,
+    args: Vec<Value>,
+}
+
+impl Percept {
+    fn put(&mut self, args: &[Value]) {
+        self.count += 1;
+        self.args.extend_from_slice(args);
+    }
+
+    /// The beliefs, functor `f`.
+    fn terms(&self, f: Sym) -> Vec<Term> {
+        let value = |v: &Value| match *v {
+            Value::Atom(a) => Term::Atom(a),
+            Value::Int(i) => Term::Int(i),
+        };
+        if self.args.is_empty() {
+            return vec![Term::Atom(f); self.count];
+        }
+        let arity = self.args.len() / self.count;
+        let belief = |args: &[Value]| Term::structure(f, args.iter().map(value).collect());
+        self.args.chunks(arity).map(belief).collect()
+    }
+}
+
+/// A whole reading, percept by percept in [`PERCEPTS`] order.
+#[derive(Default)]
+struct Raw {
+    percepts: [Percept; PERCEPTS.len()],
+}
+
 impl Names {
     fn new(symbols: &mut Symbols) -> Names {
         let functors = PERCEPTS.map(|(name, _)| symbols.intern(name));
@@ -71,45 +108,43 @@ impl Names {
         Names { functors, teams, kinds, elements }
     }
 
-    fn beliefs(&self, reading: &Reading<'_>, frame: OwnFrame) -> Vec<Term> {
+    /// Reads `reading` into `raw`, each percept's arguments in the order of [`PERCEPTS`].
+    fn read(&self, reading: &Reading<'_>, frame: OwnFrame, raw: &mut Raw) {
+        for p in &mut raw.percepts {
+            p.count = 0;
+            p.args.clear();
+        }
+        let [team, pose, seen, opponent, contact, blocked, tank, score, time_left, started, stop] =
+            &mut raw.percepts;
         let s = reading.sensors;
-        let mm = |v: f64| Term::Int(v.round() as i64);
+        let mm = |v: f64| Value::Int(v.round() as i64);
         let (at, degrees) = frame.pose(&s.pose);
-        let mut out = Vec::with_capacity(8 + s.seen.len());
-        let mut put = |percept: usize, args: Vec<Term>| {
-            let f = self.functors[percept];
-            out.push(if args.is_empty() { Term::Atom(f) } else { Term::structure(f, args) });
-        };
-        put(0, vec![Term::Atom(self.teams[frame.team().index()])]);
-        put(1, vec![mm(at.x), mm(at.y), Term::Int(whole_degrees(degrees))]);
-        let mut seen: Vec<_> = s.seen.iter().map(|e| (frame.element(e.element), e)).collect();
-        seen.sort_by_key(|(id, _)| *id);
-        for (id, e) in seen {
+        team.put(&[Value::Atom(self.teams[frame.team().index()])]);
+        pose.put(&[mm(at.x), mm(at.y), Value::Int(whole_degrees(degrees))]);
+        let mut sightings: Vec<_> = s.seen.iter().map(|e| (frame.element(e.element), e)).collect();
+        sightings.sort_by_key(|(id, _)| *id);
+        for (id, e) in sightings {
             let p = frame.point(e.position);
             let name = self.elements[usize::from(id.0)];
             let kind = self.kinds[KINDS.iter().position(|k| *k == e.kind).expect("a kind")];
-            put(2, vec![Term::Atom(kind), Term::Atom(name), mm(p.x), mm(p.y)]);
+            seen.put(&[Value::Atom(kind), Value::Atom(name), mm(p.x), mm(p.y)]);
         }
         if let Some(o) = s.opponent {
             let o = frame.point(o);
-            put(3, vec![mm(o.x), mm(o.y)]);
+            opponent.put(&[mm(o.x), mm(o.y)]);
         }
-        if s.contact {
-            put(4, vec![]);
-        }
-        if s.blocked {
-            put(5, vec![]);
-        }
-        put(6, vec![Term::Int(s.tank.len() as i64)]);
-        put(7, vec![Term::Int(i64::from(reading.score))]);
-        put(8, vec![Term::Int(i64::from(s.time_left_ms.div_ceil(1000)))]);
-        if reading.signals.started {
-            put(9, vec![]);
-        }
-        if reading.signals.emergency_stop {
-            put(10, vec![]);
-        }
-        out
+        let flag = |p: &mut Percept, on: bool| {
+            if on {
+                p.put(&[]);
+            }
+        };
+        flag(contact, s.contact);
+        flag(blocked, s.blocked);
+        tank.put(&[Value::Int(s.tank.len() as i64)]);
+        score.put(&[Value::Int(i64::from(reading.score))]);
+        time_left.put(&[Value::Int(i64::from(s.time_left_ms.div_ceil(1000)))]);
+        flag(started, reading.signals.started);
+        flag(stop, reading.signals.emergency_stop);
     }
 }
 
@@ -119,80 +154,84 @@ fn whole_degrees(degrees: f64) -> i64 {
     if d <= -180 { d + 360 } else { d }
 }
 
-/// Brings `agent`'s perception beliefs in line with `now`: for each perception functor,
-/// beliefs not perceived any more go first, then new ones are added (each raising its event).
-pub fn update(agent: &mut Agent, now: &[Term]) {
-    Perception::default().update(agent, now);
-}
-
-/// [`update`] step after step for one agent, skipping the perception functors nothing has
-/// changed for: what the sensors say of them is what they said last time, and their beliefs
-/// are as the last update left them (the belief base's revision of the signature says so).
-/// Most readings of a robot that moves change its pose alone.
+/// Perception step after step for one agent. For each perception functor, beliefs not
+/// perceived any more go first, then new ones are added (each raising its event). A functor
+/// whose reading is what it was last time, and whose beliefs are at the revision the last
+/// update left them at, is skipped without building a term: most readings of a robot that
+/// moves change its pose alone.
 #[derive(Default)]
 pub struct Perception {
     /// The names, once the agent is known.
     names: Option<Names>,
-    /// For each of [`PERCEPTS`], what was perceived and the revision its beliefs were left at.
-    last: Vec<(Vec<Term>, u64)>,
+    /// This reading.
+    now: Raw,
+    /// For each of [`PERCEPTS`], the last reading and the revision its beliefs were left at.
+    last: Vec<(Percept, u64)>,
 }
 
 impl Perception {
-    /// The perception beliefs for `reading`, as [`beliefs`] gives them.
-    pub fn beliefs(
-        &mut self,
-        agent: &mut Agent,
-        reading: &Reading<'_>,
-        frame: OwnFrame,
-    ) -> Vec<Term> {
+    /// Brings `agent`'s perception beliefs in line with `reading`.
+    pub fn perceive(&mut self, agent: &mut Agent, reading: &Reading<'_>, frame: OwnFrame) {
         let symbols = &mut agent.knowledge.symbols;
-        self.names.get_or_insert_with(|| Names::new(symbols)).beliefs(reading, frame)
-    }
-
-    /// Brings `agent`'s perception beliefs in line with `now` (in [`PERCEPTS`] order, as
-    /// [`beliefs`] gives them), as [`update`] does.
-    pub fn update(&mut self, agent: &mut Agent, now: &[Term]) {
-        let symbols = &mut agent.knowledge.symbols;
-        let functors = self.names.get_or_insert_with(|| Names::new(symbols)).functors;
-        self.last.resize_with(PERCEPTS.len(), || (Vec::new(), u64::MAX));
-        let mut rest = now;
-        for (((_, arity), f), last) in PERCEPTS.into_iter().zip(functors).zip(&mut self.last) {
+        let names = self.names.get_or_insert_with(|| Names::new(symbols));
+        names.read(reading, frame, &mut self.now);
+        self.last.resize_with(PERCEPTS.len(), || (Percept::default(), u64::MAX));
+        let functors = PERCEPTS.into_iter().zip(names.functors);
+        for (((_, arity), f), (now, last)) in
+            functors.zip(self.now.percepts.iter().zip(&mut self.last))
+        {
             let sig = (f, arity as u32);
-            let run = rest.iter().take_while(|t| is(t, f, arity)).count();
-            let (perceived, after) = rest.split_at(run);
-            rest = after;
-            if last.1 == agent.knowledge.beliefs.revision(sig) && last.0 == perceived {
+            // Beliefs at the revision the last update left them at are what it perceived.
+            let untouched = last.1 == agent.knowledge.beliefs.revision(sig);
+            if untouched && last.0 == *now {
                 continue;
             }
+            let perceived = now.terms(f);
+            // What is held, in the belief base's order: the order the changes are made in.
             let held = agent.knowledge.query_all(&pattern(f, arity));
-            let (in_held, in_perceived) = (TermSet::of(&held), TermSet::of(perceived));
+            let (in_held, in_perceived) = (TermSet::of(&held), TermSet::of(&perceived));
             for old in held.iter().filter(|b| !in_perceived.contains(b)) {
                 agent.forget(old);
             }
             for new in perceived.iter().filter(|p| !in_held.contains(p)) {
                 agent.perceive(new.clone());
             }
-            *last = (perceived.to_vec(), agent.knowledge.beliefs.revision(sig));
+            last.0.clone_from(now);
+            last.1 = agent.knowledge.beliefs.revision(sig);
         }
-        debug_assert!(rest.is_empty(), "perception beliefs in PERCEPTS order");
     }
 }
 
-/// Which terms a reading or the belief base holds, for membership only (nothing iterates it),
-/// so that a reading of thousands of sightings is compared in linear time.
-struct TermSet<'a>(std::collections::HashMap<u64, Vec<&'a Term>>);
+/// Which terms a reading or the belief base holds, for membership only. A few are compared
+/// one by one; more, so that a reading of thousands of sightings is compared in
+/// linear-logarithmic time, are sorted by fingerprint and compared whole within one.
+enum TermSet<'a> {
+    Few(&'a [Term]),
+    Many(Vec<(u64, &'a Term)>),
+}
 
 impl<'a> TermSet<'a> {
+    /// Up to this many, a linear search is the quicker.
+    const FEW: usize = 8;
+
     fn of(terms: &'a [Term]) -> TermSet<'a> {
-        let mut set = std::collections::HashMap::<u64, Vec<&Term>>::with_capacity(terms.len());
-        for t in terms {
-            set.entry(t.fingerprint()).or_default().push(t);
+        if terms.len() <= Self::FEW {
+            return TermSet::Few(terms);
         }
-        TermSet(set)
+        let mut set: Vec<(u64, &Term)> = terms.iter().map(|t| (t.fingerprint(), t)).collect();
+        set.sort_unstable_by_key(|(f, _)| *f);
+        TermSet::Many(set)
     }
 
     fn contains(&self, term: &Term) -> bool {
-        self.0.get(&term.fingerprint()).is_some_and(|ts| ts.contains(&term))
+        match self {
+            TermSet::Few(terms) => terms.contains(term),
+            TermSet::Many(set) => {
+                let f = term.fingerprint();
+                let from = set.partition_point(|(g, _)| *g < f);
+                set[from..].iter().take_while(|(g, _)| *g == f).any(|(_, t)| *t == term)
+            }
+        }
     }
 }
 
@@ -201,13 +240,6 @@ fn pattern(f: Sym, arity: usize) -> Term {
         return Term::Atom(f);
     }
     Term::structure(f, (0..arity as u32).map(Term::Var).collect())
-}
-
-fn is(term: &Term, f: Sym, arity: usize) -> bool {
-    match term {
-        Term::Atom(a) => arity == 0 && *a == f,
-        _ => term.signature() == Some((f, arity)),
-    }
 }
 
 #[cfg(test)]
@@ -245,12 +277,8 @@ mod tests {
     fn blue_perceives_the_field_as_it_is() {
         let mut agent = empty_agent();
         let s = sensors(250.4, -std::f64::consts::FRAC_PI_2);
-        let now = beliefs(
-            &Reading { sensors: &s, score: 150, signals: Signals::default() },
-            OwnFrame::of(Team::Blue),
-            &mut agent.knowledge.symbols,
-        );
-        update(&mut agent, &now);
+        let reading = Reading { sensors: &s, score: 150, signals: Signals::default() };
+        Perception::default().perceive(&mut agent, &reading, OwnFrame::of(Team::Blue));
         let mut got = shown(&agent);
         got.sort();
         assert_eq!(
@@ -273,12 +301,8 @@ mod tests {
         let mut agent = empty_agent();
         let s = sensors(2750.0, std::f64::consts::PI);
         let frame = OwnFrame::of(Team::Yellow);
-        let now = beliefs(
-            &Reading { sensors: &s, score: 0, signals: Signals::default() },
-            frame,
-            &mut agent.knowledge.symbols,
-        );
-        update(&mut agent, &now);
+        let reading = Reading { sensors: &s, score: 0, signals: Signals::default() };
+        Perception::default().perceive(&mut agent, &reading, frame);
         let got = shown(&agent);
         assert!(got.contains(&"pose(250,1850,0)".to_string()), "{got:?}");
         assert!(got.contains(&"opponent(250,1850)".to_string()), "{got:?}");
@@ -290,25 +314,20 @@ mod tests {
     fn only_changes_reach_the_belief_base() {
         let mut agent = empty_agent();
         let frame = OwnFrame::of(Team::Blue);
+        let mut perception = Perception::default();
         let first = sensors(250.0, 0.0);
-        let now =
-            beliefs(&Reading { sensors: &first, score: 0, signals: Signals::default() }, frame, {
-                &mut agent.knowledge.symbols
-            });
-        update(&mut agent, &now);
+        let reading = Reading { sensors: &first, score: 0, signals: Signals::default() };
+        perception.perceive(&mut agent, &reading, frame);
         agent.take_trace();
         let mut moved = sensors(250.3, 0.0); // rounds to the same millimetre
         moved.blocked = false;
-        let now =
-            beliefs(&Reading { sensors: &moved, score: 0, signals: Signals::default() }, frame, {
-                &mut agent.knowledge.symbols
-            });
-        update(&mut agent, &now);
+        let reading = Reading { sensors: &moved, score: 0, signals: Signals::default() };
+        perception.perceive(&mut agent, &reading, frame);
         let trace: Vec<String> = agent.take_trace().iter().map(|t| format!("{t:?}")).collect();
         assert_eq!(trace, [r#"BeliefRemoved("blocked")"#]);
     }
 
-    /// Step after step, [`Perception`] leaves the beliefs [`update`] would, though it skips
+    /// Step after step, [`Perception`] leaves the beliefs a fresh one would, though it skips
     /// the readings nothing changed for: a percept a plan took away comes back, and a belief
     /// of a perception functor that a plan added goes, at the next reading.
     #[test]
@@ -320,10 +339,9 @@ mod tests {
         for (i, s) in readings.iter().chain(&readings).enumerate() {
             for (agent, skipping) in [(&mut once, false), (&mut kept, true)] {
                 let reading = Reading { sensors: s, score: 0, signals: Signals::default() };
-                let now = beliefs(&reading, frame, &mut agent.knowledge.symbols);
                 match skipping {
-                    false => update(agent, &now),
-                    true => perception.update(agent, &now),
+                    false => Perception::default().perceive(agent, &reading, frame),
+                    true => perception.perceive(agent, &reading, frame),
                 }
                 // What a plan might do between readings.
                 let symbols = &mut agent.knowledge.symbols;

@@ -3,7 +3,9 @@
 
 use profeta_engine::{Agent, IntentionStatus, Trace};
 use profeta_replay as replay;
-use profeta_replay::{MindEvent, ReplayWriter, RobotInput, StepInput};
+use profeta_replay::{
+    ElementInput, MindEvent, PlaceInput, Replay, ReplayWriter, RobotInput, StepInput,
+};
 use profeta_sim::field::{self, Rect};
 use profeta_sim::{ElementKind, Place, Scored, Snapshot, Team};
 
@@ -98,15 +100,62 @@ pub fn log_event(line: LogLine) -> MindEvent {
     MindEvent::Log { message: format!("[{}] {}", line.level, line.message) }
 }
 
-/// One robot's part of a step.
-pub fn robot(agent: &Agent, team: Team, snapshot: &Snapshot, keyframe: bool) -> RobotInput {
+/// The replay being written, and when it last listed each robot's intentions.
+pub struct Recorder {
+    writer: ReplayWriter,
+    /// Per team, the [`Agent::changes`] at which its intentions were last listed: until the
+    /// count moves they are the same, and are not built again.
+    listed: [Option<u64>; 2],
+}
+
+impl Recorder {
+    /// A recorder for a match described by `header`.
+    pub fn new(header: replay::Header) -> Result<Recorder, String> {
+        let writer = ReplayWriter::new(header).map_err(|e| e.to_string())?;
+        Ok(Recorder { writer, listed: [None; 2] })
+    }
+
+    /// Records one step: `minds` holds each team's mind events of the step, blue's first.
+    pub fn step(
+        &mut self,
+        agents: [&Agent; 2],
+        minds: [Vec<MindEvent>; 2],
+        snapshot: &Snapshot,
+        scored: &[Scored],
+    ) -> Result<(), String> {
+        let keyframe = self.writer.is_keyframe();
+        let mut robots = Vec::with_capacity(2);
+        for (team, mind) in Team::ALL.into_iter().zip(minds) {
+            let agent = agents[team.index()];
+            let mut input = robot(agent, team, snapshot, keyframe);
+            let listed = &mut self.listed[team.index()];
+            if *listed != Some(agent.changes()) {
+                input.intentions = Some(intentions(agent));
+                *listed = Some(agent.changes());
+            }
+            input.mind = mind;
+            input.scored = scored.iter().filter(|s| s.team == team).map(score_change).collect();
+            robots.push(input);
+        }
+        let input = StepInput { robots, elements: elements(snapshot) };
+        self.writer.record(input).map_err(|e| e.to_string())
+    }
+
+    /// The replay of the steps recorded.
+    pub fn finish(self) -> Replay {
+        self.writer.finish()
+    }
+}
+
+/// One robot's part of a step, its intentions left out (the same as the last step's).
+fn robot(agent: &Agent, team: Team, snapshot: &Snapshot, keyframe: bool) -> RobotInput {
     let pose = &snapshot.robots[team.index()].pose;
     let at = pose.translation.vector;
     let mut input = RobotInput::new(
         team.name(),
         replay::Pose { x: at.x, y: at.y, theta: pose.rotation.angle() },
     );
-    input.intentions = intentions(agent);
+    input.intentions = None;
     if keyframe {
         let mut beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols);
         beliefs.sort();
@@ -142,27 +191,24 @@ fn intentions(agent: &Agent) -> Vec<replay::Intention> {
         .collect()
 }
 
-/// Every element's state after a step.
-pub fn elements(snapshot: &Snapshot) -> Vec<replay::ElementState> {
+/// Every element's state after a step, in the header's order (that of the snapshot).
+fn elements(snapshot: &Snapshot) -> Vec<ElementInput> {
     let robot_at = |team: Team| snapshot.robots[team.index()].pose.translation.vector;
-    snapshot
-        .elements
-        .iter()
-        .map(|e| {
-            let (x, y, place) = match e.place {
-                Place::Table { position } => (position.x, position.y, replay::Place::Table),
-                Place::Tank { team } => {
-                    let at = robot_at(team);
-                    (at.x, at.y, replay::Place::CarriedBy(team.name().to_string()))
-                }
-                Place::Bin { team } => {
-                    let c = field::bin(team).centre();
-                    (c.x, c.y, replay::Place::InBin(team.name().to_string()))
-                }
-            };
-            replay::ElementState { id: e.id.name().to_string(), x, y, place }
-        })
-        .collect()
+    let element = |e: &profeta_sim::ElementSnapshot| {
+        let (x, y, place) = match e.place {
+            Place::Table { position } => (position.x, position.y, PlaceInput::Table),
+            Place::Tank { team } => {
+                let at = robot_at(team);
+                (at.x, at.y, PlaceInput::CarriedBy(team.index()))
+            }
+            Place::Bin { team } => {
+                let c = field::bin(team).centre();
+                (c.x, c.y, PlaceInput::InBin(team.index()))
+            }
+        };
+        ElementInput { x, y, place }
+    };
+    snapshot.elements.iter().map(element).collect()
 }
 
 /// A score change for the team whose bin `s` went into.
@@ -172,24 +218,4 @@ pub fn score_change(s: &Scored) -> replay::ScoreChange {
         points: i64::from(s.grams),
         reason: format!("{what} {} in the bin", s.element),
     }
-}
-
-/// Records one step: `minds` holds each team's mind events of the step, blue's first.
-pub fn step(
-    writer: &mut ReplayWriter,
-    agents: [&Agent; 2],
-    minds: [Vec<MindEvent>; 2],
-    snapshot: &Snapshot,
-    scored: &[Scored],
-) -> Result<(), String> {
-    let keyframe = writer.is_keyframe();
-    let mut robots = Vec::new();
-    for (team, mind) in Team::ALL.into_iter().zip(minds) {
-        let mut input = robot(agents[team.index()], team, snapshot, keyframe);
-        input.mind = mind;
-        input.scored = scored.iter().filter(|s| s.team == team).map(score_change).collect();
-        robots.push(input);
-    }
-    let input = StepInput { robots, elements: elements(snapshot) };
-    writer.record(input).map_err(|e| e.to_string())
 }

@@ -230,6 +230,11 @@ fn shorten(reason: String) -> String {
     format!("{}... ({} bytes in all)", &reason[..cut], reason.len())
 }
 
-fn wit_args(args: &[Term], kb: &Knowledge) -> Vec<types::Term> {
-    args.iter().map(|a| convert::term_to_wit(a, &kb.symbols)).collect()
+fn wit_args(args: &[Term], kb: &Knowledge) -> Vec<types::Value> {
+    let value = |a: &Term| match a {
+        Term::Int(i) => types::Value::Int(*i),
+        Term::Float(x) => types::Value::Float(*x),
+        a => types::Value::Term(convert::term_to_wit(a, &kb.symbols)),
+    };
+    args.iter().map(value).collect()
 }

@@ -44,7 +44,7 @@ mod bindings {
 }
 
 /// The WIT package version this host implements.
-pub const WORLD_VERSION: &str = "profeta:strategy@0.2.0";
+pub const WORLD_VERSION: &str = "profeta:strategy@0.3.0";
 
 /// Resource budgets for one strategy instance; every one is enforced, and breaking one stops
 /// the strategy with a fault that names it.

@@ -69,7 +69,7 @@ pub struct Sighting {
     /// What it is.
     pub kind: ElementKind,
     /// Its name in the strategy's frame (`c3`).
-    pub name: String,
+    pub name: &'static str,
     /// Where it is.
     pub at: Point2<f64>,
 }
@@ -178,7 +178,7 @@ impl perception::Host for GuestState {
             seen: (r.seen.iter())
                 .map(|s| perception::Seen {
                     kind: kind(s.kind),
-                    name: s.name.clone(),
+                    name: s.name.to_string(),
                     at: point(&s.at),
                 })
                 .collect(),

@@ -100,6 +100,8 @@ pub struct Agent {
     pending_actions: BTreeMap<u64, (u64, String)>,
     next_id: u64,
     cycles: u64,
+    /// See [`Agent::changes`].
+    changes: u64,
     trace: Vec<Record>,
     /// The last event the trace put into words (see [`trace::LastEvent`]).
     last_event: trace::LastEvent,
@@ -168,6 +170,7 @@ impl Agent {
             pending_actions: BTreeMap::new(),
             next_id: 1,
             cycles: 0,
+            changes: 0,
             trace: Vec::new(),
             last_event: Default::default(),
             stopped: false,
@@ -246,6 +249,13 @@ impl Agent {
     /// Reasoning cycles run so far.
     pub fn cycles(&self) -> u64 {
         self.cycles
+    }
+
+    /// A count that moves whenever the intentions may have changed: an event handled, an
+    /// intention step run, an action finished, a waiting intention woken. The same count
+    /// means the same [`Agent::intentions`], so a recorder need not build them again.
+    pub fn changes(&self) -> u64 {
+        self.changes
     }
 
     /// The live intentions, in id order: what each one is doing, plan by plan. Formats every
@@ -359,6 +369,7 @@ impl Agent {
         let Some((id, action)) = self.pending_actions.remove(&ticket) else {
             return Ok(());
         };
+        self.changes += 1;
         self.with_program(|me, p| {
             me.with_intention(id, |me, it| match result {
                 Ok(()) => {
@@ -395,6 +406,7 @@ impl Agent {
         self.matches = 0;
         self.work.reset();
         if !self.waiters.is_empty() || !self.sleepers.is_empty() {
+            self.changes += 1;
             self.wake_sleepers(p, env)?;
         }
         let mut worked = false;
@@ -412,6 +424,7 @@ impl Agent {
         };
         if let Some(event) = event {
             worked = true;
+            self.changes += 1;
             self.handle(p, &event, env)?;
         }
         let next = match atomic {
@@ -424,6 +437,7 @@ impl Agent {
             None => None,
         };
         if let Some(id) = next {
+            self.changes += 1;
             self.execute(p, id, env)?;
             worked = true;
         }

@@ -58,6 +58,7 @@ impl Agent {
         atom: &Term,
     ) {
         if !self.waiters.is_empty() {
+            self.changes += 1;
             self.wake_waiters(p, op, kind, atom);
         }
     }

@@ -310,15 +310,16 @@ fn yellow_mind(step: u64) -> Vec<MindEvent> {
     }
 }
 
-fn element_at(id: &str, start: (f64, f64), step: u64) -> ElementState {
-    let at = |x, y, place| ElementState { id: id.into(), x, y, place };
-    let carried = |pose: Pose, team: &str| at(pose.x, pose.y, Place::CarriedBy(team.into()));
+/// Where element `id` is at `step` (the header's teams: blue 0, yellow 1).
+fn element_at(id: &str, start: (f64, f64), step: u64) -> ElementInput {
+    let at = |x, y, place| ElementInput { x, y, place };
+    let carried = |pose: Pose, team| at(pose.x, pose.y, PlaceInput::CarriedBy(team));
     match id {
-        "c3" if step >= 120 => at(250.0, 175.0, Place::InBin("blue".into())),
-        "c3" if step >= 80 => carried(blue_pose(step), "blue"),
-        "t2" if step >= 145 => at(2700.0, 150.0, Place::InBin("yellow".into())),
-        "t2" if step >= 60 => carried(yellow_pose(step), "yellow"),
-        _ => at(start.0, start.1, Place::Table),
+        "c3" if step >= 120 => at(250.0, 175.0, PlaceInput::InBin(0)),
+        "c3" if step >= 80 => carried(blue_pose(step), 0),
+        "t2" if step >= 145 => at(2700.0, 150.0, PlaceInput::InBin(1)),
+        "t2" if step >= 60 => carried(yellow_pose(step), 1),
+        _ => at(start.0, start.1, PlaceInput::Table),
     }
 }
 
@@ -342,10 +343,10 @@ pub fn replay() -> Replay {
         }
         let mut blue = RobotInput::new("blue", blue_pose(step));
         blue.mind = minds[0].clone();
-        blue.intentions = blue_intentions(step);
+        blue.intentions = Some(blue_intentions(step));
         let mut yellow = RobotInput::new("yellow", yellow_pose(step));
         yellow.mind = minds[1].clone();
-        yellow.intentions = yellow_intentions(step);
+        yellow.intentions = Some(yellow_intentions(step));
         if step == 120 {
             blue.scored.push(ScoreChange { points: 250, reason: s("corn c3 in the bin") });
         }

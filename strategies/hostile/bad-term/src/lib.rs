@@ -16,7 +16,7 @@
 //! keep what ran before; the queries are answered (with nothing) and the run goes on.
 //! The scenario picks the goal (`strategies/hostile/scenarios/{malformed,unground}-term.json`).
 
-use hostile_raw::{Functor, Node, Program, Term, achieve, act, atom, program};
+use hostile_raw::{Functor, Node, Program, Value, achieve, act, atom, program};
 use profeta_sdk::bindings::profeta::strategy::knowledge;
 use profeta_sdk::bindings::profeta::strategy::types::ActionDecl;
 
@@ -49,7 +49,7 @@ fn load() -> Program {
 }
 
 /// The Rust actions: each sends its garbage through an import.
-fn send(id: u32, _args: Vec<Term>) -> Result<(), String> {
+fn send(id: u32, _args: Vec<Value>) -> Result<(), String> {
     let term = match id {
         1 => vec![Node::Compound(Functor { name: "p".into(), arity: 2 })],
         2 => vec![Node::Compound(Functor { name: "p".into(), arity: 1 }), Node::Var(0)],

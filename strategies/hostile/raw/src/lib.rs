@@ -4,7 +4,7 @@
 
 pub use profeta_sdk::bindings::profeta::strategy::types::{
     ActionCall, ActionDecl, Functor, Node, Plan, Program, Step, Term, Trigger, TriggerKind,
-    TriggerOp,
+    TriggerOp, Value,
 };
 
 /// The atom `name` as a flat term.
@@ -40,11 +40,11 @@ pub fn program(goals: Vec<Term>, plans: Vec<Plan>, actions: Vec<ActionDecl>) -> 
 }
 
 /// Exports `$load: fn() -> Program` as a strategy component, with actions that succeed (or
-/// `$act: fn(u32, Vec<Term>) -> Result<(), String>`) and guards that are false.
+/// `$act: fn(u32, Vec<Value>) -> Result<(), String>`) and guards that are false.
 #[macro_export]
 macro_rules! raw_strategy {
     ($load:path) => {
-        $crate::raw_strategy!($load, |_id: u32, _args: ::std::vec::Vec<$crate::Term>| Ok(()));
+        $crate::raw_strategy!($load, |_id: u32, _args: ::std::vec::Vec<$crate::Value>| Ok(()));
     };
     ($load:path, $act:expr) => {
         struct RawStrategy;
@@ -54,12 +54,12 @@ macro_rules! raw_strategy {
                 $load()
             }
 
-            fn guard(_id: u32, _args: ::std::vec::Vec<$crate::Term>) -> bool {
+            fn guard(_id: u32, _args: ::std::vec::Vec<$crate::Value>) -> bool {
                 false
             }
 
-            fn act(id: u32, args: ::std::vec::Vec<$crate::Term>) -> Result<(), String> {
-                let act: fn(u32, ::std::vec::Vec<$crate::Term>) -> Result<(), String> = $act;
+            fn act(id: u32, args: ::std::vec::Vec<$crate::Value>) -> Result<(), String> {
+                let act: fn(u32, ::std::vec::Vec<$crate::Value>) -> Result<(), String> = $act;
                 act(id, args)
             }
         }

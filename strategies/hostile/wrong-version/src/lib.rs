@@ -25,7 +25,7 @@ struct FromTheFuture;
 
 impl exports::profeta::strategy::agent::Guest for FromTheFuture {
     fn load() -> u32 {
-        profeta::strategy::log::write(profeta::strategy::log::Level::Info, "hello from 0.2.0");
+        profeta::strategy::log::write(profeta::strategy::log::Level::Info, "hello from 0.1.0");
         0
     }
 }
