@@ -119,13 +119,16 @@ impl<K: PartialEq, V> BySymbol<K, V> {
 #[derive(Debug, Clone)]
 pub struct Symbols {
     names: Vec<Box<str>>,
+    /// Whether each name prints as it is spelt (no quotes), decided once when interned:
+    /// printing a trace writes the same names over and over.
+    plain: Vec<bool>,
     // Looked up, never iterated: hash order cannot leak into behaviour.
     ids: HashMap<Box<str>, Sym>,
 }
 
 impl Default for Symbols {
     fn default() -> Self {
-        let mut symbols = Symbols { names: Vec::new(), ids: HashMap::new() };
+        let mut symbols = Symbols { names: Vec::new(), plain: Vec::new(), ids: HashMap::new() };
         BUILTIN.iter().for_each(|name| {
             symbols.intern(name);
         });
@@ -141,6 +144,7 @@ impl Symbols {
         }
         let sym = Sym(self.names.len() as u32);
         self.names.push(name.into());
+        self.plain.push(crate::term::prints_plain(name));
         self.ids.insert(name.into(), sym);
         sym
     }
@@ -153,5 +157,10 @@ impl Symbols {
     /// The name behind `sym`.
     pub fn name(&self, sym: Sym) -> &str {
         &self.names[sym.0 as usize]
+    }
+
+    /// Whether `sym` prints as its name is spelt, without quotes.
+    pub(crate) fn prints_plain(&self, sym: Sym) -> bool {
+        self.plain[sym.0 as usize]
     }
 }

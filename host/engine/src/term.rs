@@ -1047,9 +1047,16 @@ fn write_quoted(out: &mut String, s: &str, quote: char) {
     out.push(quote);
 }
 
-fn write_atom(out: &mut String, name: &str) {
+/// Whether an atom spelt `name` prints without quotes.
+pub(crate) fn prints_plain(name: &str) -> bool {
     let negated = name.strip_prefix(profeta_syntax::STRONG_NEGATION).is_some_and(is_plain_atom);
-    if is_plain_atom(name) || negated {
+    is_plain_atom(name) || negated
+}
+
+/// Appends the atom `sym`, quoted unless its name (checked once, when interned) is plain.
+fn write_symbol(out: &mut String, sym: Sym, symbols: &Symbols) {
+    let name = symbols.name(sym);
+    if symbols.prints_plain(sym) {
         out.push_str(name);
     } else {
         write_quoted(out, name, '\'');
@@ -1089,12 +1096,12 @@ fn plain_functor(name: &str, arity: usize) -> bool {
 pub(crate) fn write_formula(out: &mut String, functor: Sym, args: &[Term], symbols: &Symbols) {
     let name = symbols.name(functor);
     if args.is_empty() {
-        return write_atom(out, name);
+        return write_symbol(out, functor, symbols);
     }
     if !plain_functor(name, args.len()) {
         return write_term(out, &Term::compound(functor, args.iter().cloned().collect()), symbols);
     }
-    write_atom(out, name);
+    write_symbol(out, functor, symbols);
     out.push('(');
     for (i, arg) in args.iter().enumerate() {
         if i > 0 {
@@ -1116,7 +1123,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
     }
     // Constants, the arguments of most formulas a trace shows, need no stack.
     match term {
-        Term::Atom(a) => return write_atom(out, symbols.name(*a)),
+        Term::Atom(a) => return write_symbol(out, *a, symbols),
         Term::Int(i) => return write_int(out, *i),
         _ => {}
     }
@@ -1134,7 +1141,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
             Task::Term(t, nested) => (t, nested),
         };
         match t {
-            Term::Atom(a) => write_atom(out, symbols.name(*a)),
+            Term::Atom(a) => write_symbol(out, *a, symbols),
             Term::Int(i) => write_int(out, *i),
             Term::Float(x) => {
                 let _ = write!(out, "{x:?}");
@@ -1176,7 +1183,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
                         }
                     }
                     todo.push(Task::Text("("));
-                    write_atom(out, name);
+                    write_symbol(out, s.functor, symbols);
                 }
             }
             Term::List { .. } => {

@@ -188,7 +188,8 @@ impl Perception {
             }
             let perceived = now.terms(f);
             // What is held, in the belief base's order: the order the changes are made in.
-            let held = agent.knowledge.query_all(&pattern(f, arity));
+            let held: Vec<Term> =
+                agent.knowledge.beliefs.beliefs(sig).map(|b| b.term.clone()).collect();
             let (in_held, in_perceived) = (TermSet::of(&held), TermSet::of(&perceived));
             for old in held.iter().filter(|b| !in_perceived.contains(b)) {
                 agent.forget(old);
@@ -233,13 +234,6 @@ impl<'a> TermSet<'a> {
             }
         }
     }
-}
-
-fn pattern(f: Sym, arity: usize) -> Term {
-    if arity == 0 {
-        return Term::Atom(f);
-    }
-    Term::structure(f, (0..arity as u32).map(Term::Var).collect())
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use profeta_syntax::{self as syntax, TriggerKind, TriggerOp};
 
 use super::{Agent, Trace};
 use crate::symbol::{Sym, Symbols};
-use crate::term::{Args, Term};
+use crate::term::{Args, Term, write_formula, write_term};
 
 /// One entry of the trace as recorded.
 #[derive(Debug, Clone)]
@@ -87,7 +87,11 @@ impl Record {
                 Trace::PlanSelected { event, plan: plan as usize, intention }
             }
             Record::Belief { op, belief } => {
-                let shown = belief.show(symbols).to_string();
+                let mut shown = String::with_capacity(32);
+                match &belief {
+                    Term::Struct(s) => write_formula(&mut shown, s.functor, s.args(), symbols),
+                    belief => write_term(&mut shown, belief, symbols),
+                }
                 match op {
                     TriggerOp::Add => Trace::BeliefAdded(shown),
                     TriggerOp::Del => Trace::BeliefRemoved(shown),
