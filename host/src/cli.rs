@@ -422,7 +422,7 @@ fn run_program_command(
 
 /// An AgentSpeak source file, parsed.
 fn read_source_program(path: &Path) -> Result<run::SourceProgram, String> {
-    let text = std::fs::read_to_string(path)
+    let text = crate::files::read_text(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let name: String = path.file_stem().map_or("agent".into(), |s| s.to_string_lossy().into());
     run::SourceProgram::parse(&name, &path.display().to_string(), &text)

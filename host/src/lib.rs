@@ -15,6 +15,7 @@ pub mod arena;
 pub mod check;
 pub mod cli;
 pub mod drive;
+pub mod files;
 pub mod matches;
 pub mod run;
 pub mod sandbox;

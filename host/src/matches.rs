@@ -86,7 +86,7 @@ pub fn summary(outcomes: &Outcomes, names: [&str; 2], settings: &Settings) -> St
 /// `profeta replay FILE -o PAGE`.
 pub fn replay_command(replay: &Path, output: &Path, out: &mut dyn Write) -> Result<u8, String> {
     writable(output)?;
-    let json = std::fs::read_to_string(replay)
+    let json = crate::files::read_text(replay)
         .map_err(|e| format!("cannot read replay {}: {e}", replay.display()))?;
     let replay = Replay::from_json(&json).map_err(|e| format!("{}: {e}", replay.display()))?;
     write(output, &replay.to_html())?;

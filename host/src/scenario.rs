@@ -118,7 +118,7 @@ pub enum ScenarioError {
         /// The path.
         path: String,
         /// The cause.
-        source: std::io::Error,
+        source: crate::files::FileError,
     },
     /// The JSON is malformed or has unknown fields.
     #[error("scenario {path} does not parse: {message}")]
@@ -146,7 +146,7 @@ impl ScenarioFile {
     /// Reads and parses a scenario file.
     pub fn read(path: &Path) -> Result<ScenarioFile, ScenarioError> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = crate::files::read_text(path)
             .map_err(|source| ScenarioError::Io { path: shown.clone(), source })?;
         serde_json::from_str(&text)
             .map_err(|e| ScenarioError::Json { path: shown, message: e.to_string() })

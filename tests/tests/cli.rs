@@ -118,3 +118,46 @@ fn a_component_over_the_size_limit_is_refused_unread() {
         ["run", corn.to_str().unwrap(), "--scenario", &corn_scenario(), "--limit", &at_limit];
     assert_eq!(profeta(&args).code, 0, "a component at the limit loads");
 }
+
+/// Issue 19, finding 2: files that are not files. A device, a `.wasm` symlink to one, a FIFO
+/// no writer opens, and a directory are each refused at once with one line naming what they
+/// are, for a component, an AgentSpeak source, a scenario and a replay.
+#[cfg(unix)]
+#[test]
+fn files_that_are_not_files_are_refused_at_once() {
+    let dir = std::env::temp_dir().join(format!("profeta-special-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let link = dir.join("zero.wasm");
+    std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+    let fifo = dir.join("x.wasm");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+    assert!(made.success(), "mkfifo {}", fifo.display());
+    let fifo_json = dir.join("x.json");
+    let made = std::process::Command::new("mkfifo").arg(&fifo_json).status().expect("mkfifo");
+    assert!(made.success());
+    let folder = dir.join("folder.asl");
+    std::fs::create_dir_all(&folder).unwrap();
+    let (figure6, page) = (component("figure6"), dir.join("page.html"));
+    let (link, fifo, fifo_json) = (path(&link), path(&fifo), path(&fifo_json));
+    let device = "it is a character device, not a regular file";
+    let cases: [(Vec<&str>, &str); 7] = [
+        (vec!["check", "/dev/zero"], device),
+        (vec!["check", link], device),
+        (vec!["check", fifo], "it is a FIFO, not a regular file"),
+        (vec!["run", fifo], "it is a FIFO, not a regular file"),
+        (vec!["run", path(&folder)], "it is a directory, not a regular file"),
+        (vec!["run", path(&figure6), "--scenario", fifo_json], "FIFO"),
+        (vec!["replay", fifo_json, "-o", path(&page)], "FIFO"),
+    ];
+    for (args, why) in cases {
+        let out = profeta(&args);
+        let line = one_error_line(&out);
+        assert!(line.contains("cannot read") && line.contains(why), "{args:?}: {line}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn path(p: &std::path::Path) -> &str {
+    p.to_str().expect("a UTF-8 path")
+}

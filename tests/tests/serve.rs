@@ -518,3 +518,20 @@ fn a_prefix_of_a_command_is_an_unknown_command() {
         assert_eq!(server.ask(verb), format!("error unknown command `{verb}` (try `help`)"));
     }
 }
+
+/// Issue 19, finding 2: a FIFO named `x.wasm` in the watched directory is refused at once, and
+/// the server goes on answering.
+#[cfg(unix)]
+#[test]
+fn a_fifo_in_a_watched_directory_does_not_hang_the_server() {
+    let (cache, watched) = (TempDir::new("fifo-cache"), TempDir::new("fifo-watch"));
+    let fifo = watched.join("x.wasm");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+    assert!(made.success(), "mkfifo {}", fifo.display());
+    let mut server = Server::start(&cache.0, Some(watched.0.clone()));
+    let refused = server.wait("the FIFO refused", |l| l.starts_with("error reload x: "));
+    let line = refused.last().expect("a line");
+    assert!(line.ends_with("it is a FIFO, not a regular file"), "{line}");
+    assert_eq!(server.ask("status"), "ok status: 0 strategy(ies), running: none");
+    assert_eq!(server.close(), 0);
+}

@@ -111,13 +111,13 @@ impl Limits {
 /// Why a strategy could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
-    /// The file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Io {
+    /// Not a regular file, or not readable as one.
+    #[error("cannot read {path}: {error}")]
+    File {
         /// The path.
         path: String,
-        /// The cause.
-        source: std::io::Error,
+        /// Why.
+        error: crate::files::FileError,
     },
     /// Not WebAssembly at all.
     #[error("{0} is not a WebAssembly file (no `\\0asm` header)")]
@@ -212,20 +212,20 @@ impl Runtime {
         self.instantiate(&name, &component)
     }
 
-    /// The bytes of the file at `path`, refused unread if they are over the
-    /// `component-bytes` limit.
+    /// The bytes of the file at `path`, refused unread if it is not a regular file or holds
+    /// more than the `component-bytes` limit.
     pub fn read_component(&self, path: &Path) -> Result<Vec<u8>, LoadError> {
         let shown = path.display().to_string();
-        let io = |source| LoadError::Io { path: shown.clone(), source };
-        let bytes = std::fs::metadata(path).map_err(io)?.len();
-        if bytes > self.limits.component_bytes {
-            let limit = self.limits.component_bytes;
-            return Err(LoadError::TooLarge { name: shown, bytes, limit });
-        }
-        std::fs::read(path).map_err(io)
+        let limit = self.limits.component_bytes;
+        crate::files::read_capped(path, limit).map_err(|e| match e {
+            crate::files::FileError::TooLarge { bytes, limit } => {
+                LoadError::TooLarge { name: shown, bytes, limit }
+            }
+            e => LoadError::File { path: shown, error: e },
+        })
     }
 
-    /// Compiles the strategy component at `path`; the strategy is named after the file.
+    /// Compiles the component at `path`, named after its file stem.
     pub fn compile_file(&self, path: &Path) -> Result<(String, Component), LoadError> {
         let shown = path.display().to_string();
         let bytes = self.read_component(path)?;

@@ -95,7 +95,8 @@ impl Results {
     /// Reads a results file.
     pub fn read(path: &std::path::Path) -> Result<Results, String> {
         let shown = path.display();
-        let text = std::fs::read(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
+        let text = crate::files::read_capped(path, crate::files::TEXT_LIMIT)
+            .map_err(|e| format!("cannot read {shown}: {e}"))?;
         let value: serde_json::Value = serde_json::from_slice(&text)
             .map_err(|e| format!("{shown} is not a tournament results file: {e}"))?;
         if value.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
