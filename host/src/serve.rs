@@ -16,6 +16,9 @@
 //! quit                   stop any match and exit (end of input does the same)
 //! ```
 //!
+//! A PATH or SCENARIO is the rest of the line, so it may hold spaces. A line that is not
+//! UTF-8, or longer than [`MAX_LINE`] bytes, is answered with an error and skipped.
+//!
 //! With `--watch DIR`, every `*.wasm` in DIR is loaded under its file stem at start, and
 //! reloaded when the file changes, but only between matches: a running match keeps the
 //! strategy it started with.
@@ -43,6 +46,8 @@ pub type Output = Arc<Mutex<dyn Write + Send>>;
 enum Message {
     /// A command line.
     Command(String),
+    /// A line that could not be read as a command: why.
+    BadLine(String),
     /// End of input.
     Eof,
     /// A watched file appeared or changed.
@@ -117,6 +122,7 @@ impl Server {
                         break;
                     }
                 }
+                Message::BadLine(why) => self.say(&format!("error {why}")),
                 Message::Eof => break,
                 Message::Changed(name, path) if self.running.is_some() => {
                     self.pending.insert(name, path);
@@ -133,12 +139,12 @@ impl Server {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.as_slice() {
             [] => {}
-            ["load", name, path] => self.load(name, Path::new(path), "load"),
+            ["load", name, _, ..] => self.load(name, Path::new(rest(line, 2)), "load"),
             ["unload", name] => match self.strategies.remove(*name) {
                 Some(_) => self.say(&format!("ok unload {name}")),
                 None => self.say(&format!("error unload: no strategy named `{name}`")),
             },
-            ["start", name, scenario] => self.start(name, Path::new(scenario)),
+            ["start", name, _, ..] => self.start(name, Path::new(rest(line, 2))),
             ["match", blue, yellow, rest @ ..] if rest.len() <= 2 => {
                 self.start_match(blue, yellow, rest)
             }
@@ -366,16 +372,66 @@ const COMMANDS: &[&str] = &[
     "quit",
 ];
 
-fn spawn_reader(input: impl BufRead + Send + 'static, events: Sender<Message>) {
+/// What follows the first `words` words of `line`, trimmed: a path, which may hold spaces.
+fn rest(line: &str, words: usize) -> &str {
+    let mut rest = line.trim_start();
+    for _ in 0..words {
+        let end = rest.find(char::is_whitespace).unwrap_or(rest.len());
+        rest = rest[end..].trim_start();
+    }
+    rest.trim_end()
+}
+
+/// The longest command line read; longer ones are refused whole.
+pub const MAX_LINE: usize = 64 << 10;
+
+fn spawn_reader(mut input: impl BufRead + Send + 'static, events: Sender<Message>) {
     std::thread::spawn(move || {
-        for line in input.lines() {
-            let Ok(line) = line else { break };
-            if events.send(Message::Command(line)).is_err() {
+        let mut line = Vec::new();
+        loop {
+            line.clear();
+            let message = match read_line(&mut input, &mut line) {
+                Ok(0) | Err(_) => break,
+                Ok(n) if n > MAX_LINE => {
+                    Message::BadLine(format!("a line of more than {MAX_LINE} bytes"))
+                }
+                Ok(_) => match std::str::from_utf8(&line) {
+                    Ok(text) => Message::Command(text.trim_end_matches(['\n', '\r']).into()),
+                    Err(_) => Message::BadLine("a line that is not UTF-8".into()),
+                },
+            };
+            if events.send(message).is_err() {
                 return;
             }
         }
         let _ = events.send(Message::Eof);
     });
+}
+
+/// Reads one line into `line`, keeping at most [`MAX_LINE`] + 1 bytes of it; returns how many
+/// bytes the line had (0 at the end of input).
+fn read_line(input: &mut impl BufRead, line: &mut Vec<u8>) -> std::io::Result<usize> {
+    let mut total = 0;
+    loop {
+        let (done, used) = {
+            let available = input.fill_buf()?;
+            if available.is_empty() {
+                return Ok(total);
+            }
+            let (part, done) = match available.iter().position(|&b| b == b'\n') {
+                Some(i) => (&available[..=i], true),
+                None => (available, false),
+            };
+            let room = (MAX_LINE + 1).saturating_sub(line.len());
+            line.extend_from_slice(&part[..part.len().min(room)]);
+            (done, part.len())
+        };
+        input.consume(used);
+        total += used;
+        if done {
+            return Ok(total);
+        }
+    }
 }
 
 /// How often a watched directory is scanned.

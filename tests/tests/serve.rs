@@ -121,8 +121,13 @@ impl Server {
     }
 
     fn send(&self, command: &str) {
+        self.send_bytes(format!("{command}\n").into_bytes());
+    }
+
+    /// Sends raw bytes, which need not be UTF-8 or end a line.
+    fn send_bytes(&self, bytes: Vec<u8>) {
         let input = self.input.as_ref().expect("input still open");
-        input.send(format!("{command}\n").into_bytes()).expect("server reads its input");
+        input.send(bytes).expect("server reads its input");
     }
 
     /// The lines after those already seen, up to and including the first that satisfies
@@ -533,5 +538,32 @@ fn a_fifo_in_a_watched_directory_does_not_hang_the_server() {
     let line = refused.last().expect("a line");
     assert!(line.ends_with("it is a FIFO, not a regular file"), "{line}");
     assert_eq!(server.ask("status"), "ok status: 0 strategy(ies), running: none");
+    assert_eq!(server.close(), 0);
+}
+
+/// Issue 19, finding 7: a line that is not UTF-8, or too long, is answered with an error and
+/// the commands after it still run; a path with spaces loads.
+#[test]
+fn bad_lines_are_skipped_and_paths_may_hold_spaces() {
+    let temp = TempDir::new("bad lines");
+    let mut server = Server::start(&temp.0, None);
+    let status = "ok status: 0 strategy(ies), running: none";
+    server.send_bytes(b"status \xff\xfe\n".to_vec());
+    server.send("status");
+    let got = server.wait("the status after a bad line", |l| l.starts_with("ok status: "));
+    assert_eq!(got, ["error a line that is not UTF-8", status]);
+    let mut long = vec![b'x'; profeta_host::serve::MAX_LINE + 10];
+    long.push(b'\n');
+    server.send_bytes(long);
+    server.send("status");
+    let got = server.wait("the status after a long line", |l| l.starts_with("ok status: "));
+    let too_long = format!("error a line of more than {} bytes", profeta_host::serve::MAX_LINE);
+    assert_eq!(got, [too_long.as_str(), status]);
+
+    let spaced = temp.join("my corn.wasm");
+    std::fs::copy(component("figure6"), &spaced).expect("copy");
+    server.expect(&format!("load corn {}", path(&spaced)), "ok load corn ");
+    let status = server.ask_until("status", "ok   corn ");
+    assert!(status[1].ends_with(&format!(" {}", path(&spaced))), "{status:#?}");
     assert_eq!(server.close(), 0);
 }

@@ -113,17 +113,28 @@ impl From<Shard> for String {
     }
 }
 
+/// The most seeds one tournament plays.
+pub const MAX_SEEDS: u64 = 100_000;
+
 /// Parses `--seeds`: a count `N` (seeds 0 to N-1), or a comma-separated list of seeds and
-/// inclusive ranges `A-B` (`7-7` is seed 7 alone). The seeds come back ascending; one listed
-/// twice is refused.
+/// inclusive ranges `A-B` (`7-7` is seed 7 alone), at most [`MAX_SEEDS`] of them. The seeds
+/// come back ascending; one listed twice is refused.
 pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
     let number = |t: &str| {
         t.trim().parse::<u64>().map_err(|_| format!("seeds `{text}`: `{t}` is not a whole number"))
+    };
+    let too_many = || {
+        format!(
+            "seeds `{text}`: at most {MAX_SEEDS} seeds in one tournament (each plays every match again)"
+        )
     };
     if !text.contains([',', '-']) {
         let count = number(text)?;
         if count == 0 {
             return Err("--seeds 0 plays nothing: give a count of 1 or more, or a list".into());
+        }
+        if count > MAX_SEEDS {
+            return Err(too_many());
         }
         return Ok((0..count).collect());
     }
@@ -135,6 +146,10 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
         };
         if from > to {
             return Err(format!("seeds `{text}`: the range `{item}` is empty"));
+        }
+        // Counted before anything is listed: a range may hold every u64.
+        if (to - from).saturating_add(1).saturating_add(seeds.len() as u64) > MAX_SEEDS {
+            return Err(too_many());
         }
         seeds.extend(from..=to);
     }
@@ -194,6 +209,17 @@ mod tests {
         assert!(parse_seeds("1,1").unwrap_err().contains("seed 1 is listed twice"));
         assert!(parse_seeds("0").is_err());
         assert!(parse_seeds("x").unwrap_err().contains("`x` is not a whole number"));
+    }
+
+    /// Issue 19, finding 7: `--seeds 18446744073709551615` tried to list every seed.
+    #[test]
+    fn too_many_seeds_are_refused_before_they_are_listed() {
+        let limit = format!("at most {MAX_SEEDS} seeds in one tournament");
+        for text in ["18446744073709551615", "0-18446744073709551615", "5,0-99999", "100001"] {
+            assert!(parse_seeds(text).unwrap_err().contains(&limit), "{text}");
+        }
+        assert_eq!(parse_seeds("100000").unwrap().len(), 100_000);
+        assert_eq!(parse_seeds("0-99999").unwrap().len(), 100_000);
     }
 
     #[test]
