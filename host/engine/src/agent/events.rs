@@ -67,22 +67,27 @@ impl Agent {
     }
 
     /// Handles `event`: selects its plan and pushes it (on the intention waiting for the
-    /// event, or on a new one), or fails the goal.
+    /// event, or on a new one), or fails the goal. The intention the event was waited for on
+    /// comes back still out of its table: the cycle most often runs its next step at once.
     pub(super) fn handle(
         &mut self,
         p: &Program,
         event: &Event,
         env: &mut dyn Environment,
-    ) -> Result<(), Fault> {
+    ) -> Result<Option<Box<Intention>>, Fault> {
         let key: TriggerKey = (event.op, event.kind, (event.functor, event.args.len() as u32));
         match event.intention() {
             Some(id) => {
-                let Some(mut it) = self.intentions.take(id) else { return Ok(()) };
-                let handled = self.handle_on(p, &mut it, event, key, env);
-                self.put_back(it);
-                handled
+                let Some(mut it) = self.intentions.take(id) else { return Ok(None) };
+                match self.handle_on(p, &mut it, event, key, env) {
+                    Ok(()) => Ok(Some(it)),
+                    Err(fault) => {
+                        self.put_back(it);
+                        Err(fault)
+                    }
+                }
             }
-            None => self.handle_external(p, event, key, env),
+            None => self.handle_external(p, event, key, env).map(|()| None),
         }
     }
 

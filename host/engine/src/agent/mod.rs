@@ -422,10 +422,11 @@ impl Agent {
             Some(i) => self.events.remove(i),
             None => None,
         };
+        let mut held = None;
         if let Some(event) = event {
             worked = true;
             self.changes += 1;
-            self.handle(p, &event, env)?;
+            held = self.handle(p, &event, env)?;
         }
         let next = match atomic {
             Some(a) => self.runnable.iter().position(|r| *r == a),
@@ -438,8 +439,24 @@ impl Agent {
         };
         if let Some(id) = next {
             self.changes += 1;
-            self.execute(p, id, env)?;
             worked = true;
+            match held.take() {
+                // The intention whose event was just handled runs on, not put back first.
+                Some(mut it) if it.id == id && !it.ended => {
+                    let stepped = self.step(p, &mut it, env);
+                    self.put_back(it);
+                    stepped?;
+                }
+                other => {
+                    if let Some(it) = other {
+                        self.put_back(it);
+                    }
+                    self.execute(p, id, env)?;
+                }
+            }
+        }
+        if let Some(it) = held {
+            self.put_back(it);
         }
         self.check_quotas("")?;
         Ok(worked)

@@ -30,7 +30,7 @@ impl Agent {
     }
 
     /// Runs the next step of `it`'s top plan.
-    fn step(
+    pub(super) fn step(
         &mut self,
         p: &Program,
         it: &mut Intention,

@@ -39,11 +39,23 @@ pub(super) fn show_event(
     functor: Sym,
     args: &[Term],
 ) -> String {
-    let trigger = syntax::Trigger { op, kind, atom: syntax::Term::Int(0) };
     let mut out = String::with_capacity(32);
-    out.push_str(trigger.prefix());
-    crate::term::write_formula(&mut out, functor, args, symbols);
+    write_event(&mut out, symbols, op, kind, functor, args);
     out
+}
+
+/// Appends the event as [`show_event`] shows it.
+fn write_event(
+    out: &mut String,
+    symbols: &Symbols,
+    op: TriggerOp,
+    kind: TriggerKind,
+    functor: Sym,
+    args: &[Term],
+) {
+    let trigger = syntax::Trigger { op, kind, atom: syntax::Term::Int(0) };
+    out.push_str(trigger.prefix());
+    crate::term::write_formula(out, functor, args, symbols);
 }
 
 /// The last event put into words, and its words: the plan selected for an event is most
@@ -69,7 +81,9 @@ impl LastEvent {
             .as_ref()
             .is_some_and(|(o, k, f, a)| (*o, *k, *f) == (op, kind, functor) && a[..] == args[..]);
         if !same {
-            self.shown = show_event(symbols, op, kind, functor, &args);
+            // Written over the last words, in the buffer they had.
+            self.shown.clear();
+            write_event(&mut self.shown, symbols, op, kind, functor, &args);
             self.event = Some((op, kind, functor, args));
         }
         self.shown.clone()
