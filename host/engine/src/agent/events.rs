@@ -236,7 +236,8 @@ impl Agent {
         env: &mut dyn Environment,
     ) -> Result<Option<(u32, u32)>, Fault> {
         let every = self.selection.as_ref().is_some_and(|s| s.chooses_options());
-        let mut options: Vec<Applicable> = Vec::new();
+        // Only a replaced option selection function keeps the applicable plans.
+        let mut options: Option<Vec<Applicable>> = None;
         let base = stack.cells.len() as u32;
         let first = event.args.first().filter(|a| !matches!(a, Term::Var(_)));
         let mut candidates = p.candidates(&key, first);
@@ -272,12 +273,12 @@ impl Agent {
                     .filter(|&&c| c < base)
                     .filter_map(|&c| Some((c, stack.cells[c as usize].clone()?)))
                     .collect();
-                options.push((id, cells, below));
+                options.get_or_insert_with(Vec::new).push((id, cells, below));
             }
             undo(&mut stack.cells, &mut stack.trail, mark);
             stack.cells.truncate(base as usize);
         }
-        let (Some(selection), false) = (self.selection.as_mut(), options.is_empty()) else {
+        let (Some(selection), Some(mut options)) = (self.selection.as_mut(), options) else {
             return Ok(None);
         };
         let plans: Vec<usize> = options.iter().map(|(plan, ..)| *plan as usize).collect();
