@@ -392,7 +392,8 @@ fn spawn_reader(mut input: impl BufRead + Send + 'static, events: Sender<Message
             line.clear();
             let message = match read_line(&mut input, &mut line) {
                 Ok(0) | Err(_) => break,
-                Ok(n) if n > MAX_LINE => {
+                // The newline is not the line's (a line cut short has none left at its end).
+                Ok(n) if n - usize::from(line.last() == Some(&b'\n')) > MAX_LINE => {
                     Message::BadLine(format!("a line of more than {MAX_LINE} bytes"))
                 }
                 Ok(_) => match std::str::from_utf8(&line) {

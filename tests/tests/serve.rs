@@ -552,7 +552,13 @@ fn bad_lines_are_skipped_and_paths_may_hold_spaces() {
     server.send("status");
     let got = server.wait("the status after a bad line", |l| l.starts_with("ok status: "));
     assert_eq!(got, ["error a line that is not UTF-8", status]);
-    let mut long = vec![b'x'; profeta_host::serve::MAX_LINE + 10];
+    // A line of exactly MAX_LINE bytes is read (and is an unknown command).
+    let mut longest = vec![b'x'; profeta_host::serve::MAX_LINE];
+    longest.push(b'\n');
+    server.send_bytes(longest);
+    let unknown = server.wait("the longest line read", |l| l.starts_with("error "));
+    assert!(unknown[0].starts_with("error unknown command `xxx"), "{unknown:#?}");
+    let mut long = vec![b'x'; profeta_host::serve::MAX_LINE + 1];
     long.push(b'\n');
     server.send_bytes(long);
     server.send("status");
