@@ -59,7 +59,8 @@ enum Command {
         /// one fuel unit per wasm instruction), host-work-per-call=1000000 (beliefs looked at
         /// or added for the strategy in one call, and a unit for each 64 bytes of the terms it
         /// sends), memory=67108864 and stack=524288 (bytes),
-        /// log=1048576 (bytes of log per run), wall-clock-ms=5000 (safety net per call),
+        /// log=1048576 (bytes of log per run), record-bytes=268435456 (bytes of mind a match's
+        /// replay keeps), wall-clock-ms=5000 (safety net per call),
         /// component-bytes=33554432 (the largest component compiled),
         /// robot-commands-per-call=16 (actuator commands one Rust action may queue),
         /// plans=10000, intentions=1000, stack-depth=10000 (plans on one intention),
@@ -523,6 +524,7 @@ const LIMITS: &[(&str, SetLimit)] = &[
     ("memory", |l, v| l.memory_bytes = v as usize),
     ("stack", |l, v| l.stack_bytes = v as usize),
     ("log", |l, v| l.log_bytes = v as usize),
+    ("record-bytes", |l, v| l.record_bytes = v),
     ("wall-clock-ms", |l, v| l.wall_clock_ms = v),
     ("component-bytes", |l, v| l.component_bytes = v),
     ("robot-commands-per-call", |l, v| {

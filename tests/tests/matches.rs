@@ -306,3 +306,24 @@ fn the_standard_librarys_clocks_and_randomness_follow_the_match() {
     assert_eq!(two[0], one[0], "the clock does not depend on the seed");
     assert_ne!(two[1], one[1], "another seed gave the same hash keys");
 }
+
+/// Issue 19, finding 4: what a replay keeps of a mind is bounded. With `record-bytes` lowered,
+/// blue faults at the limit, its robot stops, the match goes on, and the replay ends blue's
+/// mind with the fault.
+#[test]
+fn a_mind_over_its_record_budget_faults_and_the_match_goes_on() {
+    let (out, json) = play("records", "corn2010", "tomato2010", &["--limit", "record-bytes=20000"]);
+    assert_eq!(out.code, 1, "a fault is reported in the exit code:\n{}", out.stdout);
+    let fault = "exceeded its limit of 20000 bytes of replay records (`--limit record-bytes`)";
+    assert!(out.stdout.contains(fault), "{}", out.stdout);
+    let replay: Value = serde_json::from_str(&json).unwrap();
+    for team in ["blue", "yellow"] {
+        let events = mind(&replay, team);
+        let last = &events.last().expect("a mind").1;
+        assert_eq!(last["kind"], "fault", "{team} stops thinking at its budget");
+        assert!(last["message"].as_str().unwrap().contains(fault), "{last}");
+        // Within one step's worth of the budget: what was recorded before the fault.
+        let text: usize = events.iter().map(|(_, e)| e.to_string().len()).sum();
+        assert!(text < 200_000, "{team} kept {text} bytes of mind");
+    }
+}

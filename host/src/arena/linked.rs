@@ -37,7 +37,10 @@ pub fn drive(
     (steps, cycles, seed): (u32, u32, u64),
 ) -> Drive {
     contender.agent.seed(strategy_seed(seed, team));
+    // Every step's mind is kept for the report: within the strategy's `record-bytes`.
+    let record_left = Some(contender.guest.limits().record_bytes);
     let mut side = Side {
+        record_left,
         contender,
         frame: OwnFrame::of(team),
         pending: BTreeMap::new(),

@@ -140,8 +140,27 @@ struct Side<'a> {
     fault: Option<(u32, String)>,
     /// What happened in the mind during the current step.
     mind: Vec<MindEvent>,
+    /// What the replay may still keep of this mind, in bytes (`record-bytes`); `None` when no
+    /// replay is recorded, and the step's mind is dropped after it.
+    record_left: Option<u64>,
     /// What the robot perceived last, to bring its beliefs in line with the next reading.
     perception: perception::Perception,
+}
+
+/// Charges the mind events from `side.mind[from..]` to the replay's budget for the side; past
+/// it, a fault naming the limit (the events of this step are still kept).
+fn keep_in_budget(side: &mut Side<'_>, from: usize) -> Result<(), Fault> {
+    let Some(left) = side.record_left.as_mut() else { return Ok(()) };
+    let used: u64 = side.mind[from..].iter().map(record::weight).sum();
+    if used <= *left {
+        *left -= used;
+        return Ok(());
+    }
+    let limit = side.contender.guest.limits().record_bytes;
+    let name = side.contender.guest.name();
+    Err(Fault(format!(
+        "strategy `{name}` exceeded its limit of {limit} bytes of replay records (`--limit record-bytes`)"
+    )))
 }
 
 /// The seed of the WASI randomness for `team`'s strategy in a match with `seed` (see
@@ -156,9 +175,9 @@ pub fn strategy_seed(seed: u64, team: Team) -> u64 {
 }
 
 /// Plays a match between `blue` and `yellow`.
-pub fn play(
-    blue: &mut Contender,
-    yellow: &mut Contender,
+pub fn play<'c>(
+    blue: &'c mut Contender,
+    yellow: &'c mut Contender,
     settings: &Settings,
 ) -> Result<Outcomes, String> {
     let names = [blue.guest.name().to_string(), yellow.guest.name().to_string()];
@@ -169,7 +188,8 @@ pub fn play(
         false => None,
     };
     let mut table = Table::with_options(settings.config, settings.table_options());
-    let side = |contender, team| Side {
+    let side = |contender: &'c mut Contender, team| Side {
+        record_left: settings.replay.then(|| contender.guest.limits().record_bytes),
         contender,
         frame: OwnFrame::of(team),
         pending: BTreeMap::new(),
@@ -264,8 +284,10 @@ fn think(
         Ok(())
     })();
     let trace = agent.take_trace();
+    let kept = side.mind.len();
     side.mind.extend(trace.into_iter().map(|t| record::mind_event(t, agent)));
     side.mind.extend(log.into_iter().map(record::log_event));
+    let result = result.and_then(|()| keep_in_budget(side, kept));
     if let Err(fault) = result {
         side.mind.push(MindEvent::Fault { message: fault.0.clone() });
         side.fault = Some((time_ms, fault.0));

@@ -95,6 +95,27 @@ pub fn mind_event(entry: Trace, agent: &Agent) -> MindEvent {
     }
 }
 
+/// What keeping `event` in a replay costs the strategy's `record-bytes` budget: its text, and
+/// [`crate::sandbox::RECORD_OVERHEAD`].
+pub fn weight(event: &MindEvent) -> u64 {
+    let text = match event {
+        MindEvent::Event { event } => event.len(),
+        MindEvent::BeliefAdded { belief } | MindEvent::BeliefRemoved { belief } => belief.len(),
+        MindEvent::PlanSelected { event, source, .. } => event.len() + source.len(),
+        MindEvent::IntentionSuspended { reason, .. }
+        | MindEvent::IntentionDropped { reason, .. } => reason.len(),
+        MindEvent::ActionIssued { action, .. } | MindEvent::ActionDone { action, .. } => {
+            action.len()
+        }
+        MindEvent::ActionFailed { action, reason, .. } => action.len() + reason.len(),
+        MindEvent::GoalFailed { goal, reason } => goal.len() + reason.len(),
+        MindEvent::Warning { message } | MindEvent::Log { message } => message.len(),
+        MindEvent::Fault { message } => message.len(),
+        _ => 0,
+    };
+    text as u64 + crate::sandbox::RECORD_OVERHEAD
+}
+
 /// A strategy's log line as a mind event.
 pub fn log_event(line: LogLine) -> MindEvent {
     MindEvent::Log { message: format!("[{}] {}", line.level, line.message) }

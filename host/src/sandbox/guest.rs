@@ -30,6 +30,11 @@ impl Guest {
         &self.name
     }
 
+    /// The budgets the strategy runs within.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
+    }
+
     /// The program it handed over at load, validated.
     pub fn program(&self) -> &syntax::Agent {
         &self.program

@@ -46,6 +46,9 @@ mod bindings {
 /// The WIT package version this host implements.
 pub const WORLD_VERSION: &str = "profeta:strategy@0.3.0";
 
+/// What one record of a replay's mind log costs beside its text (see [`Limits::record_bytes`]).
+pub const RECORD_OVERHEAD: u64 = 32;
+
 /// Resource budgets for one strategy instance; every one is enforced, and breaking one stops
 /// the strategy with a fault that names it.
 #[derive(Clone, Debug)]
@@ -67,6 +70,10 @@ pub struct Limits {
     pub stack_bytes: usize,
     /// Log text (including stdout/stderr) one instance may write, in bytes.
     pub log_bytes: usize,
+    /// What a match's replay may keep of the strategy's mind (events, plans, belief changes,
+    /// actions with their arguments, prints, logs), in bytes: each record's text plus
+    /// [`RECORD_OVERHEAD`].
+    pub record_bytes: u64,
     /// Wall-clock time one call may take, in milliseconds: a safety net behind fuel, which is
     /// what normally stops a runaway guest (deterministically).
     pub wall_clock_ms: u64,
@@ -91,6 +98,7 @@ impl Default for Limits {
             memory_bytes: 64 << 20,
             stack_bytes: 512 << 10,
             log_bytes: 1 << 20,
+            record_bytes: 256 << 20,
             wall_clock_ms: 5_000,
             component_bytes: 32 << 20,
             quotas: Quotas::default(),
