@@ -7,6 +7,7 @@ use std::fmt;
 use crate::format::{
     ElementState, End, Header, Intention, MindEvent, Place, Pose, RobotStep, ScoreChange, Step,
 };
+use crate::{FORMAT, Replay, VERSION};
 
 /// One element after one step: where it is, given by position, with no names to build or
 /// compare (the writer names it, from the header, when it records a change).
@@ -30,7 +31,6 @@ pub enum PlaceInput {
     /// In this team's bin.
     InBin(usize),
 }
-use crate::{FORMAT, Replay, VERSION};
 
 /// The state of the match after one step, and what happened during it.
 #[derive(Debug, Clone, Default, PartialEq)]

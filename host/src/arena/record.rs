@@ -109,8 +109,9 @@ pub fn weight(event: &MindEvent) -> u64 {
         }
         MindEvent::ActionFailed { action, reason, .. } => action.len() + reason.len(),
         MindEvent::GoalFailed { goal, reason } => goal.len() + reason.len(),
-        MindEvent::Warning { message } | MindEvent::Log { message } => message.len(),
-        MindEvent::Fault { message } => message.len(),
+        MindEvent::Warning { message }
+        | MindEvent::Log { message }
+        | MindEvent::Fault { message } => message.len(),
         _ => 0,
     };
     text as u64 + crate::sandbox::RECORD_OVERHEAD
