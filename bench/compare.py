@@ -57,6 +57,7 @@ MAX_SECONDS = {"profeta": 10.0, "jason": 30.0, "python": 10.0}
 # timeout guards against one that does not), and belief_chain keeps its whole chain on one
 # intention's stack (Jason does too; Jason has no limit on it). See programs/expected.md.
 PROFETA_LIMITS = [
+    "--wall-clock",
     "--max-cycles", "1000000000000000",
     "--limit", "stack-depth=100000000",
     "--limit", "plans=10000000",

@@ -35,8 +35,10 @@ enum Command {
     /// With no scenario, the agent runs until it is idle, ends the run (`.stopMAS`) or reaches
     /// the cycle limit (default 100,000,000); `.print` output goes to stdout, and warnings
     /// (such as Jason's `No failure event was generated for ...` when an intention is dropped
-    /// after a failure nothing handled) to stderr as `[agent] ...`. Time passes only while every intention waits (`.wait`), and
-    /// `.nano_time` reads the wall clock.
+    /// after a failure nothing handled) to stderr as `[agent] ...`. Time passes only while every intention waits (`.wait`).
+    ///
+    /// `.nano_time` reads run time in nanoseconds (the scenario's time, or the time waited),
+    /// never the host's clock, unless `--wall-clock` is given.
     ///
     /// Exit code 0 if the run ended normally (idle, `.stopMAS` or cycle limit), 1 on a
     /// strategy fault, 2 on bad input.
@@ -54,6 +56,11 @@ enum Command {
         /// Also print what the engine does: plans selected, intentions, belief changes.
         #[arg(long)]
         trace: bool,
+        /// Let `.nano_time` read the host's real clock, for programs that time themselves
+        /// (the benchmark programs). Off by default: a strategy that sees the wall clock can
+        /// take different branches on the same inputs. Never available in a match.
+        #[arg(long)]
+        wall_clock: bool,
         /// Change a resource limit, as NAME=VALUE (repeatable). Names and defaults:
         /// fuel-per-call=100000000, fuel-per-cycle=200000000, fuel-for-load=1000000000 (about
         /// one fuel unit per wasm instruction), host-work-per-call=1000000 (beliefs looked at
@@ -288,8 +295,8 @@ pub fn main(
         }
     };
     let result = match cli.command {
-        Command::Run { strategy, scenario, max_cycles, trace, limits } => {
-            let options = Options { max_cycles, trace, stop: None };
+        Command::Run { strategy, scenario, max_cycles, trace, wall_clock, limits } => {
+            let options = Options { max_cycles, trace, stop: None, wall_clock };
             match scenario {
                 Some(scenario) => run_command(&strategy, &scenario, &options, &limits, out),
                 None => run_program_command(&strategy, &options, &limits, out, err),

@@ -35,6 +35,9 @@ pub struct Options {
     pub trace: bool,
     /// Set from another thread to stop the run between two cycles.
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+    /// `.nano_time` reads the host's real clock (`profeta run --wall-clock`, for programs that
+    /// time themselves). Off, it reads run time: the same inputs always take the same branches.
+    pub wall_clock: bool,
 }
 
 /// How a run ended.
@@ -237,8 +240,8 @@ struct ScriptedWorld<'a, M: Mind> {
     guest: &'a mut M,
     scenario: &'a Scenario,
     lines: Vec<Line>,
-    /// `.nano_time` reads the wall clock in a run (the benchmarks time themselves with it).
-    started: Instant,
+    /// With [`Options::wall_clock`], when the run started: `.nano_time` reads the real clock.
+    started: Option<Instant>,
 }
 
 impl<M: Mind> ScriptedWorld<'_, M> {
@@ -269,7 +272,8 @@ impl<M: Mind> Environment for ScriptedWorld<'_, M> {
     }
 
     fn nano_time(&mut self) -> Option<i64> {
-        Some(self.started.elapsed().as_nanos().min(i64::MAX as u128) as i64)
+        let elapsed = self.started?.elapsed().as_nanos();
+        Some(elapsed.min(i64::MAX as u128) as i64)
     }
 }
 
@@ -306,7 +310,8 @@ pub fn run(
     }
     // Only `--trace` shows how the agent reasons: without it, nothing formats a step.
     agent.set_detailed_trace(options.trace);
-    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started: Instant::now() };
+    let started = options.wall_clock.then(Instant::now);
+    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started };
     let mut lines = Vec::new();
     // The perceptions in the order they arrive (those of one cycle in file order), taken in
     // turn as the cycles pass.
@@ -325,7 +330,8 @@ pub fn run(
             perceive(agent, p);
         }
         let ms = cycle.saturating_mul(scenario.ms_per_cycle).saturating_add(skipped);
-        agent.set_clock(Clock { ms, nanos: 0 });
+        let nanos = i64::try_from(ms).unwrap_or(i64::MAX).saturating_mul(1_000_000);
+        agent.set_clock(Clock { ms, nanos });
         world.guest.start_cycle(ms, cycle);
         let result = agent.cycle(&mut world);
         // Most cycles, unless traced, print and do nothing the world sees.

@@ -38,7 +38,8 @@ fn main() {
             let quotas = runtime.limits().quotas.clone();
             let (mut agent, scenario) =
                 run::prepare(&guest, &alone, "none", quotas).expect("prepares");
-            let report = run::run(&mut agent, &mut guest, &scenario, &Options::default());
+            let options = Options { wall_clock: true, ..Options::default() };
+            let report = run::run(&mut agent, &mut guest, &scenario, &options);
             let printed = (report.lines.into_iter())
                 .filter_map(|l| if let Line::Print(p) = l { Some(p) } else { None })
                 .collect();

@@ -12,7 +12,7 @@ fn every_benchmark_program_prints_its_done_line_at_a_small_size() {
         let size = bench.small_size;
         let path = dir.join(format!("{}.asl", bench.name));
         std::fs::write(&path, bench.source(size)).unwrap();
-        let run = profeta(&["run", path.to_str().unwrap()]);
+        let run = profeta(&["run", "--wall-clock", path.to_str().unwrap()]);
         assert_eq!(run.code, 0, "{}: {}", bench.name, run.stderr);
         let done: Vec<&str> = run.stdout.lines().filter(|l| l.starts_with("done(")).collect();
         assert_eq!(done.first(), Some(&bench.expected_done(size).as_str()), "{}", bench.name);
@@ -38,7 +38,7 @@ fn an_asl_file_with_a_syntax_error_is_refused_with_its_place() {
     let dir = tempdir();
     let path = dir.join("broken.asl");
     std::fs::write(&path, "!start.\n+!start <- .print(\"hi\")\n+!other.\n").unwrap();
-    let run = profeta(&["run", path.to_str().unwrap()]);
+    let run = profeta(&["run", "--wall-clock", path.to_str().unwrap()]);
     assert_eq!(run.code, 2, "{}", run.stderr);
     let shown = format!("{}:3:", path.display());
     assert!(run.stderr.contains(&shown), "names file and line: {}", run.stderr);

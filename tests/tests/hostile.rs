@@ -687,3 +687,34 @@ fn doubling_a_list_and_a_string_hits_the_term_size() {
         )
     );
 }
+
+/// `.nano_time` answers run time in every command, never the host's clock (a strategy could
+/// branch on it); only `profeta run --wall-clock` reads the real clock.
+#[test]
+fn the_wall_clock_never_reaches_a_strategy() {
+    let dir = std::env::temp_dir().join(format!("profeta-clock-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let program = dir.join("clock.asl");
+    std::fs::write(
+        &program,
+        "!t.\n+!t <- .nano_time(A); .wait(250); .nano_time(B); .print(A, \" \", B).\n",
+    )
+    .unwrap();
+    let program = program.to_str().unwrap();
+    // Alone, time passes only in the wait; with a scenario, 10 ms a cycle as well.
+    let alone = profeta(&["run", program]);
+    assert_eq!((alone.code, alone.stdout.as_str()), (0, "0 250000000\n"), "{}", alone.stderr);
+    let nothing = hostile_scenario("nothing.json");
+    let scripted = profeta(&["run", program, "--scenario", &nothing]);
+    assert_eq!(scripted.code, 0, "{}", scripted.stderr);
+    let printed = scripted.stdout.lines().next().unwrap_or_default();
+    let [a, b] = [0, 1].map(|i| printed.split(' ').nth(i).and_then(|n| n.parse::<i64>().ok()));
+    let (a, b) = (a.expect("A"), b.expect("B"));
+    assert!(a % 10_000_000 == 0 && b % 10_000_000 == 0 && b - a >= 250_000_000, "{printed}");
+    assert_eq!(profeta(&["run", program, "--scenario", &nothing]).stdout, scripted.stdout);
+    // Asked for, the wall clock: the wait is skipped at once, so far less than 250 ms passes.
+    let timed = profeta(&["run", "--wall-clock", program]);
+    assert_eq!(timed.code, 0, "{}", timed.stderr);
+    assert_ne!(timed.stdout, alone.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -47,8 +47,9 @@ pub trait Environment {
     fn guard(&mut self, kb: &mut Knowledge, id: u32, args: &[Term]) -> Result<bool, Fault>;
 
     /// What `.nano_time` answers, read when it is called; `None` (the default) answers the
-    /// clock set with [`Agent::set_clock`](crate::Agent::set_clock). `profeta run` and the
-    /// benchmarks read the wall clock here, so that no cycle pays for reading it.
+    /// clock set with [`Agent::set_clock`](crate::Agent::set_clock). `profeta run
+    /// --wall-clock` and the benchmarks read the wall clock here, so that no cycle pays for
+    /// reading it.
     fn nano_time(&mut self) -> Option<i64> {
         None
     }

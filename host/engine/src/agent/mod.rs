@@ -78,7 +78,8 @@ impl Event {
 pub struct Clock {
     /// Match (or run) time in milliseconds: `.wait`, `.time`.
     pub ms: u64,
-    /// What `.nano_time` answers: match time in a match, the wall clock in `profeta run`.
+    /// What `.nano_time` answers: match or run time, in nanoseconds (only `profeta run
+    /// --wall-clock` answers the real clock instead, through the environment).
     pub nanos: i64,
 }
 
