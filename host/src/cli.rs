@@ -159,7 +159,9 @@ enum Command {
         /// (between matches).
         #[arg(long, value_name = "DIR")]
         watch: Option<PathBuf>,
-        /// Where to keep compiled components [default: ~/.cache/profeta/components].
+        /// Where to keep compiled components [default: ~/.cache/profeta/components]. A
+        /// directory or key that another user owns or could write to is not used: a warning
+        /// says why, and every strategy is compiled afresh.
         #[arg(long, value_name = "DIR")]
         cache: Option<PathBuf>,
         /// Change a resource limit, as NAME=VALUE (see `profeta run --help`).
@@ -467,11 +469,7 @@ fn serve_command(
     changes: &[(String, u64)],
 ) -> Result<u8, String> {
     let runtime = Runtime::new(limits_with(changes)).map_err(|e| e.to_string())?;
-    let dir = cache.or_else(crate::sandbox::ComponentCache::default_dir).ok_or(
-        "no place for the component cache: set HOME or XDG_CACHE_HOME, or pass --cache DIR",
-    )?;
-    let cache = crate::sandbox::ComponentCache::open(&dir)
-        .map_err(|e| format!("cannot open the component cache {}: {e}", dir.display()))?;
+    let cache = crate::serve::open_cache(cache, &mut std::io::stderr());
     let input = std::io::BufReader::new(std::io::stdin());
     let out: crate::serve::Output = std::sync::Arc::new(std::sync::Mutex::new(std::io::stdout()));
     Ok(crate::serve::serve(runtime, cache, watch, input, out))

@@ -71,7 +71,8 @@ struct Running {
 /// The server's state.
 struct Server {
     runtime: Arc<Runtime>,
-    cache: ComponentCache,
+    /// `None` when the cache could not be trusted: every load compiles.
+    cache: Option<ComponentCache>,
     strategies: BTreeMap<String, Loaded>,
     running: Option<Running>,
     /// Reloads that arrived during a match, applied when it ends.
@@ -83,7 +84,7 @@ struct Server {
 /// Serves commands from `input` until `quit` or end of input; returns the exit code.
 pub fn serve(
     runtime: Runtime,
-    cache: ComponentCache,
+    cache: Option<ComponentCache>,
     watch: Option<PathBuf>,
     input: impl BufRead + Send + 'static,
     out: Output,
@@ -105,6 +106,32 @@ pub fn serve(
     server.say("ok profeta serve ready (type `help`)");
     server.serve(inbox);
     0
+}
+
+/// The component cache in `dir` (or the default place), or `None`, with a warning on `warn`,
+/// when there is no place for it or it cannot be trusted (another user could have written to
+/// it): the server then compiles every strategy it loads.
+pub fn open_cache(dir: Option<PathBuf>, warn: &mut dyn std::io::Write) -> Option<ComponentCache> {
+    let Some(dir) = dir.or_else(ComponentCache::default_dir) else {
+        let _ = writeln!(
+            warn,
+            "profeta: warning: no component cache (set HOME or XDG_CACHE_HOME, or pass \
+             --cache DIR): every strategy is compiled afresh"
+        );
+        return None;
+    };
+    match ComponentCache::open(&dir) {
+        Ok(cache) => Some(cache),
+        Err(e) => {
+            let _ = writeln!(
+                warn,
+                "profeta: warning: not using the component cache {}: {e}; every strategy is \
+                 compiled afresh",
+                dir.display()
+            );
+            None
+        }
+    }
 }
 
 impl Server {
@@ -172,7 +199,11 @@ impl Server {
             Ok(bytes) => bytes,
             Err(e) => return self.say(&format!("error {verb} {name}: {e}")),
         };
-        let (component, source) = match self.runtime.compile_cached(&self.cache, name, &bytes) {
+        let compiled = match &self.cache {
+            Some(cache) => self.runtime.compile_cached(cache, name, &bytes),
+            None => self.runtime.compile(name, &bytes).map(|c| (c, Source::Compiled)),
+        };
+        let (component, source) = match compiled {
             Ok(loaded) => loaded,
             Err(e) => return self.say(&format!("error {verb} {name}: {e}")),
         };

@@ -10,7 +10,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use profeta_host::sandbox::{ComponentCache, Limits, Runtime};
-use profeta_host::serve::{Output, serve};
+use profeta_host::serve::{Output, open_cache, serve};
 use profeta_tests::{component, profeta, root, scenario, search_component};
 
 /// How long any one expected answer may take before the test fails. Generous: a `load`
@@ -92,8 +92,12 @@ struct Server {
 impl Server {
     /// A server with a fresh runtime and the cache in `cache`, ready to take commands.
     fn start(cache: &Path, watch: Option<PathBuf>) -> Server {
+        Server::start_with(Some(ComponentCache::open(cache).expect("cache")), watch)
+    }
+
+    /// [`Server::start`] with `cache` opened (or not) by the caller.
+    fn start_with(cache: Option<ComponentCache>, watch: Option<PathBuf>) -> Server {
         let runtime = Runtime::new(Limits::default()).expect("runtime");
-        let cache = ComponentCache::open(cache).expect("cache");
         let (input, chunks) = channel();
         let reader = BufReader::new(Pipe { chunks, chunk: Vec::new(), at: 0 });
         let output = Arc::new(Mutex::new(Vec::new()));
@@ -257,6 +261,36 @@ fn a_component_is_compiled_once_then_comes_from_the_cache() {
     let line = other.ask(&format!("load corn {}", path(&corn)));
     assert_eq!(loaded(&line, "load", "corn", "from the cache"), hash);
     assert_eq!(other.close(), 0);
+}
+
+#[test]
+fn a_cache_others_could_write_to_is_not_used() {
+    use std::os::unix::fs::PermissionsExt;
+    let temp = TempDir::new("shared-cache");
+    let shared = temp.join("shared");
+    std::fs::create_dir_all(&shared).unwrap();
+    std::fs::set_permissions(&shared, std::fs::Permissions::from_mode(0o777)).unwrap();
+    let mut warning = Vec::new();
+    let cache = open_cache(Some(shared.clone()), &mut warning);
+    assert!(cache.is_none());
+    let warning = String::from_utf8(warning).unwrap();
+    assert_eq!(
+        warning,
+        format!(
+            "profeta: warning: not using the component cache {0}: not a private directory \
+             ({0}: group or others can write to it); every strategy is compiled afresh\n",
+            shared.display()
+        )
+    );
+    // The server still serves, compiling each time, and writes nothing there.
+    let corn = component("figure6");
+    let mut server = Server::start_with(cache, None);
+    for _ in 0..2 {
+        let line = server.ask(&format!("load corn {}", path(&corn)));
+        loaded(&line, "load", "corn", "compiled");
+    }
+    assert_eq!(server.close(), 0);
+    assert_eq!(std::fs::read_dir(&shared).unwrap().count(), 0, "nothing written to it");
 }
 
 #[test]

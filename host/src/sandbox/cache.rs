@@ -21,17 +21,83 @@ const TAG: usize = 32;
 /// The largest cache file read back.
 const MAX_FILE: u64 = 256 << 20;
 
-/// Whether a key file may be trusted: a regular file, and on Unix readable and writable by
-/// its owner only.
-fn trusted(meta: &fs::Metadata) -> Result<(), &'static str> {
-    if !meta.is_file() {
-        return Err("the key is not a regular file");
+/// Who may have written a file, and so whether the host may trust it, as ssh judges its keys.
+#[derive(Clone, Copy)]
+struct Owner {
+    /// The user the host runs as.
+    uid: u32,
+}
+
+impl Owner {
+    /// The user this process runs as.
+    fn this_process() -> Owner {
+        #[cfg(unix)]
+        // SAFETY: geteuid has no preconditions and cannot fail.
+        let uid = unsafe { libc::geteuid() };
+        #[cfg(not(unix))]
+        let uid = 0;
+        Owner { uid }
     }
-    #[cfg(unix)]
-    if std::os::unix::fs::PermissionsExt::mode(&meta.permissions()) & 0o077 != 0 {
-        return Err("the key is readable or writable by others");
+
+    /// Why the key file `meta` may not be trusted: it must be a regular file of this user's
+    /// that only its owner can read or write.
+    fn distrusts_key(self, meta: &fs::Metadata) -> Option<String> {
+        if !meta.is_file() {
+            return Some("the key is not a regular file".into());
+        }
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::MetadataExt;
+            if meta.uid() != self.uid {
+                return Some(format!(
+                    "the key belongs to user {}, not to {}",
+                    meta.uid(),
+                    self.uid
+                ));
+            }
+            if meta.mode() & 0o077 != 0 {
+                return Some("the key is readable or writable by others".into());
+            }
+        }
+        None
     }
-    Ok(())
+
+    /// Why directory `meta` may not hold the cache (`own`: the cache directory itself, which
+    /// must be this user's; an ancestor may also be root's, or shared with the sticky bit, as
+    /// /tmp is, where nobody can rename another's entries).
+    fn distrusts_dir(self, meta: &fs::Metadata, own: bool) -> Option<String> {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::MetadataExt;
+            let owner = meta.uid();
+            if owner != self.uid && (own || owner != 0) {
+                return Some(format!("it belongs to user {owner}, not to {}", self.uid));
+            }
+            let sticky = meta.mode() & 0o1000 != 0;
+            if meta.mode() & 0o022 != 0 && (own || !sticky) {
+                return Some("group or others can write to it".into());
+            }
+        }
+        let _ = (self, meta, own);
+        None
+    }
+
+    /// Why the cache in `dir` (existing) may not be trusted: the first directory on the way
+    /// up from it that another user could have changed.
+    /// Both the way named and the way links lead are walked.
+    fn distrusts_cache_dir(self, dir: &Path) -> Option<String> {
+        let named = std::path::absolute(dir).ok()?;
+        let real = fs::canonicalize(dir).ok()?;
+        for path in [named, real] {
+            for (i, ancestor) in path.ancestors().enumerate() {
+                let Ok(meta) = fs::metadata(ancestor) else { continue };
+                if let Some(why) = self.distrusts_dir(&meta, i == 0) {
+                    return Some(format!("{}: {why}", ancestor.display()));
+                }
+            }
+        }
+        None
+    }
 }
 
 /// A directory of precompiled components, keyed by component content and engine settings.
@@ -50,12 +116,25 @@ pub enum Source {
 }
 
 impl ComponentCache {
-    /// Opens (creating if needed) the cache in `dir`. The key must be a regular file that
-    /// only its owner can read or write: a key others could have planted is refused.
+    /// Opens (creating if needed, private to this user) the cache in `dir`. A cache another
+    /// user could have written to is refused, as ssh refuses such keys: the directory must be
+    /// this user's and writable by nobody else (its ancestors this user's or root's, or
+    /// sticky), and the key a regular file that only this user can read or write.
     pub fn open(dir: &Path) -> std::io::Result<ComponentCache> {
-        fs::create_dir_all(dir)?;
+        Self::open_as(dir, Owner::this_process())
+    }
+
+    fn open_as(dir: &Path, owner: Owner) -> std::io::Result<ComponentCache> {
+        let mut builder = fs::DirBuilder::new();
+        builder.recursive(true);
+        #[cfg(unix)]
+        std::os::unix::fs::DirBuilderExt::mode(&mut builder, 0o700);
+        builder.create(dir)?;
+        if let Some(why) = owner.distrusts_cache_dir(dir) {
+            return Err(std::io::Error::other(format!("not a private directory ({why})")));
+        }
         let key_path = dir.join("key");
-        let refuse = |why: &str| {
+        let refuse = |why: String| {
             std::io::Error::other(format!(
                 "{}: {why}; remove it to start afresh",
                 key_path.display()
@@ -65,9 +144,11 @@ impl ComponentCache {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => write_new_key(&key_path)?,
             Err(e) => return Err(e),
             Ok(meta) => {
-                trusted(&meta).map_err(refuse)?;
+                if let Some(why) = owner.distrusts_key(&meta) {
+                    return Err(refuse(why));
+                }
                 let bytes = fs::read(&key_path)?;
-                bytes.try_into().map_err(|_| refuse("not a 32-byte key"))?
+                bytes.try_into().map_err(|_| refuse("not a 32-byte key".into()))?
             }
         };
         Ok(ComponentCache { dir: dir.to_path_buf(), key })
@@ -221,6 +302,47 @@ mod tests {
             let refused = ComponentCache::open(&dir).err().expect("refused");
             assert!(refused.to_string().contains("readable or writable by others"), "{refused}");
         }
+        let _ = fs::remove_dir_all(&dir);
+    }
+
+    /// Another user's key, a directory others can write to, or one inside such a directory:
+    /// refused, naming the path and the reason.
+    #[cfg(unix)]
+    #[test]
+    fn a_cache_another_user_could_have_written_is_refused() {
+        use std::os::unix::fs::PermissionsExt;
+        let me = Owner::this_process();
+        let dir = std::env::temp_dir().join(format!("profeta-cache-own-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        ComponentCache::open(&dir).expect("a fresh private cache opens");
+        let mode = |path: &Path| fs::metadata(path).unwrap().permissions().mode() & 0o7777;
+        assert_eq!(mode(&dir), 0o700, "created private");
+
+        // The same files, judged by a host running as another user.
+        let stranger = Owner { uid: me.uid.wrapping_add(1) };
+        let refused = ComponentCache::open_as(&dir, stranger).err().expect("refused");
+        let text = refused.to_string();
+        assert!(text.contains(&format!("belongs to user {}", me.uid)), "{text}");
+        assert!(text.contains(&dir.display().to_string()), "{text}");
+
+        // Writable by others: the directory itself, then a parent without the sticky bit.
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o777)).unwrap();
+        let text = ComponentCache::open(&dir).err().expect("refused").to_string();
+        assert!(text.contains("group or others can write to it"), "{text}");
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o700)).unwrap();
+        let inner = dir.join("inner");
+        ComponentCache::open(&inner).expect("opens inside a private directory");
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o770)).unwrap();
+        let text = ComponentCache::open(&inner).err().expect("refused").to_string();
+        assert!(text.contains(&format!("{}: group or others", dir.display())), "{text}");
+        // Sticky, as /tmp is: nobody can rename another's entries, so it may hold caches.
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o1777)).unwrap();
+        ComponentCache::open(&inner).expect("opens inside a sticky directory");
+
+        // A key that is not this user's.
+        let key = fs::metadata(inner.join("key")).unwrap();
+        assert!(stranger.distrusts_key(&key).is_some_and(|why| why.contains("belongs to user")));
+        assert_eq!(me.distrusts_key(&key), None);
         let _ = fs::remove_dir_all(&dir);
     }
 }
