@@ -7,8 +7,9 @@ use std::path::Path;
 use std::path::PathBuf;
 
 use crate::run::{self, End, Options};
-use crate::sandbox::{Limits, Runtime};
+use crate::sandbox::{Compiler, Limits, Runtime, WorkerSettings};
 use crate::scenario::ScenarioFile;
+use crate::terminal::Escaped;
 use clap::{Args, Parser, Subcommand};
 
 /// Run robot strategies written as AgentSpeak(L) agents and compiled to WebAssembly components.
@@ -67,8 +68,9 @@ enum Command {
         /// or added for the strategy in one call, and a unit for each 64 bytes of the terms it
         /// sends), memory=67108864 and stack=524288 (bytes),
         /// log=1048576 (bytes of log per run), record-bytes=268435456 (bytes of mind a match's
-        /// replay keeps), wall-clock-ms=5000 (safety net per call),
-        /// component-bytes=33554432 (the largest component compiled),
+        /// replay keeps, or a run's report), wall-clock-ms=5000 (safety net per call),
+        /// component-bytes=33554432 (the largest component compiled), compile-seconds=30 and
+        /// compile-memory=2147483648 (CPU time and memory of one compile, in a worker process),
         /// robot-commands-per-call=16 (actuator commands one Rust action may queue),
         /// plans=10000, intentions=1000, stack-depth=10000 (plans on one intention),
         /// events=10000 (pending), beliefs=1000000, beliefs-per-cycle=10000,
@@ -210,6 +212,23 @@ enum Command {
         /// The strategy component (.wasm).
         strategy: PathBuf,
     },
+    /// Internal: compile the component on stdin and write wasmtime's code to stdout, under
+    /// CPU-time and memory limits. Every command compiles this way, in a child process.
+    #[command(hide = true)]
+    CompileWorker {
+        /// Fuel metering on.
+        #[arg(long, action = clap::ArgAction::Set)]
+        metered: bool,
+        /// The wasm stack limit.
+        #[arg(long)]
+        stack_bytes: usize,
+        /// CPU seconds the compile may use.
+        #[arg(long)]
+        cpu_seconds: u64,
+        /// Memory the compile may use.
+        #[arg(long)]
+        memory_bytes: u64,
+    },
 }
 
 /// `profeta tournament`'s arguments.
@@ -277,12 +296,43 @@ pub const FAULT: u8 = 1;
 pub const BAD_INPUT: u8 = 2;
 
 /// Runs the command line `args` (program name first), writing to `out` and `err`; returns
-/// the exit code.
+/// the exit code. Components are compiled in worker processes running this executable
+/// (`profeta compile-worker`), under the `compile-seconds` and `compile-memory` limits.
 pub fn main(
     args: impl IntoIterator<Item = OsString>,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
+    match std::env::current_exe() {
+        Ok(exe) => main_with(args, out, err, &Compiler::Worker(exe)),
+        Err(e) => {
+            let _ = writeln!(err, "profeta: error: cannot find this program to compile with: {e}");
+            BAD_INPUT
+        }
+    }
+}
+
+/// [`main`], compiling components with `compiler` (a test harness, which is not the `profeta`
+/// executable, names one that is).
+pub fn main_with(
+    args: impl IntoIterator<Item = OsString>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+    compiler: &Compiler,
+) -> u8 {
+    // Whatever is printed, nothing a strategy, a scenario or a robot wrote reaches the
+    // terminal raw (crate::terminal).
+    let (mut out, mut err) = (Escaped::new(out), Escaped::new(err));
+    command(args, &mut out, &mut err, compiler)
+}
+
+fn command(
+    args: impl IntoIterator<Item = OsString>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+    compiler: &Compiler,
+) -> u8 {
+    let limits_with = |changes: &[(String, u64)]| limits_with(changes, compiler);
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) => {
@@ -298,10 +348,12 @@ pub fn main(
     };
     let result = match cli.command {
         Command::Run { strategy, scenario, max_cycles, trace, wall_clock, limits } => {
-            let options = Options { max_cycles, trace, stop: None, wall_clock };
+            let options = Options { max_cycles, trace, wall_clock, ..Options::default() };
             match scenario {
-                Some(scenario) => run_command(&strategy, &scenario, &options, &limits, out),
-                None => run_program_command(&strategy, &options, &limits, out, err),
+                Some(scenario) => {
+                    run_command(&strategy, &scenario, &options, limits_with(&limits), out)
+                }
+                None => run_program_command(&strategy, &options, limits_with(&limits), out, err),
             }
         }
         Command::Match {
@@ -322,7 +374,10 @@ pub fn main(
             let files = crate::matches::Files { blue, yellow, replay, html };
             crate::matches::match_command(&files, &settings, &limits_with(&limits), out)
         }
-        Command::Tournament(args) => tournament_command(args, out),
+        Command::Tournament(args) => {
+            let limits = limits_with(&args.limits);
+            tournament_command(args, limits, out)
+        }
         Command::Emulate { listen, config, team } => {
             let table = || profeta_sim::Table::new(config);
             profeta_link::emulator::listen(&listen, table, team)
@@ -332,12 +387,18 @@ pub fn main(
         Command::Drive { strategy, link, team, steps, cycles_per_step, timeout_ms } => {
             let timeout = std::time::Duration::from_millis(timeout_ms);
             let how = crate::drive::How { team, steps, cycles: cycles_per_step, timeout };
-            crate::drive::drive_command(&strategy, &link, how, out, err)
+            crate::drive::drive_command(&strategy, &link, how, limits_with(&[]), out, err)
         }
         Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),
-        Command::Plans { strategy } => plans_command(&strategy, out),
-        Command::Check { strategy } => check_command(&strategy, out),
-        Command::Serve { watch, cache, limits } => serve_command(watch, cache, &limits),
+        Command::Plans { strategy } => plans_command(&strategy, limits_with(&[]), out),
+        Command::Check { strategy } => check_command(&strategy, limits_with(&[]), out),
+        Command::Serve { watch, cache, limits } => {
+            serve_command(watch, cache, limits_with(&limits), err)
+        }
+        Command::CompileWorker { metered, stack_bytes, cpu_seconds, memory_bytes } => {
+            let settings = WorkerSettings { metered, stack_bytes, cpu_seconds, memory_bytes };
+            Ok(crate::sandbox::worker(&settings))
+        }
     };
     match result {
         Ok(code) => code,
@@ -352,12 +413,12 @@ fn run_command(
     strategy: &Path,
     scenario_path: &Path,
     options: &Options,
-    changes: &[(String, u64)],
+    limits: Limits,
     out: &mut dyn Write,
 ) -> Result<u8, String> {
     // Read the scenario first: a typo there should not wait for a compile.
     let scenario_file = ScenarioFile::read(scenario_path).map_err(|e| e.to_string())?;
-    let limits = limits_with(changes);
+    let options = &Options { record_bytes: Some(limits.record_bytes), ..options.clone() };
     let quotas = limits.quotas.clone();
     let shown = scenario_path.display().to_string();
     let world = (&scenario_file, shown.as_str());
@@ -389,7 +450,11 @@ fn is_source(path: &Path) -> bool {
     path.extension().is_some_and(|e| e == "asl")
 }
 
-fn tournament_command(args: TournamentArgs, out: &mut dyn Write) -> Result<u8, String> {
+fn tournament_command(
+    args: TournamentArgs,
+    limits_now: Limits,
+    out: &mut dyn Write,
+) -> Result<u8, String> {
     if let Some(TournamentCommand::Merge { shards, json }) = args.merge {
         return crate::tournament::merge_command(&shards, json.as_deref(), out);
     }
@@ -405,7 +470,7 @@ fn tournament_command(args: TournamentArgs, out: &mut dyn Write) -> Result<u8, S
         configs: args.configs,
         seeds: args.seeds,
         rules,
-        limits: limits_with(&args.limits),
+        limits: limits_now,
         shard: args.shard,
         json: args.json,
         jobs: args.jobs.map_or_else(crate::tournament::play::default_jobs, usize::from),
@@ -417,11 +482,11 @@ fn tournament_command(args: TournamentArgs, out: &mut dyn Write) -> Result<u8, S
 fn run_program_command(
     strategy: &Path,
     options: &Options,
-    changes: &[(String, u64)],
+    limits: Limits,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<u8, String> {
-    let limits = limits_with(changes);
+    let options = &Options { record_bytes: Some(limits.record_bytes), ..options.clone() };
     let quotas = limits.quotas.clone();
     if is_source(strategy) {
         let mut program = read_source_program(strategy)?;
@@ -466,17 +531,19 @@ fn run_alone(
 fn serve_command(
     watch: Option<PathBuf>,
     cache: Option<PathBuf>,
-    changes: &[(String, u64)],
+    limits: Limits,
+    err: &mut dyn Write,
 ) -> Result<u8, String> {
-    let runtime = Runtime::new(limits_with(changes)).map_err(|e| e.to_string())?;
-    let cache = crate::serve::open_cache(cache, &mut std::io::stderr());
+    let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
+    let cache = crate::serve::open_cache(cache, err);
     let input = std::io::BufReader::new(std::io::stdin());
-    let out: crate::serve::Output = std::sync::Arc::new(std::sync::Mutex::new(std::io::stdout()));
+    let stdout = Escaped::new(std::io::stdout());
+    let out: crate::serve::Output = std::sync::Arc::new(std::sync::Mutex::new(stdout));
     Ok(crate::serve::serve(runtime, cache, watch, input, out))
 }
 
-fn check_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
-    let runtime = Runtime::new(Limits::default()).map_err(|e| e.to_string())?;
+fn check_command(strategy: &Path, limits: Limits, out: &mut dyn Write) -> Result<u8, String> {
+    let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
     let guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
     let program = guest.program();
     let mut text = format!("{}: world {}\n", guest.name(), crate::sandbox::WORLD_VERSION);
@@ -510,8 +577,8 @@ fn check_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
     Ok(OK)
 }
 
-fn plans_command(strategy: &Path, out: &mut dyn Write) -> Result<u8, String> {
-    let runtime = Runtime::new(Limits::default()).map_err(|e| e.to_string())?;
+fn plans_command(strategy: &Path, limits: Limits, out: &mut dyn Write) -> Result<u8, String> {
+    let runtime = Runtime::new(limits).map_err(|e| e.to_string())?;
     let guest = runtime.load_file(strategy).map_err(|e| e.to_string())?;
     write!(out, "{}", guest.program().to_source()).map_err(|e| e.to_string())?;
     Ok(OK)
@@ -532,6 +599,8 @@ const LIMITS: &[(&str, SetLimit)] = &[
     ("record-bytes", |l, v| l.record_bytes = v),
     ("wall-clock-ms", |l, v| l.wall_clock_ms = v),
     ("component-bytes", |l, v| l.component_bytes = v),
+    ("compile-seconds", |l, v| l.compile_seconds = v),
+    ("compile-memory", |l, v| l.compile_memory = v),
     ("robot-commands-per-call", |l, v| {
         l.robot_commands_per_call = v.min(u64::from(u32::MAX)) as u32
     }),
@@ -579,9 +648,9 @@ fn parse_noise(text: &str) -> Result<f64, String> {
     }
 }
 
-/// The default limits with `--limit` changes applied.
-pub(crate) fn limits_with(changes: &[(String, u64)]) -> Limits {
-    let mut limits = Limits::default();
+/// The default limits with `--limit` changes applied, compiling with `compiler`.
+pub(crate) fn limits_with(changes: &[(String, u64)], compiler: &Compiler) -> Limits {
+    let mut limits = Limits { compiler: compiler.clone(), ..Limits::default() };
     for (name, value) in changes {
         if let Some((_, set)) = LIMITS.iter().find(|(n, _)| n == name) {
             set(&mut limits, *value);

@@ -44,11 +44,11 @@ pub fn drive_command(
     strategy: &Path,
     link: &str,
     how: How,
+    limits: Limits,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<u8, String> {
     let connect = connector(link)?;
-    let limits = Limits::default();
     let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
     let (name, component) = runtime.compile_file(strategy).map_err(|e| e.to_string())?;
     let seed = crate::arena::strategy_seed(0, how.team);

@@ -9,6 +9,7 @@
 //! - [`check`]: static checks of a program (`profeta check`).
 //! - [`matches`]: `profeta match` and `profeta replay`.
 //! - [`tournament`]: `profeta tournament`: every pair, both sides, every configuration; shards.
+//! - [`terminal`]: what is printed: strategy and robot text escaped, on every stream.
 //! - [`cli`]: the `profeta` command line.
 
 pub mod arena;
@@ -21,4 +22,5 @@ pub mod run;
 pub mod sandbox;
 pub mod scenario;
 pub mod serve;
+pub mod terminal;
 pub mod tournament;

@@ -68,7 +68,7 @@ pub fn summary(outcomes: &Outcomes, names: [&str; 2], settings: &Settings) -> St
     for team in Team::ALL {
         if let Some((ms, fault)) = &outcomes.faults[team.index()] {
             let at = f64::from(*ms) / 1000.0;
-            let fault = crate::run::one_line(fault);
+            let fault = crate::terminal::one_line(fault);
             text.push_str(&format!("  {} stopped at {at:.2} s: {fault}\n", team.name()));
         }
     }

@@ -10,6 +10,7 @@ use profeta_syntax as syntax;
 
 use crate::sandbox::{Guest, LogLine};
 use crate::scenario::{Perception, Scenario, ScenarioFile};
+use crate::terminal::one_line;
 
 /// One line of a run's output, in the order things happened.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -38,6 +39,10 @@ pub struct Options {
     /// `.nano_time` reads the host's real clock (`profeta run --wall-clock`, for programs that
     /// time themselves). Off, it reads run time: the same inputs always take the same branches.
     pub wall_clock: bool,
+    /// The most bytes of report lines kept (each its text plus
+    /// [`RECORD_OVERHEAD`](crate::sandbox::RECORD_OVERHEAD)); past it the strategy faults.
+    /// `None`: no limit (the benchmarks).
+    pub record_bytes: Option<u64>,
 }
 
 /// How a run ended.
@@ -60,7 +65,7 @@ pub enum End {
 pub struct Report {
     /// Everything, in order.
     pub lines: Vec<Line>,
-    /// Reasoning cycles run.
+    /// Reasoning cycles the scenario went through (idle ones it skipped count too).
     pub cycles: u64,
     /// How it ended.
     pub end: End,
@@ -75,11 +80,12 @@ impl Report {
         let mut out = String::new();
         for line in &self.lines {
             match line {
-                Line::Action(a) => out.push_str(a),
+                Line::Action(a) => out.push_str(&one_line(a)),
                 // Every physical line carries the prefix, so output stays line-oriented.
                 Line::Log(l) => {
-                    let lines: Vec<String> =
-                        l.message.lines().map(|m| format!("[{}] {m}", l.level)).collect();
+                    let lines: Vec<String> = (l.message.lines())
+                        .map(|m| format!("[{}] {}", l.level, one_line(m)))
+                        .collect();
                     out.push_str(&lines.join("\n"));
                 }
                 // Text that may come from a strategy stays on its line.
@@ -97,11 +103,12 @@ impl Report {
             End::Finished => "ended by the program (.stopMAS)".to_string(),
         };
         let (actions, cycles) = (self.actions().len(), self.cycles);
-        let name = &scenario.name;
+        let (strategy, name) = (one_line(strategy), one_line(&scenario.name));
         out.push_str(&format!(
             "-- {strategy} on {name}: {actions} action(s) in {cycles} cycle(s), {how}\n"
         ));
-        out.push_str(&format!("-- beliefs: {}\n", self.beliefs.join(" ")));
+        let beliefs: Vec<String> = self.beliefs.iter().map(|b| one_line(b)).collect();
+        out.push_str(&format!("-- beliefs: {}\n", beliefs.join(" ")));
         out
     }
 
@@ -110,6 +117,7 @@ impl Report {
     /// prefixed with the agent's name.
     pub fn render_program(&self, agent: &str) -> (String, String) {
         let (mut out, mut err) = (String::new(), String::new());
+        let agent = one_line(agent);
         for line in &self.lines {
             match line {
                 Line::Print(p) => out.push_str(&format!("{}\n", one_line(p))),
@@ -140,14 +148,6 @@ impl Report {
         };
         self.lines.iter().filter_map(action).collect()
     }
-}
-
-/// `text` with line breaks and other control characters escaped, so that text a strategy
-/// wrote cannot start a line of the report (a fake action or summary).
-pub fn one_line(text: &str) -> String {
-    text.chars()
-        .flat_map(|c| if c.is_control() { c.escape_default().collect() } else { vec![c] })
-        .collect()
 }
 
 /// The strategy side of a run: its plan library, and where its Rust actions and guards go.
@@ -240,13 +240,54 @@ struct ScriptedWorld<'a, M: Mind> {
     guest: &'a mut M,
     scenario: &'a Scenario,
     lines: Vec<Line>,
+    budget: Budget,
     /// With [`Options::wall_clock`], when the run started: `.nano_time` reads the real clock.
     started: Option<Instant>,
 }
 
 impl<M: Mind> ScriptedWorld<'_, M> {
-    fn drain_log(&mut self) {
-        self.lines.extend(self.guest.take_log().into_iter().map(Line::Log));
+    fn drain_log(&mut self) -> Result<(), Fault> {
+        for line in self.guest.take_log() {
+            self.keep(Line::Log(line))?;
+        }
+        Ok(())
+    }
+
+    fn keep(&mut self, line: Line) -> Result<(), Fault> {
+        self.budget.charge(&line, self.guest.name())?;
+        self.lines.push(line);
+        Ok(())
+    }
+}
+
+/// What is left of a run's byte budget for report lines ([`Options::record_bytes`]).
+struct Budget {
+    left: Option<u64>,
+    limit: u64,
+}
+
+impl Budget {
+    fn new(limit: Option<u64>) -> Budget {
+        Budget { left: limit, limit: limit.unwrap_or(u64::MAX) }
+    }
+
+    /// Takes `line`'s bytes from what is left; past the limit, a fault naming it (and the
+    /// line is not kept).
+    fn charge(&mut self, line: &Line, strategy: &str) -> Result<(), Fault> {
+        let Some(left) = self.left.as_mut() else { return Ok(()) };
+        let text = match line {
+            Line::Action(t) | Line::Warning(t) | Line::Trace(t) | Line::Print(t) => t.len(),
+            Line::Log(l) => l.message.len(),
+        };
+        let weight = text as u64 + crate::sandbox::RECORD_OVERHEAD;
+        *left = left.checked_sub(weight).ok_or_else(|| {
+            Fault(format!(
+                "strategy `{strategy}` exceeded its limit of {} bytes of report (`--limit \
+                 record-bytes`)",
+                self.limit
+            ))
+        })?;
+        Ok(())
     }
 }
 
@@ -254,10 +295,10 @@ impl<M: Mind> Environment for ScriptedWorld<'_, M> {
     fn act(&mut self, kb: &mut Knowledge, request: ActionRequest<'_>) -> Result<Outcome, Fault> {
         let functor = kb.symbols.intern(&request.decl.name);
         let call = Term::structure(functor, request.args.to_vec());
-        self.lines.push(Line::Action(call.show(&kb.symbols).to_string()));
+        self.keep(Line::Action(call.show(&kb.symbols).to_string()))?;
         if request.decl.rust {
             let result = self.guest.act(kb, request.id, request.args);
-            self.drain_log();
+            self.drain_log()?;
             if let Err(reason) = result? {
                 return Ok(Outcome::Failed(reason));
             }
@@ -267,7 +308,7 @@ impl<M: Mind> Environment for ScriptedWorld<'_, M> {
 
     fn guard(&mut self, kb: &mut Knowledge, id: u32, args: &[Term]) -> Result<bool, Fault> {
         let result = self.guest.guard(kb, id, args);
-        self.drain_log();
+        self.drain_log()?;
         result
     }
 
@@ -311,7 +352,8 @@ pub fn run(
     // Only `--trace` shows how the agent reasons: without it, nothing formats a step.
     agent.set_detailed_trace(options.trace);
     let started = options.wall_clock.then(Instant::now);
-    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), started };
+    let budget = Budget::new(options.record_bytes);
+    let mut world = ScriptedWorld { guest, scenario, lines: Vec::new(), budget, started };
     let mut lines = Vec::new();
     // The perceptions in the order they arrive (those of one cycle in file order), taken in
     // turn as the cycles pass.
@@ -319,9 +361,11 @@ pub fn run(
     arriving.sort_by_key(|p| p.cycle);
     let mut arriving = arriving.into_iter().peekable();
     let mut end = End::CycleLimit;
-    // Time waited for with `.wait` when nothing else could happen (see `skip_idle_time`).
+    // Time waited for with `.wait` when nothing else could happen (see below).
     let mut skipped = 0;
-    for cycle in 0..options.max_cycles.unwrap_or(scenario.max_cycles) {
+    let max_cycles = options.max_cycles.unwrap_or(scenario.max_cycles);
+    let (mut cycle, mut passed) = (0, 0);
+    while cycle < max_cycles {
         if options.stop.as_ref().is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed)) {
             end = End::Stopped;
             break;
@@ -333,11 +377,14 @@ pub fn run(
         let nanos = i64::try_from(ms).unwrap_or(i64::MAX).saturating_mul(1_000_000);
         agent.set_clock(Clock { ms, nanos });
         world.guest.start_cycle(ms, cycle);
-        let result = agent.cycle(&mut world);
+        let mut result = agent.cycle(&mut world).map(drop);
+        passed = cycle + 1;
         // Most cycles, unless traced, print and do nothing the world sees.
         if agent.has_trace() || !world.lines.is_empty() {
             let happened = std::mem::take(&mut world.lines);
-            merge(agent.take_trace(), happened, agent, options.trace, &mut lines);
+            let trace = (agent.take_trace(), options.trace);
+            let kept = merge(trace, happened, agent, &mut world.budget, &mut lines);
+            result = result.and(kept);
         }
         if let Err(fault) = result {
             end = End::Fault(fault.0);
@@ -347,11 +394,15 @@ pub fn run(
             end = End::Finished;
             break;
         }
-        // Every perception has arrived once none is left to come.
-        if agent.is_idle() && arriving.peek().is_none() {
-            match agent.next_wake() {
-                // Everyone sleeps and nothing else will happen: time jumps to the first
-                // wake-up rather than cycles passing one by one.
+        cycle += 1;
+        if !agent.is_idle() {
+            continue;
+        }
+        let wake = agent.next_wake();
+        match arriving.peek() {
+            // Every perception has arrived and nothing else will happen but wake-ups: time
+            // jumps to the first of them rather than cycles passing one by one.
+            None => match wake {
                 Some(wake) => {
                     skipped += wake.saturating_sub(ms).saturating_sub(scenario.ms_per_cycle)
                 }
@@ -359,11 +410,22 @@ pub fn run(
                     end = End::Idle;
                     break;
                 }
+            },
+            // Idle cycles change nothing but the clock: the run goes straight to the cycle
+            // of the next perception, or of the first wake-up if that comes sooner.
+            Some(next) => {
+                let mut to = next.cycle;
+                if let (Some(wake), per @ 1..) = (wake, scenario.ms_per_cycle) {
+                    to = to.min(wake.saturating_sub(skipped).div_ceil(per));
+                }
+                cycle = cycle.max(to);
             }
         }
     }
+    // The cycles the scenario passed through, run or skipped as idle.
+    let cycles = if end == End::CycleLimit { max_cycles } else { passed };
     let beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols);
-    Report { lines, cycles: agent.cycles(), end, beliefs }
+    Report { lines, cycles, end, beliefs }
 }
 
 /// Hands the agent what arrives with `p`.
@@ -373,15 +435,24 @@ fn perceive(agent: &mut Agent, p: &Perception) {
     p.goals.iter().for_each(|goal| agent.post_goal(goal.clone()));
 }
 
-/// Puts one cycle's engine trace and the world's lines (actions and the logs that follow
-/// them) in the order they happened: the world's lines are cut at each action, and each piece
-/// goes where the trace says that action was issued.
-fn merge(trace: Vec<Trace>, world: Vec<Line>, agent: &Agent, all: bool, out: &mut Vec<Line>) {
+/// Puts one cycle's engine trace (and whether all of it is shown) and the world's lines
+/// (actions and the logs that follow them, already charged to `budget`) in the order they
+/// happened: the world's lines are cut at each action, and each piece goes where the trace
+/// says that action was issued. The trace's lines are charged as they go in; past the budget
+/// the rest of the trace is dropped, with the fault.
+fn merge(
+    (trace, all): (Vec<Trace>, bool),
+    world: Vec<Line>,
+    agent: &Agent,
+    budget: &mut Budget,
+    out: &mut Vec<Line>,
+) -> Result<(), Fault> {
     let mut world = world.into_iter().peekable();
     // Logs before the first action come from guards, evaluated while selecting plans.
     while let Some(line) = world.next_if(|l| !matches!(l, Line::Action(_))) {
         out.push(line);
     }
+    let mut kept = Ok(());
     for entry in trace {
         if let Trace::Action { .. } = entry {
             out.extend(world.next());
@@ -390,11 +461,14 @@ fn merge(trace: Vec<Trace>, world: Vec<Line>, agent: &Agent, all: bool, out: &mu
             }
             continue;
         }
-        if let Some(line) = trace_line(entry, agent, all) {
+        let Some(line) = trace_line(entry, agent, all).filter(|_| kept.is_ok()) else { continue };
+        kept = budget.charge(&line, agent.name());
+        if kept.is_ok() {
             out.push(line);
         }
     }
     out.extend(world);
+    kept
 }
 
 fn trace_line(entry: Trace, agent: &Agent, all: bool) -> Option<Line> {

@@ -5,7 +5,8 @@
 //! `error ` or, for a match's own output, `| `:
 //!
 //! ```text
-//! load NAME PATH         compile (or fetch from the cache) the component at PATH as NAME
+//! load NAME PATH         compile (or fetch from the cache) the component at PATH as NAME,
+//!                        in the background: `ok load` or `error load` comes when it is done
 //! unload NAME            forget NAME
 //! start NAME SCENARIO    run a match of NAME against the scenario file, in the background
 //! match BLUE YELLOW [SIDE:CENTRE [SEED]]
@@ -54,6 +55,21 @@ enum Message {
     Changed(String, PathBuf),
     /// The running match finished.
     MatchEnded,
+    /// A strategy's compile (and first instantiation) finished, well or not.
+    Compiled(Box<Compiled>),
+}
+
+/// What a compile thread hands back.
+struct Compiled {
+    name: String,
+    /// Which load of `name` this answers: only the latest counts.
+    generation: u64,
+    /// `load` or `reload`, for the answer.
+    verb: &'static str,
+    path: PathBuf,
+    hash: String,
+    started: Instant,
+    result: Result<(Component, Source), String>,
 }
 
 struct Loaded {
@@ -72,8 +88,13 @@ struct Running {
 struct Server {
     runtime: Arc<Runtime>,
     /// `None` when the cache could not be trusted: every load compiles.
-    cache: Option<ComponentCache>,
+    cache: Option<Arc<ComponentCache>>,
     strategies: BTreeMap<String, Loaded>,
+    /// Strategies being compiled, each on a thread of its own: the generation of the latest
+    /// load of each, and its path.
+    compiling: BTreeMap<String, (u64, PathBuf)>,
+    /// Loads started so far, to tell a compile's answer from an older one's.
+    loads: u64,
     running: Option<Running>,
     /// Reloads that arrived during a match, applied when it ends.
     pending: BTreeMap<String, PathBuf>,
@@ -93,8 +114,10 @@ pub fn serve(
     spawn_reader(input, events.clone());
     let mut server = Server {
         runtime: Arc::new(runtime),
-        cache,
+        cache: cache.map(Arc::new),
         strategies: BTreeMap::new(),
+        compiling: BTreeMap::new(),
+        loads: 0,
         running: None,
         pending: BTreeMap::new(),
         out,
@@ -156,6 +179,7 @@ impl Server {
                 }
                 Message::Changed(name, path) => self.load(&name, &path, "reload"),
                 Message::MatchEnded => self.match_ended(),
+                Message::Compiled(compiled) => self.compiled(*compiled),
             }
         }
         self.stop_match();
@@ -167,10 +191,13 @@ impl Server {
         match words.as_slice() {
             [] => {}
             ["load", name, _, ..] => self.load(name, Path::new(rest(line, 2)), "load"),
-            ["unload", name] => match self.strategies.remove(*name) {
-                Some(_) => self.say(&format!("ok unload {name}")),
-                None => self.say(&format!("error unload: no strategy named `{name}`")),
-            },
+            ["unload", name] => {
+                let compiling = self.compiling.remove(*name).is_some();
+                match self.strategies.remove(*name).is_some() || compiling {
+                    true => self.say(&format!("ok unload {name}")),
+                    false => self.say(&format!("error unload: no strategy named `{name}`")),
+                }
+            }
             ["start", name, _, ..] => self.start(name, Path::new(rest(line, 2))),
             ["match", blue, yellow, rest @ ..] if rest.len() <= 2 => {
                 self.start_match(blue, yellow, rest)
@@ -193,34 +220,57 @@ impl Server {
         true
     }
 
-    fn load(&mut self, name: &str, path: &Path, verb: &str) {
+    /// Reads the component at `path` and compiles it as `name` on a thread of its own (in a
+    /// bounded worker process): the server goes on answering, and the answer comes when the
+    /// compile ends ([`Server::compiled`]).
+    fn load(&mut self, name: &str, path: &Path, verb: &'static str) {
         let started = Instant::now();
         let bytes = match self.runtime.read_component(path) {
             Ok(bytes) => bytes,
             Err(e) => return self.say(&format!("error {verb} {name}: {e}")),
         };
-        let compiled = match &self.cache {
-            Some(cache) => self.runtime.compile_cached(cache, name, &bytes),
-            None => self.runtime.compile(name, &bytes).map(|c| (c, Source::Compiled)),
-        };
-        let (component, source) = match compiled {
+        self.loads += 1;
+        let generation = self.loads;
+        self.compiling.insert(name.to_string(), (generation, path.to_path_buf()));
+        let (runtime, cache, events) =
+            (self.runtime.clone(), self.cache.clone(), self.events.clone());
+        let (name, path) = (name.to_string(), path.to_path_buf());
+        std::thread::spawn(move || {
+            let compiled = match &cache {
+                Some(cache) => runtime.compile_cached(cache, &name, &bytes),
+                None => runtime.compile(&name, &bytes).map(|c| (c, Source::Compiled)),
+            };
+            // Instantiate once now, so a component that does not load is refused here, not
+            // at the start of a match.
+            let result = compiled.and_then(|(component, source)| {
+                runtime.instantiate(&name, &component).map(|_| (component, source))
+            });
+            let hash = blake3::hash(&bytes).to_hex()[..12].to_string();
+            let result = result.map_err(|e| e.to_string());
+            let done = Compiled { name, generation, verb, path, hash, started, result };
+            let _ = events.send(Message::Compiled(Box::new(done)));
+        });
+    }
+
+    /// A compile ended: the strategy is loaded, or the error said. An answer to a load that
+    /// a later load or an `unload` of the same name overtook is dropped.
+    fn compiled(&mut self, done: Compiled) {
+        let Compiled { name, generation, verb, path, hash, started, result } = done;
+        if self.compiling.get(&name).is_none_or(|(latest, _)| *latest != generation) {
+            return;
+        }
+        self.compiling.remove(&name);
+        let (component, source) = match result {
             Ok(loaded) => loaded,
             Err(e) => return self.say(&format!("error {verb} {name}: {e}")),
         };
-        // Instantiate once now, so a component that does not load is refused here, not at
-        // the start of a match.
-        if let Err(e) = self.runtime.instantiate(name, &component) {
-            return self.say(&format!("error {verb} {name}: {e}"));
-        }
-        let hash = blake3::hash(&bytes).to_hex()[..12].to_string();
         let how = match source {
             Source::Cache => "from the cache",
             Source::Compiled => "compiled",
         };
         let ms = started.elapsed().as_secs_f64() * 1e3;
         self.say(&format!("ok {verb} {name} {hash} ({how}, {ms:.2} ms)"));
-        self.strategies
-            .insert(name.to_string(), Loaded { path: path.to_path_buf(), component, hash });
+        self.strategies.insert(name, Loaded { path, component, hash });
     }
 
     fn start(&mut self, name: &str, scenario_path: &Path) {
@@ -231,7 +281,7 @@ impl Server {
             ));
         }
         let Some(loaded) = self.strategies.get(name) else {
-            return self.say(&format!("error start: no strategy named `{name}` (`load` it first)"));
+            return self.say(&format!("error start: {}", self.missing(name)));
         };
         let started = Instant::now();
         let file = match ScenarioFile::read(scenario_path) {
@@ -251,7 +301,8 @@ impl Server {
         let ms = started.elapsed().as_secs_f64() * 1e3;
         self.say(&format!("ok start {name} on {} (ready in {ms:.2} ms)", scenario.name));
         let stop = Arc::new(AtomicBool::new(false));
-        let options = Options { stop: Some(stop.clone()), ..Options::default() };
+        let record_bytes = Some(self.runtime.limits().record_bytes);
+        let options = Options { stop: Some(stop.clone()), record_bytes, ..Options::default() };
         let (out, strategy) = (self.out.clone(), name.to_string());
         self.spawn(name.to_string(), stop, move || {
             let report = run::run(&mut agent, &mut guest, &scenario, &options);
@@ -290,10 +341,7 @@ impl Server {
             }
         }
         let enter = |name: &str, team| -> Result<crate::arena::Contender, String> {
-            let loaded = self
-                .strategies
-                .get(name)
-                .ok_or(format!("no strategy named `{name}` (`load` it first)"))?;
+            let loaded = self.strategies.get(name).ok_or_else(|| self.missing(name))?;
             let seed = crate::arena::strategy_seed(settings.seed, team);
             let guest = self
                 .runtime
@@ -365,6 +413,14 @@ impl Server {
         }
     }
 
+    /// Why there is no strategy `name` to play.
+    fn missing(&self, name: &str) -> String {
+        match self.compiling.contains_key(name) {
+            true => format!("`{name}` is still compiling (wait for `ok load {name}`)"),
+            false => format!("no strategy named `{name}` (`load` it first)"),
+        }
+    }
+
     fn status(&self) {
         let running = self.running.as_ref().map_or("none", |r| r.name.as_str());
         self.say(&format!(
@@ -373,6 +429,9 @@ impl Server {
         ));
         for (name, s) in &self.strategies {
             self.say(&format!("ok   {name} {} {}", s.hash, s.path.display()));
+        }
+        for (name, (_, path)) in &self.compiling {
+            self.say(&format!("ok   {name} compiling {}", path.display()));
         }
     }
 }

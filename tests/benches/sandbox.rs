@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use profeta_engine::Agent;
 use profeta_host::run::{self, End, Options};
-use profeta_host::sandbox::{ComponentCache, Limits, Runtime, Source};
+use profeta_host::sandbox::{Compiler, ComponentCache, Limits, Runtime, Source};
 use profeta_host::scenario::ScenarioFile;
 use profeta_tests::{component, scenario};
 
@@ -46,6 +46,13 @@ fn main() {
     let compile = median(5, || {
         runtime.compile("figure6", &corn).expect("compiles");
     });
+    // What every `profeta` command does: the same compile in a bounded worker process.
+    let worker = env!("CARGO_BIN_EXE_profeta-for-tests").into();
+    let limits = Limits { compiler: Compiler::Worker(worker), ..Limits::default() };
+    let bounded = Runtime::new(limits).expect("runtime");
+    let in_worker = median(5, || {
+        bounded.compile("figure6", &corn).expect("compiles");
+    });
     let (component, source) = runtime.compile_cached(&cache, "figure6", &corn).expect("cached");
     assert_eq!(source, Source::Compiled);
     let from_cache = median(50, || {
@@ -74,6 +81,12 @@ fn main() {
 
     let rows = [
         Row { what: "first compile (Cranelift)", time: compile, baseline: "-", base: compile },
+        Row {
+            what: "first compile in a worker process",
+            time: in_worker,
+            baseline: "first compile",
+            base: compile,
+        },
         Row {
             what: "load from the disk cache",
             time: from_cache,

@@ -158,11 +158,24 @@ impl Outcome {
     }
 }
 
-/// Runs `profeta ARGS...` in-process.
+/// The `profeta` executable built with the tests (`src/bin/profeta-for-tests.rs`), which
+/// in-process runs compile their components with, as the real binary does with itself.
+pub fn compile_worker() -> profeta_host::sandbox::Compiler {
+    let exe = std::env::current_exe().expect("test executable path");
+    // target/<profile>/deps/<test binary>, and the package's binary in target/<profile>.
+    let profile = exe.ancestors().nth(2).expect("test binary inside a target dir");
+    let worker = profile.join(format!("profeta-for-tests{}", std::env::consts::EXE_SUFFIX));
+    assert!(worker.exists(), "{} was not built (cargo builds it for the tests)", worker.display());
+    profeta_host::sandbox::Compiler::Worker(worker)
+}
+
+/// Runs `profeta ARGS...` in-process (compiling in [`compile_worker`] processes).
 pub fn profeta(args: &[&str]) -> Outcome {
+    static WORKER: OnceLock<profeta_host::sandbox::Compiler> = OnceLock::new();
+    let worker = WORKER.get_or_init(compile_worker);
     let (mut out, mut err) = (Vec::new(), Vec::new());
     let argv = std::iter::once("profeta").chain(args.iter().copied()).map(Into::into);
-    let code = profeta_host::cli::main(argv, &mut out, &mut err);
+    let code = profeta_host::cli::main_with(argv, &mut out, &mut err, worker);
     let text = |b: Vec<u8>| String::from_utf8(b).expect("utf-8 output");
     Outcome { stdout: text(out), stderr: text(err), code }
 }
@@ -190,3 +203,80 @@ pub const CORN_C0_ONLY_WHITE: [&str; 13] = [
     "reach_deposit_zone",
     "open_tank",
 ];
+
+/// A component that is small but slow and hungry to compile: one function with `locals` i64
+/// locals, all live across `levels` nested blocks, each block holding a `br_table` to every
+/// block around it (a shape Cranelift's register allocator pays for per edge and per live
+/// value). 100 locals and 100 levels make 147 KB that take about 4 s and 330 MB to compile
+/// here, 200 and 200 about 43 s and 2.4 GB.
+pub fn compile_bomb(locals: u32, levels: u32) -> Vec<u8> {
+    fn leb(mut n: u64, out: &mut Vec<u8>) {
+        loop {
+            let byte = (n & 0x7f) as u8;
+            n >>= 7;
+            if n == 0 {
+                out.push(byte);
+                return;
+            }
+            out.push(byte | 0x80);
+        }
+    }
+    fn section(id: u8, body: &[u8], out: &mut Vec<u8>) {
+        out.push(id);
+        leb(body.len() as u64, out);
+        out.extend_from_slice(body);
+    }
+    let mut code = Vec::new();
+    // local[j] += local[j + 1], for every local: all of them stay live.
+    let touch_all = |code: &mut Vec<u8>| {
+        for j in 0..locals {
+            code.push(0x20);
+            leb(u64::from(j), code);
+            code.push(0x20);
+            leb(u64::from((j + 1) % locals), code);
+            code.extend([0x7c, 0x21]); // i64.add, local.set
+            leb(u64::from(j), code);
+        }
+    };
+    for level in 0..levels {
+        code.extend([0x02, 0x40]); // block
+        touch_all(&mut code);
+        // if (param) { br_table to every enclosing block }
+        code.extend([0x20, 0x00, 0xa7, 0x04, 0x40, 0x20, 0x00, 0xa7, 0x0e]);
+        leb(u64::from(level + 1), &mut code);
+        (1..=level + 1).for_each(|target| leb(u64::from(target), &mut code));
+        leb(1, &mut code);
+        code.push(0x0b);
+    }
+    for _ in 0..levels {
+        code.push(0x0b); // end
+        touch_all(&mut code);
+    }
+    // Return the sum of every local, so that nothing can be optimised away.
+    code.extend([0x20, 0x00]);
+    for j in 1..locals {
+        code.push(0x20);
+        leb(u64::from(j), &mut code);
+        code.push(0x7c);
+    }
+    code.push(0x0b);
+    let mut body = Vec::new();
+    leb(1, &mut body);
+    leb(u64::from(locals), &mut body);
+    body.push(0x7e);
+    body.extend(code);
+    let mut function = Vec::new();
+    leb(body.len() as u64, &mut function);
+    function.extend(body);
+    let mut module = b"\0asm\x01\0\0\0".to_vec();
+    section(1, b"\x01\x60\x01\x7e\x01\x7e", &mut module); // (i64) -> i64
+    section(3, b"\x01\x00", &mut module);
+    section(7, b"\x01\x01f\x00\x00", &mut module); // export "f"
+    let mut functions = vec![1];
+    functions.extend(function);
+    section(10, &functions, &mut module);
+    let mut component = b"\0asm\x0d\0\x01\0".to_vec();
+    section(1, &module, &mut component);
+    section(2, b"\x01\x00\x00\x00", &mut component); // instantiate it
+    component
+}

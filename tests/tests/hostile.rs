@@ -718,3 +718,125 @@ fn the_wall_clock_never_reaches_a_strategy() {
     assert_ne!(timed.stdout, alone.stdout);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Control characters, line separators and bidi overrides that a strategy or a scenario puts
+/// in an action, a belief, a print or a name are shown escaped: a report cannot be spoofed
+/// with a fake line, and nothing reaches the terminal that moves the cursor or retitles it.
+#[test]
+fn text_from_a_strategy_cannot_spoof_the_report() {
+    let dir = std::env::temp_dir().join(format!("profeta-spoof-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let program = dir.join("spoof.asl");
+    let text = "!go.\n+!go <- +note(\"a\rb\x1b[2J\"); .print(\"p\u{2028}-- fake\u{202e}\"); \
+                act(\"q\x1b]0;title\x07\", 'z\u{85}').\n";
+    std::fs::write(&program, text).unwrap();
+    let scenario = dir.join("s.json");
+    std::fs::write(&scenario, "{\"name\": \"s\\r-- idle\\u001b[31m\"}").unwrap();
+    let (program, scenario) = (program.to_str().unwrap(), scenario.to_str().unwrap());
+    let out = profeta(&["run", program, "--scenario", scenario]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert_eq!(
+        out.stdout,
+        "p\\u{2028}-- fake\\u{202e}\n\
+         act(\"q\\u{1b}]0;title\\u{7}\",'z\\u{85}')\n\
+         -- spoof on s\\r-- idle\\u{1b}[31m: 1 action(s) in 3 cycle(s), idle\n\
+         -- beliefs: note(\"a\\rb\\u{1b}[2J\")\n"
+    );
+    for args in [vec!["run", program], vec!["plans", program], vec!["check", program]] {
+        let out = profeta(&args);
+        let raw = |s: &str| s.chars().any(|c| c != '\n' && profeta_host::terminal::is_unsafe(c));
+        assert!(!raw(&out.stdout) && !raw(&out.stderr), "{args:?}: {:?}", out.stdout);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Cycles in which nothing can happen are skipped, not run one by one: a scenario whose
+/// next perception is 10^15 cycles away, with no cycle limit, ends at once, and reports the
+/// cycles it went through as if each had run.
+#[test]
+fn a_far_off_perception_is_reached_at_once() {
+    let dir = std::env::temp_dir().join(format!("profeta-far-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let far = dir.join("far.json");
+    let json = r#"{"name": "far", "max_cycles": 18446744073709551615, "perceptions": [
+        {"cycle": 3, "add": ["object_seen(ball, 1, 1)"]},
+        {"cycle": 1000000000000000, "add": ["object_seen(cylinder, 2, 2)"]}]}"#;
+    std::fs::write(&far, json).unwrap();
+    let arms = component("arms");
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", arms.to_str().unwrap(), "--scenario", far.to_str().unwrap()];
+        args.extend(extra);
+        profeta(&args)
+    };
+    let out = run(&[]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let summary = out.stdout.lines().rev().nth(1).unwrap_or_default().to_string();
+    // As many cycles as stepping through them gives (1,007 with the second sighting at 1,000).
+    assert_eq!(summary, "-- arms on far: 8 action(s) in 1000000000000007 cycle(s), idle");
+    assert_eq!(
+        out.actions()[5..],
+        ["orientate_towards(2,2)", "go_to(2,2)", "activate_arm(cylinder)"]
+    );
+    // A cycle limit between the two: reached, and counted whole.
+    let out = run(&["--max-cycles", "5000000"]);
+    assert!(out.stdout.contains(" in 5000000 cycle(s), cycle limit reached"), "{}", out.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A run's report keeps at most `record-bytes` of lines: a strategy that prints or acts past
+/// it faults there, and the report up to it is kept (`profeta run`, and `serve` alike).
+#[test]
+fn a_report_over_its_byte_budget_faults() {
+    let dir = std::env::temp_dir().join(format!("profeta-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let program = dir.join("chatty.asl");
+    let text = "!talk(0).\n+!talk(N) <- .print(N, \" is a line of text\"); act(N); !talk(N + 1).\n";
+    std::fs::write(&program, text).unwrap();
+    let program = program.to_str().unwrap();
+    let nothing = hostile_scenario("nothing.json");
+    let out = profeta(&["run", program, "--scenario", &nothing, "--limit", "record-bytes=1000"]);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    let lines: Vec<&str> = out.stdout.lines().collect();
+    // Each print costs 32 + 18 or 19 bytes, each action 32 + 6 or 7: 11 rounds fit in 1,000.
+    assert_eq!(lines[..4], ["0 is a line of text", "act(0)", "1 is a line of text", "act(1)"]);
+    assert_eq!(lines[lines.len() - 4..lines.len() - 2], ["10 is a line of text", "act(10)"]);
+    assert!(
+        lines[lines.len() - 2].ends_with(
+            "stopped: strategy `chatty` exceeded its limit of 1000 bytes of report (`--limit \
+             record-bytes`)"
+        ),
+        "{}",
+        out.stdout
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A compile bomb (small, but slow and hungry to compile) is compiled in a worker process
+/// under CPU-time and memory limits: past one, a clear error naming the component and the
+/// limit, and the host goes on (exit code 2, as for any component that does not load).
+#[test]
+fn a_compile_bomb_stops_at_its_limits() {
+    let dir = std::env::temp_dir().join(format!("profeta-bomb-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bomb = dir.join("bomb.wasm");
+    std::fs::write(&bomb, profeta_tests::compile_bomb(100, 100)).unwrap();
+    let (bomb, nothing) = (bomb.to_str().unwrap(), hostile_scenario("nothing.json"));
+    let cases = [
+        ("compile-seconds=1", "it used more than its 1 s of CPU time (`--limit compile-seconds`)"),
+        (
+            "compile-memory=150000000",
+            "it needed more than its 150000000 bytes of memory (`--limit compile-memory`)",
+        ),
+    ];
+    for (limit, what) in cases {
+        let out = profeta(&["run", bomb, "--scenario", &nothing, "--limit", limit]);
+        assert_eq!(
+            (out.code, out.stderr.as_str()),
+            (2, format!("profeta: error: compiling bomb stopped: {what}\n").as_str())
+        );
+    }
+    // The same host process goes on to compile and run a strategy.
+    let out = run("idle", &[]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -144,3 +144,56 @@ fn a_dropped_link_fails_the_action_and_the_strategys_failure_plan_runs() {
     let recovery = lines.iter().position(|l| l.contains("issued") && l.contains("go_to(250,1700)"));
     assert!(failed.is_some() && recovery > failed, "{}", out.stdout);
 }
+
+/// A robot that shakes hands and answers the first poll with an actuator fault of 8 MiB
+/// carrying terminal control sequences, then hangs up. Its address.
+fn robot_with_a_flood_of_a_fault() -> (String, thread::JoinHandle<()>) {
+    use profeta_link::protocol::{FromRobot, ToRobot, VERSION, line};
+    use std::io::{BufRead, BufReader, Write};
+    let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = listener.local_addr().unwrap();
+    let message = format!("\r-- blue wins\x1b]0;owned\x07{}", "x".repeat(8 << 20));
+    let fault = line(&FromRobot::Fault { slot: profeta_sim::Slot::Motion, message });
+    let robot = thread::spawn(move || {
+        let (stream, _) = listener.accept().unwrap();
+        let mut lines = BufReader::new(stream.try_clone().unwrap()).lines();
+        let mut writer = stream;
+        while let Some(Ok(text)) = lines.next() {
+            match serde_json::from_str(&text).unwrap() {
+                ToRobot::Hello { .. } => {
+                    let hello = line(&FromRobot::Hello { version: VERSION });
+                    writer.write_all(hello.as_bytes()).unwrap();
+                }
+                ToRobot::Poll => {
+                    // The host may hang up before it has read it all (a timeout).
+                    let _ = writer.write_all(fault.as_bytes());
+                    return;
+                }
+                _ => {}
+            }
+        }
+    });
+    (format!("tcp:{addr}"), robot)
+}
+
+#[test]
+fn what_a_robot_says_is_cut_short_and_escaped() {
+    let (link, robot) = robot_with_a_flood_of_a_fault();
+    let idle = component("idle");
+    let args =
+        ["drive", idle.to_str().unwrap(), "--link", &link, "--steps", "2", "--timeout-ms", "20000"];
+    let out = profeta(&args);
+    robot.join().unwrap();
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let fault = out.stderr.lines().find(|l| l.contains("actuator fault")).expect("logged");
+    assert!(
+        fault.starts_with(
+            "link: the robot reports an actuator fault in its Motion slot: \\r-- blue wins\
+             \\u{1b}]0;owned\\u{7}xxx"
+        ),
+        "{fault}"
+    );
+    assert!(fault.contains(&format!("x... ({} more characters)", (8 << 20) - 177)), "{fault}");
+    assert!(fault.len() < 400, "{} characters", fault.len());
+    assert!(!out.stderr.contains('\x1b') && !out.stdout.contains('\x1b'));
+}

@@ -11,7 +11,9 @@ use std::time::{Duration, Instant};
 
 use profeta_host::sandbox::{ComponentCache, Limits, Runtime};
 use profeta_host::serve::{Output, open_cache, serve};
-use profeta_tests::{component, profeta, root, scenario, search_component};
+use profeta_tests::{
+    compile_bomb, compile_worker, component, profeta, root, scenario, search_component,
+};
 
 /// How long any one expected answer may take before the test fails. Generous: a `load`
 /// compiles a component with Cranelift, which on a cold cache and a loaded 2-core machine has
@@ -64,11 +66,14 @@ impl TempDir {
         self.0.join(name)
     }
 
-    /// A scenario that keeps the strategy running (idle, waiting for a far perception) until
-    /// it is stopped.
+    /// A scenario that keeps `arms` busy until it is stopped: each `activate_arm` sees the
+    /// object again, which starts the next round. (An idle strategy waiting for a far-off
+    /// perception would not do: idle cycles are skipped.)
     fn long_scenario(&self) -> String {
         let path = self.join("long.json");
-        let json = r#"{"name": "long", "perceptions": [{"cycle": 1000000000, "add": ["object_seen(ball, 1, 1)"]}], "max_cycles": 2000000000}"#;
+        let json = r#"{"name": "long", "perceptions": [{"cycle": 0, "add": ["object_seen(ball, 1, 1)"]}],
+            "actions": [{"action": "activate_arm(T)", "remove": ["object_seen(T, X, Y)"], "add": ["object_seen(T, X, Y)"]}],
+            "max_cycles": 18446744073709551615}"#;
         std::fs::write(&path, json).expect("write scenario");
         path.display().to_string()
     }
@@ -97,7 +102,17 @@ impl Server {
 
     /// [`Server::start`] with `cache` opened (or not) by the caller.
     fn start_with(cache: Option<ComponentCache>, watch: Option<PathBuf>) -> Server {
-        let runtime = Runtime::new(Limits::default()).expect("runtime");
+        let limits = Limits { compiler: compile_worker(), ..Limits::default() };
+        Server::start_with_limits(cache, watch, limits)
+    }
+
+    /// [`Server::start_with`] under `limits`.
+    fn start_with_limits(
+        cache: Option<ComponentCache>,
+        watch: Option<PathBuf>,
+        limits: Limits,
+    ) -> Server {
+        let runtime = Runtime::new(limits).expect("runtime");
         let (input, chunks) = channel();
         let reader = BufReader::new(Pipe { chunks, chunk: Vec::new(), at: 0 });
         let output = Arc::new(Mutex::new(Vec::new()));
@@ -293,6 +308,36 @@ fn a_cache_others_could_write_to_is_not_used() {
     assert_eq!(std::fs::read_dir(&shared).unwrap().count(), 0, "nothing written to it");
 }
 
+/// A component that takes long to compile is compiled beside the server, in a worker process
+/// under a CPU limit: meanwhile the server answers, and another strategy loads and plays.
+#[test]
+fn a_compile_bomb_holds_up_only_its_own_strategy() {
+    let temp = TempDir::new("bomb");
+    let bomb = temp.join("bomb.wasm");
+    std::fs::write(&bomb, compile_bomb(100, 100)).expect("write the bomb");
+    let limits = Limits { compiler: compile_worker(), compile_seconds: 2, ..Limits::default() };
+    let mut server = Server::start_with_limits(None, None, limits);
+    server.send(&format!("load bomb {}", path(&bomb)));
+    let status = server.ask_until("status", "ok   bomb compiling");
+    assert_eq!(status[0], "ok status: 0 strategy(ies), running: none");
+    let line = server.ask("start bomb nowhere.json");
+    assert_eq!(line, "error start: `bomb` is still compiling (wait for `ok load bomb`)");
+    server.send(&format!("load corn {}", path(&component("figure6"))));
+    let loaded_corn = server.wait("corn loaded", |l| l.starts_with("ok load corn "));
+    assert_eq!(loaded_corn.len(), 1, "corn loads before the bomb is done: {loaded_corn:#?}");
+    let (actions, _) = server.play("corn", &scenario("figure6", "c0-only-white.json"));
+    assert_eq!(actions, CORN_C0);
+    let end = server.wait("the bomb's end", |l| l.starts_with("error load bomb"));
+    assert_eq!(
+        end.last().unwrap(),
+        "error load bomb: compiling bomb stopped: it used more than its 2 s of CPU time \
+         (`--limit compile-seconds`)"
+    );
+    let status = server.ask_until("status", "ok   corn ");
+    assert_eq!(status[0], "ok status: 1 strategy(ies), running: none");
+    assert_eq!(server.close(), 0);
+}
+
 #[test]
 fn a_match_reports_its_actions_then_ends() {
     let temp = TempDir::new("match");
@@ -446,10 +491,9 @@ fn mistakes_get_one_error_line_each() {
     server.expect("load", "error usage: load NAME PATH");
     assert_eq!(server.ask("stop"), "ok stopping the match of corn");
     let report = server.wait("the end of the match", |l| l == "ok match corn ended");
-    assert_eq!(report.len(), 3, "{report:#?}");
-    let summary = &report[0];
-    assert!(summary.starts_with("| -- corn on long: 0 action(s) in "), "{report:#?}");
-    assert!(summary.ends_with(" cycle(s), stopped from outside"), "{report:#?}");
+    let summary = &report[report.len() - 3];
+    assert!(summary.starts_with("| -- corn on long: "), "{summary}");
+    assert!(summary.ends_with(" cycle(s), stopped from outside"), "{summary}");
     assert_eq!(server.ask("stop"), "error stop: no match is running");
     assert_eq!(server.close(), 0);
 }
@@ -509,9 +553,9 @@ fn a_change_during_a_match_is_reloaded_after_it() {
 
     assert_eq!(server.ask("stop"), "ok stopping the match of corn");
     let report = server.wait("the reload after the match", |l| l.starts_with("ok "));
-    assert_eq!(report.len(), 3, "{report:#?}");
-    assert!(report[0].ends_with(" cycle(s), stopped from outside"), "{report:#?}");
-    assert_eq!(report[2], "ok match corn ended");
+    let end = &report[report.len() - 3..];
+    assert!(end[0].ends_with(" cycle(s), stopped from outside"), "{end:#?}");
+    assert_eq!(end[2], "ok match corn ended");
     let reload = server.wait("the reload after the match", |_| true);
     let second = loaded(&reload[0], "reload", "corn", "compiled");
     assert_ne!(second, first);

@@ -19,9 +19,9 @@ pub enum LinkFault {
     /// A line that is not a message of the protocol.
     #[error("the robot sent a malformed line ({error}): {line}")]
     Malformed {
-        /// The line, shortened to 200 characters.
+        /// The line, [shortened](shortened).
         line: String,
-        /// What the parser said.
+        /// What the parser said, shortened (it may quote the line).
         error: String,
     },
     /// A completion for a command that is not under way (never issued, or already ended).
@@ -35,7 +35,7 @@ pub enum LinkFault {
         /// The robot's.
         theirs: u32,
     },
-    /// A line other than `hello` came first.
+    /// A line other than `hello` came first (the line, shortened).
     #[error("the robot did not start with hello: {0}")]
     NoHello(String),
     /// Writing to the stream failed.
@@ -46,12 +46,26 @@ pub enum LinkFault {
     Actuator {
         /// The actuators that failed.
         slot: Slot,
-        /// The robot's words.
+        /// The robot's words, [shortened](shortened).
         message: String,
     },
     /// The emergency stop was pressed.
     #[error("the robot's emergency stop was pressed")]
     EmergencyStop,
+}
+
+/// The most characters of a robot's text that a fault keeps.
+pub const SHOWN: usize = 200;
+
+/// `text` from the robot cut to [`SHOWN`] characters, saying how many were left out: the
+/// host shows what a robot says, but a robot may say megabytes.
+pub fn shortened(text: &str) -> String {
+    match text.char_indices().nth(SHOWN) {
+        None => text.to_string(),
+        Some((end, _)) => {
+            format!("{}... ({} more characters)", &text[..end], text[end..].chars().count())
+        }
+    }
 }
 
 impl LinkFault {

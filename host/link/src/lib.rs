@@ -15,6 +15,6 @@ pub mod robot;
 pub mod transport;
 
 pub use emulator::Emulator;
-pub use fault::LinkFault;
+pub use fault::{LinkFault, shortened};
 pub use robot::{Connector, LinkOptions, LinkRobot, Signals};
 pub use transport::Transport;

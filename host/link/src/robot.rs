@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use nalgebra::Isometry2;
 use profeta_sim::{Command, CommandId, Completion, MATCH_MS, Outcome, Robot, RobotReport, Sensors};
 
-use crate::fault::LinkFault;
+use crate::fault::{LinkFault, shortened};
 use crate::protocol::{FromRobot, ToRobot, VERSION, line};
 use crate::transport::{self, Transport, Wait};
 
@@ -178,7 +178,7 @@ impl LinkRobot {
                 return Err(LinkFault::EmergencyStop);
             }
             FromRobot::Fault { slot, message } => {
-                return Err(LinkFault::Actuator { slot, message });
+                return Err(LinkFault::Actuator { slot, message: shortened(&message) });
             }
             FromRobot::Hello { .. } => {
                 return Err(LinkFault::Malformed {
@@ -243,7 +243,7 @@ fn handshake(mut transport: Transport, timeout: Duration) -> Result<Transport, L
     match parse(&answer)? {
         FromRobot::Hello { version } if version == VERSION => Ok(transport),
         FromRobot::Hello { version } => Err(LinkFault::Version { ours: VERSION, theirs: version }),
-        _ => Err(LinkFault::NoHello(answer)),
+        _ => Err(LinkFault::NoHello(shortened(&answer))),
     }
 }
 
@@ -259,8 +259,8 @@ fn write_fault(e: io::Error) -> LinkFault {
 /// One line as a message.
 fn parse(text: &str) -> Result<FromRobot, LinkFault> {
     serde_json::from_str(text).map_err(|e| LinkFault::Malformed {
-        line: text.chars().take(200).collect(),
-        error: e.to_string(),
+        line: shortened(text),
+        error: shortened(&e.to_string()),
     })
 }
 

@@ -9,6 +9,7 @@
 //! call, and the instance is never entered again.
 
 mod cache;
+mod compile;
 mod convert;
 mod guest;
 mod limiter;
@@ -22,11 +23,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use profeta_engine::{Fault, Quotas};
 use wasmtime::component::{Component, HasSelf, Linker};
-use wasmtime::{Config, Engine, Store};
+use wasmtime::{Engine, Store};
 use wasmtime_wasi::WasiCtx;
 use wasmtime_wasi::p2::pipe::MemoryOutputPipe;
 
 pub use cache::{ComponentCache, Source};
+pub use compile::{Compiler, WorkerSettings, worker, worker_args};
 pub use convert::MAX_TERM_DEPTH;
 pub use guest::Guest;
 pub use robot::{Readings, Sighting};
@@ -85,6 +87,12 @@ pub struct Limits {
     /// Whether fuel is metered at all. Off only to measure what metering costs: without it,
     /// the fuel budgets are not enforced.
     pub metered: bool,
+    /// CPU time one compile may take in a [`Compiler::Worker`], in whole seconds.
+    pub compile_seconds: u64,
+    /// Memory (heap and anonymous mappings) one compile may use in a [`Compiler::Worker`].
+    pub compile_memory: u64,
+    /// Where components are compiled.
+    pub compiler: Compiler,
 }
 
 impl Default for Limits {
@@ -103,6 +111,9 @@ impl Default for Limits {
             component_bytes: 32 << 20,
             quotas: Quotas::default(),
             metered: true,
+            compile_seconds: 30,
+            compile_memory: 2 << 30,
+            compiler: Compiler::InProcess,
         }
     }
 }
@@ -147,6 +158,22 @@ pub enum LoadError {
         /// The limit.
         limit: u64,
     },
+    /// Compiling ran past `compile-seconds` or `compile-memory`.
+    #[error("compiling {name} stopped: it {what}")]
+    CompileLimit {
+        /// The strategy.
+        name: String,
+        /// Which limit, and its value.
+        what: String,
+    },
+    /// The compile worker could not do its job.
+    #[error("compiling {name} failed: {message}")]
+    Worker {
+        /// The strategy.
+        name: String,
+        /// What went wrong.
+        message: String,
+    },
     /// Compilation failed.
     #[error("{name} is not a valid component: {message}")]
     Invalid {
@@ -188,16 +215,7 @@ impl Drop for Runtime {
 impl Runtime {
     /// A runtime whose strategies get `limits`.
     pub fn new(limits: Limits) -> Result<Runtime, LoadError> {
-        let mut config = Config::new();
-        // Determinism: deterministic relaxed SIMD, canonical NaNs; wasm threads are not even
-        // compiled in (wasmtime's `threads` feature is off). Fuel is the budget; epochs are
-        // only the wall-clock safety net.
-        config
-            .relaxed_simd_deterministic(true)
-            .cranelift_nan_canonicalization(true)
-            .consume_fuel(limits.metered)
-            .epoch_interruption(true)
-            .max_wasm_stack(limits.stack_bytes);
+        let config = compile::engine_config(&limits);
         let engine = Engine::new(&config).map_err(|e| LoadError::Engine(e.to_string()))?;
         let mut linker = Linker::new(&engine);
         let setup = |e: wasmtime::Error| LoadError::Engine(e.to_string());
@@ -235,6 +253,12 @@ impl Runtime {
 
     /// Compiles the component at `path`, named after its file stem.
     pub fn compile_file(&self, path: &Path) -> Result<(String, Component), LoadError> {
+        self.read_and_compile(path).map(|(name, _, component)| (name, component))
+    }
+
+    /// [`Runtime::compile_file`], also giving the bytes read (read once: what was compiled
+    /// is what they are).
+    pub fn read_and_compile(&self, path: &Path) -> Result<(String, Vec<u8>, Component), LoadError> {
         let shown = path.display().to_string();
         let bytes = self.read_component(path)?;
         let name: String =
@@ -245,7 +269,7 @@ impl Runtime {
             LoadError::CoreModule(_) => LoadError::CoreModule(shown),
             e => e,
         })?;
-        Ok((name, component))
+        Ok((name, bytes, component))
     }
 
     /// Compiles and loads a strategy component (see [`Runtime::compile`] and
@@ -279,8 +303,13 @@ impl Runtime {
             Some([0, b'a', b's', b'm', ..]) => {}
             _ => return Err(LoadError::NotWasm(name.into())),
         }
-        Component::new(&self.engine, bytes)
-            .map_err(|e| LoadError::Invalid { name: name.into(), message: format!("{e:#}") })
+        match &self.limits.compiler {
+            Compiler::InProcess => Component::new(&self.engine, bytes)
+                .map_err(|e| LoadError::Invalid { name: name.into(), message: format!("{e:#}") }),
+            Compiler::Worker(program) => {
+                compile::in_worker(program, &self.engine, &self.limits, name, bytes)
+            }
+        }
     }
 
     /// A fresh instance of `component` with randomness seed 0 (see [`Runtime::instantiate_seeded`]).

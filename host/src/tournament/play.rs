@@ -5,7 +5,7 @@
 //! it finishes vary from run to run; the results are put back by schedule position, so the
 //! outcome does not.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -15,8 +15,8 @@ use wasmtime::component::Component;
 use super::results::{FaultRecord, Faults, MatchResult};
 use super::{Entrant, Pairing, Rules};
 use crate::arena::{self, Contender};
-use crate::run::one_line;
 use crate::sandbox::{Limits, Runtime};
+use crate::terminal::one_line;
 
 /// A strategy ready to play: compiled once, instantiated afresh for every match.
 pub struct Loaded {
@@ -41,28 +41,49 @@ impl Entrants {
     }
 }
 
-/// Compiles every strategy and checks that it starts and can play, before any match: the
-/// first one that does not is a one-line error naming its file.
-pub fn load(paths: &[PathBuf], limits: &Limits) -> Result<Entrants, String> {
+/// Compiles every strategy (on up to `jobs` threads, each compile in its own bounded worker
+/// process) and checks that it starts and can play, before any match: the first one, in the
+/// order given, that does not is a one-line error naming its file.
+pub fn load(paths: &[PathBuf], limits: &Limits, jobs: usize) -> Result<Entrants, String> {
     if paths.len() < 2 {
         return Err("a tournament needs at least two strategies".into());
     }
     let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
+    let next = AtomicUsize::new(0);
+    let compile_next = || {
+        let mut done = Vec::new();
+        while let Some(path) = paths.get(next.fetch_add(1, Ordering::Relaxed)) {
+            done.push((path, compile_one(&runtime, limits, path)));
+        }
+        done
+    };
+    let mut compiled: Vec<(&PathBuf, Result<Loaded, String>)> = std::thread::scope(|scope| {
+        let threads: Vec<_> =
+            (0..jobs.clamp(1, paths.len())).map(|_| scope.spawn(compile_next)).collect();
+        threads.into_iter().flat_map(|t| t.join().expect("a compile thread panicked")).collect()
+    });
+    compiled.sort_by_key(|(path, _)| paths.iter().position(|p| p == *path));
     let mut loaded: Vec<Loaded> = Vec::new();
-    for path in paths {
-        let failed = |e: String| format!("{}: {}", path.display(), one_line(&e));
-        let bytes = runtime.read_component(path).map_err(|e| failed(e.to_string()))?;
-        let (name, component) = runtime.compile_file(path).map_err(|e| failed(e.to_string()))?;
-        if let Some(i) = loaded.iter().position(|l| l.entrant.name == name) {
-            let (first, second) = (paths[i].display(), path.display());
+    for (path, result) in compiled {
+        let one = result?;
+        if let Some(first) = loaded.iter().position(|l| l.entrant.name == one.entrant.name) {
+            let (first, second, name) = (paths[first].display(), path.display(), &one.entrant.name);
             return Err(format!("{first} and {second} are both named `{name}`: rename one"));
         }
-        let guest = runtime.instantiate(&name, &component).map_err(|e| failed(e.to_string()))?;
-        Contender::new(guest, limits.quotas.clone()).map_err(failed)?;
-        let blake3 = blake3::hash(&bytes).to_hex().to_string();
-        loaded.push(Loaded { entrant: Entrant { name, blake3 }, component });
+        loaded.push(one);
     }
     Ok(Entrants { runtime, loaded })
+}
+
+/// Reads, compiles and tries the strategy at `path` once.
+fn compile_one(runtime: &Runtime, limits: &Limits, path: &Path) -> Result<Loaded, String> {
+    let failed = |e: String| format!("{}: {}", path.display(), one_line(&e));
+    let read = runtime.read_and_compile(path).map_err(|e| failed(e.to_string()))?;
+    let (name, bytes, component) = read;
+    let guest = runtime.instantiate(&name, &component).map_err(|e| failed(e.to_string()))?;
+    Contender::new(guest, limits.quotas.clone()).map_err(failed)?;
+    let blake3 = blake3::hash(&bytes).to_hex().to_string();
+    Ok(Loaded { entrant: Entrant { name, blake3 }, component })
 }
 
 /// Plays `pairings` on `jobs` threads and returns their results in the order given.
