@@ -185,8 +185,10 @@ enum Command {
         team: profeta_sim::Team,
     },
     /// Drive a robot over the link (docs/link.md) with one strategy, and print the actions it
-    /// issues and how they end, one line each. Link faults are logged on stderr; the strategy
-    /// goes on. Exit code 0, 1 if the strategy faulted, 2 on bad input or no robot.
+    /// issues and how they end, one line each, as they happen, then our bin's score. Link
+    /// faults are logged on stderr; the strategy goes on. While the link is down the host
+    /// waits for the robot (match time is the robot's). Exit code 0, 1 if the strategy
+    /// faulted, 2 on bad input, no robot, or a robot gone for good.
     Drive {
         /// The strategy component (.wasm).
         strategy: PathBuf,
@@ -202,9 +204,14 @@ enum Command {
         /// Reasoning cycles per poll.
         #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1000))]
         cycles_per_step: u32,
-        /// How long to wait for the robot's answer before calling the link stalled.
+        /// How long to wait for a connection, or for the robot's answer, before calling the
+        /// link stalled.
         #[arg(long, default_value_t = 500, value_name = "MS")]
         timeout_ms: u64,
+        /// How long the link may stay down before the host gives up on the robot (exit code
+        /// 2). Meanwhile no step passes: the host reconnects after 0.5, 1, 2, 4, 8, 8 ... s.
+        #[arg(long, default_value_t = 60, value_name = "SECONDS")]
+        give_up_s: u64,
     },
     /// Print a strategy's program (initial beliefs, rules, goals and plans) in AgentSpeak
     /// syntax, as `parse_agent` and `include_asl!` read it back.
@@ -384,9 +391,10 @@ fn command(
                 .map(|()| OK)
                 .map_err(|e| format!("emulate: {e}"))
         }
-        Command::Drive { strategy, link, team, steps, cycles_per_step, timeout_ms } => {
+        Command::Drive { strategy, link, team, steps, cycles_per_step, timeout_ms, give_up_s } => {
             let timeout = std::time::Duration::from_millis(timeout_ms);
-            let how = crate::drive::How { team, steps, cycles: cycles_per_step, timeout };
+            let give_up = std::time::Duration::from_secs(give_up_s);
+            let how = crate::drive::How { team, steps, cycles: cycles_per_step, timeout, give_up };
             crate::drive::drive_command(&strategy, &link, how, limits_with(&[]), out, err)
         }
         Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),

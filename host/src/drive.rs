@@ -21,19 +21,21 @@ pub struct How {
     pub steps: u32,
     /// Reasoning cycles per poll.
     pub cycles: u32,
-    /// The host's deadline for the robot's answers.
+    /// The host's deadline for a connection and for the robot's answers.
     pub timeout: Duration,
+    /// How long the link may stay down before the host gives up on the robot.
+    pub give_up: Duration,
 }
 
 /// The connector for `link`: `tcp:HOST:PORT` or `serial:DEVICE`.
 pub fn connector(link: &str) -> Result<Connector, String> {
     if let Some(addr) = link.strip_prefix("tcp:") {
         let addr = addr.to_string();
-        return Ok(Box::new(move || Transport::tcp(addr.as_str())));
+        return Ok(Box::new(move |timeout| Transport::tcp(addr.as_str(), timeout)));
     }
     if let Some(path) = link.strip_prefix("serial:") {
         let path = std::path::PathBuf::from(path);
-        return Ok(Box::new(move || Transport::serial(&path)));
+        return Ok(Box::new(move |_| Transport::serial(&path)));
     }
     Err(format!("`{link}` is not a link: tcp:HOST:PORT or serial:DEVICE"))
 }
@@ -54,23 +56,41 @@ pub fn drive_command(
     let seed = crate::arena::strategy_seed(0, how.team);
     let guest = runtime.instantiate_seeded(&name, &component, seed).map_err(|e| e.to_string())?;
     let mut contender = Contender::new(guest, limits.quotas)?;
-    let options = LinkOptions { timeout: how.timeout };
+    let options = LinkOptions {
+        timeout: how.timeout,
+        team: how.team,
+        give_up: how.give_up,
+        ..LinkOptions::DEFAULT
+    };
     let mut robot = LinkRobot::connect(connect, options)?;
-    let drive = linked::drive(&mut contender, &mut robot, how.team, (how.steps, how.cycles, 0));
-    let io = |e: std::io::Error| e.to_string();
-    for line in &drive.log {
-        writeln!(err, "{line}").map_err(io)?;
-    }
-    for (step, events) in drive.minds.iter().enumerate() {
-        for event in events {
-            if let Some(text) = action_line(event) {
-                writeln!(out, "{:>6} ms  {text}", step * 10).map_err(io)?;
+    // Printed as it happens: a real robot's match takes 90 s.
+    let mut written: std::io::Result<()> = Ok(());
+    let print = |step: linked::Polled<'_>| {
+        for line in step.log {
+            if written.is_ok() {
+                written = writeln!(err, "{line}");
             }
         }
-    }
+        for text in step.mind.iter().filter_map(action_line) {
+            if written.is_ok() {
+                written = writeln!(out, "{:>6} ms  {text}", step.time_ms);
+            }
+        }
+    };
+    let how_far = (how.steps, how.cycles, 0);
+    let drive = linked::drive(&mut contender, &mut robot, how.team, how_far, print);
+    let io = |e: std::io::Error| e.to_string();
+    written.map_err(io)?;
+    let team = how.team.name();
+    writeln!(out, "-- {name} for {team}: our bin holds {} g, as the robot counts", drive.score)
+        .map_err(io)?;
     if let Some((time_ms, fault)) = &drive.fault {
         writeln!(err, "strategy `{name}` faulted at {time_ms} ms: {fault}").map_err(io)?;
         return Ok(FAULT);
+    }
+    if drive.gone {
+        let secs = how.give_up.as_secs_f64();
+        return Err(format!("the robot is gone: its link stayed down for {secs} s"));
     }
     Ok(OK)
 }

@@ -45,10 +45,11 @@ fn through_the_link(runtime: &Runtime, blue: &str, config: &str) -> linked::Driv
         let mut transport = Transport::from_tcp(listener.accept().unwrap().0).unwrap();
         Emulator::new(table, Team::Blue).serve(&mut transport)
     });
-    let options = LinkOptions { timeout: Duration::from_secs(5) };
-    let mut link = LinkRobot::connect(Box::new(move || Transport::tcp(addr)), options).unwrap();
+    let options = LinkOptions { timeout: Duration::from_secs(5), ..LinkOptions::DEFAULT };
+    let connect = Box::new(move |timeout| Transport::tcp(addr, timeout));
+    let mut link = LinkRobot::connect(connect, options).unwrap();
     let mut contender = enter(runtime, blue, Team::Blue);
-    let drive = linked::drive(&mut contender, &mut link, Team::Blue, (STEPS, 4, 0));
+    let drive = linked::drive(&mut contender, &mut link, Team::Blue, (STEPS, 4, 0), |_| {});
     drop(link);
     robot.join().unwrap().unwrap();
     drive
@@ -109,24 +110,43 @@ fn robot_that_hangs_up(polls: u32) -> (String, thread::JoinHandle<()>) {
 fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
     let (link, robot) = robot_that_hangs_up(100);
     let corn = component("corn2010");
-    let args =
-        ["drive", corn.to_str().unwrap(), "--link", &link, "--steps", "120", "--timeout-ms", "200"];
+    let args = [
+        "drive",
+        corn.to_str().unwrap(),
+        "--link",
+        &link,
+        "--steps",
+        "120",
+        "--timeout-ms",
+        "200",
+        "--give-up-s",
+        "1",
+    ];
     let out = profeta(&args);
     robot.join().unwrap();
-    assert_eq!(out.code, 0, "{}", out.stderr);
     let issued = "    20 ms  issued #2 go_to(375,1450)";
     assert!(out.stdout.contains(issued), "{}", out.stdout);
-    // The robot hangs up after its 100th answer: the go_to under way fails at the next poll.
-    let failed = "  1000 ms  failed #2 go_to(375,1450): link_down";
+    // The robot hangs up after its 100th answer: the go_to under way fails at the next poll,
+    // at the robot's last time, and no step passes while the host tries to get back in.
+    let failed = "   990 ms  failed #2 go_to(375,1450): link_down";
     assert!(out.stdout.contains(failed), "{}", out.stdout);
-    let first = out.stderr.lines().next().unwrap();
+    assert!(out.stdout.ends_with("-- corn2010 for blue: our bin holds 0 g, as the robot counts\n"));
+    let log: Vec<&str> = out.stderr.lines().collect();
     assert!(
-        first.starts_with("link: the link dropped: ")
-            && first.ends_with("; safe stop, 1 pending commands fail"),
+        log[0].starts_with("link: the link dropped: ")
+            && log[0].ends_with("; safe stop, 1 pending commands fail"),
         "{}",
         out.stderr
     );
-    assert!(out.stderr.contains("link: reconnection failed: "), "{}", out.stderr);
+    let retry = log.iter().find(|l| l.starts_with("link: reconnection failed: ")).unwrap();
+    assert!(retry.ends_with("; next try in 500 ms"), "{}", out.stderr);
+    let gave_up = log.iter().position(|l| l.starts_with("link: gave up on the robot after 1 s: "));
+    assert_eq!(gave_up, Some(log.len() - 2), "{}", out.stderr);
+    assert_eq!(
+        log[log.len() - 1],
+        "profeta: error: the robot is gone: its link stayed down for 1 s"
+    );
+    assert_eq!(out.code, 2);
 }
 
 #[test]
@@ -134,25 +154,35 @@ fn a_dropped_link_fails_the_action_and_the_strategys_failure_plan_runs() {
     // probe-wall drives at the back wall; its -!explore plan backs off to (250, 1700).
     let (link, robot) = robot_that_hangs_up(30);
     let wall = component("probe-wall");
-    let args =
-        ["drive", wall.to_str().unwrap(), "--link", &link, "--steps", "60", "--timeout-ms", "200"];
+    let args = [
+        "drive",
+        wall.to_str().unwrap(),
+        "--link",
+        &link,
+        "--steps",
+        "60",
+        "--timeout-ms",
+        "200",
+        "--give-up-s",
+        "1",
+    ];
     let out = profeta(&args);
     robot.join().unwrap();
-    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert_eq!(out.code, 2, "the robot is gone: {}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();
     let failed = lines.iter().position(|l| l.contains("go_to(250,2400): link_down"));
     let recovery = lines.iter().position(|l| l.contains("issued") && l.contains("go_to(250,1700)"));
     assert!(failed.is_some() && recovery > failed, "{}", out.stdout);
 }
 
-/// A robot that shakes hands and answers the first poll with an actuator fault of 8 MiB
-/// carrying terminal control sequences, then hangs up. Its address.
-fn robot_with_a_flood_of_a_fault() -> (String, thread::JoinHandle<()>) {
+/// A robot that shakes hands and answers the first poll with an actuator fault of `size`
+/// bytes carrying terminal control sequences, then hangs up. Its address.
+fn robot_with_a_flood_of_a_fault(size: usize) -> (String, thread::JoinHandle<()>) {
     use profeta_link::protocol::{FromRobot, ToRobot, VERSION, line};
     use std::io::{BufRead, BufReader, Write};
     let listener = TcpListener::bind("127.0.0.1:0").unwrap();
     let addr = listener.local_addr().unwrap();
-    let message = format!("\r-- blue wins\x1b]0;owned\x07{}", "x".repeat(8 << 20));
+    let message = format!("\r-- blue wins\x1b]0;owned\x07{}", "x".repeat(size));
     let fault = line(&FromRobot::Fault { slot: profeta_sim::Slot::Motion, message });
     let robot = thread::spawn(move || {
         let (stream, _) = listener.accept().unwrap();
@@ -161,7 +191,8 @@ fn robot_with_a_flood_of_a_fault() -> (String, thread::JoinHandle<()>) {
         while let Some(Ok(text)) = lines.next() {
             match serde_json::from_str(&text).unwrap() {
                 ToRobot::Hello { .. } => {
-                    let hello = line(&FromRobot::Hello { version: VERSION });
+                    let hello =
+                        line(&FromRobot::Hello { version: VERSION, team: Some(Team::Blue) });
                     writer.write_all(hello.as_bytes()).unwrap();
                 }
                 ToRobot::Poll => {
@@ -178,13 +209,27 @@ fn robot_with_a_flood_of_a_fault() -> (String, thread::JoinHandle<()>) {
 
 #[test]
 fn what_a_robot_says_is_cut_short_and_escaped() {
-    let (link, robot) = robot_with_a_flood_of_a_fault();
-    let idle = component("idle");
-    let args =
-        ["drive", idle.to_str().unwrap(), "--link", &link, "--steps", "2", "--timeout-ms", "20000"];
-    let out = profeta(&args);
-    robot.join().unwrap();
-    assert_eq!(out.code, 0, "{}", out.stderr);
+    let drive = |size| {
+        let (link, robot) = robot_with_a_flood_of_a_fault(size);
+        let idle = component("idle");
+        let args = [
+            "drive",
+            idle.to_str().unwrap(),
+            "--link",
+            &link,
+            "--steps",
+            "2",
+            "--timeout-ms",
+            "20000",
+            "--give-up-s",
+            "1",
+        ];
+        let out = profeta(&args);
+        robot.join().unwrap();
+        assert!(!out.stderr.contains('\x1b') && !out.stdout.contains('\x1b'));
+        out
+    };
+    let out = drive(2 << 20);
     let fault = out.stderr.lines().find(|l| l.contains("actuator fault")).expect("logged");
     assert!(
         fault.starts_with(
@@ -193,7 +238,10 @@ fn what_a_robot_says_is_cut_short_and_escaped() {
         ),
         "{fault}"
     );
-    assert!(fault.contains(&format!("x... ({} more characters)", (8 << 20) - 177)), "{fault}");
+    assert!(fault.contains(&format!("x... ({} more characters)", (2 << 20) - 177)), "{fault}");
     assert!(fault.len() < 400, "{} characters", fault.len());
-    assert!(!out.stderr.contains('\x1b') && !out.stdout.contains('\x1b'));
+    // A line over the link's cap is not read whole: the link is dropped.
+    let out = drive(8 << 20);
+    let first = out.stderr.lines().next().unwrap_or_default();
+    assert!(first.contains("the robot sent a line of more than 4194304 bytes"), "{first}");
 }

@@ -59,7 +59,9 @@ impl Emulator {
     /// What the robot does and says for one `message` from the host.
     pub fn answer(&mut self, message: ToRobot) -> Vec<FromRobot> {
         match message {
-            ToRobot::Hello { .. } => vec![FromRobot::Hello { version: VERSION }],
+            ToRobot::Hello { .. } => {
+                vec![FromRobot::Hello { version: VERSION, team: Some(self.team) }]
+            }
             ToRobot::Command { id, command } => {
                 let ours = self.table.command(self.team, command);
                 self.ids.insert(ours, id);

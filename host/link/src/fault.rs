@@ -2,7 +2,7 @@
 
 use std::time::Duration;
 
-use profeta_sim::{CommandId, FailReason, Slot};
+use profeta_sim::{CommandId, FailReason, Slot, Team};
 
 /// A fault on the link or reported by the robot.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -35,6 +35,14 @@ pub enum LinkFault {
         /// The robot's.
         theirs: u32,
     },
+    /// The robot plays another side than the host drives, or does not say which.
+    #[error("the robot says it plays {}, this host drives {}", side(*theirs), side(Some(*ours)))]
+    Team {
+        /// The host's side.
+        ours: Team,
+        /// The robot's, if it said.
+        theirs: Option<Team>,
+    },
     /// A line other than `hello` came first (the line, shortened).
     #[error("the robot did not start with hello: {0}")]
     NoHello(String),
@@ -65,6 +73,15 @@ pub fn shortened(text: &str) -> String {
         Some((end, _)) => {
             format!("{}... ({} more characters)", &text[..end], text[end..].chars().count())
         }
+    }
+}
+
+/// A side as the protocol names it.
+fn side(team: Option<Team>) -> &'static str {
+    match team {
+        Some(Team::Blue) => "blue",
+        Some(Team::Yellow) => "yellow",
+        None => "no side (a version 1 greeting?)",
     }
 }
 

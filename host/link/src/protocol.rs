@@ -4,20 +4,31 @@
 //! millimetres as `[x, y]`, headings radians, times match milliseconds.
 
 use nalgebra::{Complex, Isometry2, Point2, Translation2, UnitComplex};
-use profeta_sim::{Command, CommandId, ElementKind, FailReason, Seen, Sensors, Slot};
+use profeta_sim::{
+    Command, CommandId, ElementKind, FailReason, MATCH_MS, Seen, Sensors, Slot, TABLE_LENGTH,
+    TABLE_WIDTH, Team,
+};
 use serde::{Deserialize, Serialize};
 
-/// The protocol version this crate speaks; both sides send it in `hello`.
-pub const VERSION: u32 = 1;
+/// The protocol version this crate speaks; both sides send it in `hello`. Version 2 added
+/// the team to both greetings.
+pub const VERSION: u32 = 2;
+
+/// How far outside the table (field millimetres, on every side) a position the robot reports
+/// may lie: elements in a bin lie 300 mm beyond the table's edge, and a robot may be lifted
+/// off it; anything further is a broken reading, not a place.
+pub const MARGIN_MM: f64 = 1000.0;
 
 /// A message from the host to the robot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum ToRobot {
-    /// The first line on a connection: the host's protocol version.
+    /// The first line on a connection: the host's protocol version and the team it drives.
     Hello {
         /// The protocol version.
         version: u32,
+        /// The side the host plays this robot for.
+        team: Team,
     },
     /// Start `command`; its end comes back as `done` or `failed` with the same `id`.
     Command {
@@ -39,10 +50,14 @@ pub enum ToRobot {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum FromRobot {
-    /// The answer to the host's `hello`: the robot's protocol version.
+    /// The answer to the host's `hello`: the robot's protocol version and its team.
     Hello {
         /// The protocol version.
         version: u32,
+        /// The side the robot is set up for (absent from version 1, so that a version 1
+        /// robot is told about the version, not about a missing field).
+        #[serde(default)]
+        team: Option<Team>,
     },
     /// Command `id` did what it was asked.
     Done {
@@ -103,7 +118,50 @@ pub struct Reading {
     pub score: Option<u32>,
 }
 
+/// Whether `p` is a place the robot could report: finite, and on the table or within
+/// [`MARGIN_MM`] of it.
+fn plausible(p: &Point2<f64>) -> bool {
+    let (x, y) = (-MARGIN_MM..=TABLE_LENGTH + MARGIN_MM, -MARGIN_MM..=TABLE_WIDTH + MARGIN_MM);
+    x.contains(&p.x) && y.contains(&p.y)
+}
+
+/// Whether `time_ms` is a time within a match.
+pub fn within_match(time_ms: u32) -> bool {
+    time_ms <= MATCH_MS
+}
+
 impl Reading {
+    /// Why the reading cannot be believed, if it cannot: a time past the match's end, a
+    /// position that is not finite or lies off the table, a heading that is not a unit vector.
+    pub fn implausible(&self) -> Option<String> {
+        if !within_match(self.time_ms) || !within_match(self.time_left_ms) {
+            let (t, left) = (self.time_ms, self.time_left_ms);
+            return Some(format!(
+                "time_ms {t} or time_left_ms {left} is past a match of {MATCH_MS} ms"
+            ));
+        }
+        if !plausible(&self.position) {
+            return Some(format!(
+                "position {:?} is off the table",
+                [self.position.x, self.position.y]
+            ));
+        }
+        let [re, im] = self.heading;
+        if !(re.is_finite() && im.is_finite() && ((re * re + im * im) - 1.0).abs() < 1e-6) {
+            return Some(format!("heading {:?} is not a unit vector", self.heading));
+        }
+        if let Some(seen) = self.seen.iter().find(|s| !plausible(&s.position)) {
+            let at = [seen.position.x, seen.position.y];
+            return Some(format!("element {} is seen at {at:?}, off the table", seen.element.0));
+        }
+        match self.opponent {
+            Some(p) if !plausible(&p) => {
+                Some(format!("the opponent is at {:?}, off the table", [p.x, p.y]))
+            }
+            _ => None,
+        }
+    }
+
     /// The wire form of `sensors`, with our bin's `score`.
     pub fn new(sensors: &Sensors, score: Option<u32>) -> Reading {
         Reading {

@@ -5,26 +5,50 @@ use std::io;
 use std::time::{Duration, Instant};
 
 use nalgebra::Isometry2;
-use profeta_sim::{Command, CommandId, Completion, MATCH_MS, Outcome, Robot, RobotReport, Sensors};
+use profeta_sim::{
+    Command, CommandId, Completion, MATCH_MS, Outcome, Robot, RobotReport, Sensors, Team,
+};
 
 use crate::fault::{LinkFault, shortened};
 use crate::protocol::{FromRobot, ToRobot, VERSION, line};
 use crate::transport::{self, Transport, Wait};
 
-/// Opens a new connection to the robot (TCP connect, open the serial device).
-pub type Connector = Box<dyn FnMut() -> io::Result<Transport> + Send>;
+/// Opens a new connection to the robot (TCP connect, open the serial device), giving up
+/// after the timeout it is handed.
+pub type Connector = Box<dyn FnMut(Duration) -> io::Result<Transport> + Send>;
 
-/// How the host treats its link.
+/// How the host treats its link. All durations are wall-clock time: while the link is down,
+/// match time is the robot's, and the host waits for it.
 #[derive(Clone, Copy, Debug)]
 pub struct LinkOptions {
-    /// How long the host waits for the robot's answer (the handshake, or a poll's reading)
-    /// before it calls the link stalled. Wall-clock time: the host's own deadline.
+    /// How long the host waits for a connection, and for the robot's answer (the handshake,
+    /// or a poll's reading), before it calls the link stalled.
     pub timeout: Duration,
+    /// The side the host drives: a robot that says it plays the other is refused.
+    pub team: Team,
+    /// The wait after the first failed reconnection; it doubles after each, up to `retry_max`.
+    pub retry_first: Duration,
+    /// The longest wait between two reconnection attempts.
+    pub retry_max: Duration,
+    /// How long the link may stay down before the host gives up on the robot.
+    pub give_up: Duration,
+}
+
+impl LinkOptions {
+    /// Half a second to answer, blue, reconnection tried after 0.5, 1, 2, 4, 8, 8 ... s, given
+    /// up after 60 s.
+    pub const DEFAULT: LinkOptions = LinkOptions {
+        timeout: Duration::from_millis(500),
+        team: Team::Blue,
+        retry_first: Duration::from_millis(500),
+        retry_max: Duration::from_secs(8),
+        give_up: Duration::from_secs(60),
+    };
 }
 
 impl Default for LinkOptions {
     fn default() -> LinkOptions {
-        LinkOptions { timeout: Duration::from_millis(500) }
+        LinkOptions::DEFAULT
     }
 }
 
@@ -52,22 +76,16 @@ pub struct LinkRobot {
     score: u32,
     signals: Signals,
     log: Vec<String>,
-    /// Polls to let pass before the next reconnection attempt, and the wait after the last
-    /// failed one (doubled at each failure, up to [`MAX_BACKOFF_POLLS`]): a robot that is
-    /// gone is not knocked on, and the log not written to, a hundred times a second.
-    retry_in: u32,
-    backoff: u32,
+    /// The host gave up reconnecting: the robot is gone.
+    gone: bool,
 }
-
-/// The longest wait between two reconnection attempts, in polls (about 0.6 s at one poll per
-/// 10 ms step).
-pub const MAX_BACKOFF_POLLS: u32 = 64;
 
 impl LinkRobot {
     /// Connects through `connect` and shakes hands; `Err` is the one-line reason.
     pub fn connect(mut connect: Connector, options: LinkOptions) -> Result<LinkRobot, String> {
-        let transport = connect().map_err(|e| format!("cannot reach the robot: {e}"))?;
-        let transport = handshake(transport, options.timeout).map_err(|e| e.to_string())?;
+        let transport =
+            connect(options.timeout).map_err(|e| format!("cannot reach the robot: {e}"))?;
+        let transport = handshake(transport, &options).map_err(|e| e.to_string())?;
         Ok(LinkRobot {
             connect,
             options,
@@ -79,8 +97,7 @@ impl LinkRobot {
             score: 0,
             signals: Signals::default(),
             log: Vec::new(),
-            retry_in: 0,
-            backoff: 0,
+            gone: false,
         })
     }
 
@@ -97,6 +114,12 @@ impl LinkRobot {
     /// Whether the link is up.
     pub fn is_up(&self) -> bool {
         self.transport.is_some()
+    }
+
+    /// Whether the host gave up on the robot: the link stayed down for
+    /// [`LinkOptions::give_up`]. Every later poll returns at once with the last reading.
+    pub fn is_gone(&self) -> bool {
+        self.gone
     }
 
     /// The log lines since the last call, oldest first: each fault, each reconnection.
@@ -124,26 +147,34 @@ impl LinkRobot {
         }
     }
 
-    /// Reopens the link after a drop, unless a failed attempt asked to wait; logs how it
-    /// went. Counted in polls, not time: the same robot behaviour gives the same attempts.
+    /// Reopens the link after a drop, waiting in wall time between attempts (the match is
+    /// the robot's, and no step passes meanwhile): at once, then after waits that double from
+    /// [`LinkOptions::retry_first`] to [`LinkOptions::retry_max`], one log line per attempt,
+    /// until it is back or [`LinkOptions::give_up`] has passed.
     fn reconnect(&mut self) {
-        if self.retry_in > 0 {
-            self.retry_in -= 1;
-            return;
-        }
-        let opened = (self.connect)().map_err(|e| LinkFault::Closed(e.to_string()));
-        match opened.and_then(|t| handshake(t, self.options.timeout)) {
-            Ok(t) => {
-                self.log.push("link: reconnected to the robot".into());
-                self.transport = Some(t);
-                self.backoff = 0;
+        let since = Instant::now();
+        let mut wait = self.options.retry_first;
+        loop {
+            let opened = (self.connect)(self.options.timeout);
+            let opened = opened.map_err(|e| LinkFault::Closed(e.to_string()));
+            let error = match opened.and_then(|t| handshake(t, &self.options)) {
+                Ok(t) => {
+                    self.log.push("link: reconnected to the robot".into());
+                    self.transport = Some(t);
+                    return;
+                }
+                Err(e) => e,
+            };
+            if since.elapsed() + wait > self.options.give_up {
+                let down = self.options.give_up.as_secs_f64();
+                self.log.push(format!("link: gave up on the robot after {down} s: {error}"));
+                self.gone = true;
+                return;
             }
-            Err(e) => {
-                self.backoff = (self.backoff * 2).clamp(1, MAX_BACKOFF_POLLS);
-                self.retry_in = self.backoff;
-                let wait = self.backoff;
-                self.log.push(format!("link: reconnection failed: {e}; next try in {wait} polls"));
-            }
+            let ms = wait.as_millis();
+            self.log.push(format!("link: reconnection failed: {error}; next try in {ms} ms"));
+            std::thread::sleep(wait);
+            wait = (wait * 2).min(self.options.retry_max);
         }
     }
 
@@ -155,6 +186,10 @@ impl LinkRobot {
             let text = transport.recv(deadline).map_err(|w| self.waited(w))?;
             match parse(&text)? {
                 FromRobot::Sensors(reading) => {
+                    if let Some(why) = reading.implausible() {
+                        let line = shortened(&text);
+                        return Err(LinkFault::Malformed { line, error: why });
+                    }
                     self.sensors = reading.sensors();
                     self.score = reading.score.unwrap_or(0);
                     return Ok(());
@@ -167,6 +202,12 @@ impl LinkRobot {
     /// Books one message of a poll's answer.
     fn take(&mut self, message: FromRobot) -> Result<(), LinkFault> {
         let (id, outcome, time_ms) = match message {
+            FromRobot::Done { time_ms, .. } | FromRobot::Failed { time_ms, .. }
+                if !crate::protocol::within_match(time_ms) =>
+            {
+                let error = format!("time_ms {time_ms} is past a match of {MATCH_MS} ms");
+                return Err(LinkFault::Malformed { line: "a completion".into(), error });
+            }
             FromRobot::Done { id, time_ms } => (id, Outcome::Done, time_ms),
             FromRobot::Failed { id, reason, time_ms } => (id, Outcome::Failed(reason), time_ms),
             FromRobot::Start => {
@@ -217,7 +258,7 @@ impl Robot for LinkRobot {
     }
 
     fn poll(&mut self) -> RobotReport {
-        if self.transport.is_none() {
+        if self.transport.is_none() && !self.gone {
             self.reconnect();
         }
         if let Some(transport) = &mut self.transport {
@@ -232,17 +273,20 @@ impl Robot for LinkRobot {
     }
 }
 
-/// Sends `hello` and waits for the robot's.
-fn handshake(mut transport: Transport, timeout: Duration) -> Result<Transport, LinkFault> {
-    let hello = line(&ToRobot::Hello { version: VERSION });
+/// Sends `hello` and waits for the robot's: the same protocol version, and the same team.
+fn handshake(mut transport: Transport, options: &LinkOptions) -> Result<Transport, LinkFault> {
+    let hello = line(&ToRobot::Hello { version: VERSION, team: options.team });
     transport.send(&hello).map_err(write_fault)?;
-    let answer = transport.recv(Instant::now() + timeout).map_err(|w| match w {
-        Wait::Stalled => LinkFault::Stalled(timeout),
+    let answer = transport.recv(Instant::now() + options.timeout).map_err(|w| match w {
+        Wait::Stalled => LinkFault::Stalled(options.timeout),
         Wait::Closed(why) => LinkFault::Closed(why),
     })?;
     match parse(&answer)? {
-        FromRobot::Hello { version } if version == VERSION => Ok(transport),
-        FromRobot::Hello { version } => Err(LinkFault::Version { ours: VERSION, theirs: version }),
+        FromRobot::Hello { version, .. } if version != VERSION => {
+            Err(LinkFault::Version { ours: VERSION, theirs: version })
+        }
+        FromRobot::Hello { team: Some(team), .. } if team == options.team => Ok(transport),
+        FromRobot::Hello { team, .. } => Err(LinkFault::Team { ours: options.team, theirs: team }),
         _ => Err(LinkFault::NoHello(shortened(&answer))),
     }
 }

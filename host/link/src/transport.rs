@@ -7,7 +7,7 @@ use std::net::{Shutdown, TcpStream, ToSocketAddrs};
 use std::path::Path;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::thread;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// What the reading thread hands over: a line, or the end of the stream and why.
 #[derive(Debug)]
@@ -61,9 +61,17 @@ impl Transport {
         Transport { lines, writer: Box::new(writer), close, ended: None }
     }
 
-    /// A TCP connection to `addr`.
-    pub fn tcp(addr: impl ToSocketAddrs) -> io::Result<Transport> {
-        Transport::from_tcp(TcpStream::connect(addr)?)
+    /// A TCP connection to `addr`, given up after `timeout` (for each address it resolves
+    /// to): a robot whose accept queue is full leaves a connection half-open for minutes.
+    pub fn tcp(addr: impl ToSocketAddrs, timeout: Duration) -> io::Result<Transport> {
+        let mut last = io::Error::new(io::ErrorKind::NotFound, "the address resolves to nothing");
+        for addr in addr.to_socket_addrs()? {
+            match TcpStream::connect_timeout(&addr, timeout) {
+                Ok(stream) => return Transport::from_tcp(stream),
+                Err(e) => last = e,
+            }
+        }
+        Err(last)
     }
 
     /// A transport over an accepted or connected TCP stream.
@@ -84,9 +92,16 @@ impl Transport {
         options.read(true).write(true);
         // Never the process's controlling terminal: its hang-up would be a SIGHUP, not a
         // dropped link.
+        // Not blocking on the open either: a serial port waits for its carrier otherwise.
         #[cfg(unix)]
-        std::os::unix::fs::OpenOptionsExt::custom_flags(&mut options, libc::O_NOCTTY);
-        Transport::from_device(options.open(path)?)
+        std::os::unix::fs::OpenOptionsExt::custom_flags(
+            &mut options,
+            libc::O_NOCTTY | libc::O_NONBLOCK,
+        );
+        let device = options.open(path)?;
+        #[cfg(unix)]
+        blocking(&device)?;
+        Transport::from_device(device)
     }
 
     /// A transport over an open terminal device: a serial port, or either end of a
@@ -142,19 +157,48 @@ impl Drop for Transport {
     }
 }
 
+/// The longest line read from a robot, in bytes: a reading of thousands of sightings fits;
+/// a robot that sends more is cut off, not buffered without end.
+pub const MAX_LINE: usize = 4 << 20;
+
 /// Forwards lines until the stream ends; returns why it ended (`eof` at its end).
-fn read_lines(reader: impl BufRead, tx: &mpsc::Sender<Incoming>, eof: &str) -> String {
-    for line in reader.lines() {
-        match line {
-            Ok(line) => {
-                if tx.send(Incoming::Line(line)).is_err() {
-                    return "the transport was dropped".into();
-                }
+fn read_lines(mut reader: impl BufRead, tx: &mpsc::Sender<Incoming>, eof: &str) -> String {
+    let mut bytes = Vec::new();
+    loop {
+        bytes.clear();
+        let read = reader.by_ref().take(MAX_LINE as u64 + 1).read_until(b'\n', &mut bytes);
+        match read {
+            Ok(0) => return eof.into(),
+            Ok(_) if bytes.len() > MAX_LINE => {
+                return format!("the robot sent a line of more than {MAX_LINE} bytes");
             }
+            Ok(_) => {}
             Err(e) => return format!("read error: {e}"),
         }
+        if bytes.last() == Some(&b'\n') {
+            bytes.pop();
+        }
+        let Ok(line) = String::from_utf8(std::mem::take(&mut bytes)) else {
+            return "the robot sent a line that is not UTF-8".into();
+        };
+        if tx.send(Incoming::Line(line)).is_err() {
+            return "the transport was dropped".into();
+        }
     }
-    eof.into()
+}
+
+/// Clears `O_NONBLOCK` on an open device: reads wait in `poll`, writes may block.
+#[cfg(unix)]
+fn blocking(device: &File) -> io::Result<()> {
+    use std::os::fd::AsRawFd;
+    let fd = device.as_raw_fd();
+    // SAFETY: fcntl on a descriptor this function's caller owns, with integer arguments.
+    let flags = unsafe { libc::fcntl(fd, libc::F_GETFL) };
+    // SAFETY: as above.
+    if flags < 0 || unsafe { libc::fcntl(fd, libc::F_SETFL, flags & !libc::O_NONBLOCK) } < 0 {
+        return Err(io::Error::last_os_error());
+    }
+    Ok(())
 }
 
 /// Why a device's stream ended.

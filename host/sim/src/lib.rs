@@ -75,7 +75,8 @@ mod vec2;
 
 pub use field::{
     ElementId, ElementKind, ElementSpec, FieldConfig, FieldConfigError, GridPoint, MATCH_MS,
-    MATCH_STEPS, Rect, STEP_MS, Team, mirror_heading, mirror_point, mirror_pose,
+    MATCH_STEPS, Rect, STEP_MS, TABLE_LENGTH, TABLE_WIDTH, Team, mirror_heading, mirror_point,
+    mirror_pose,
 };
 pub use noise::SensorNoise;
 pub use robot::{

@@ -25,16 +25,32 @@ pub struct Drive {
     pub fault: Option<(u32, String)>,
     /// The link's log: every fault it met and every reconnection, in order.
     pub log: Vec<String>,
+    /// Our bin's score at the end, as the robot counts it.
+    pub score: u32,
+    /// The host gave up on the robot: the link stayed down too long.
+    pub gone: bool,
+}
+
+/// One poll's worth of a drive, handed out as it happens.
+pub struct Polled<'a> {
+    /// The robot's match time at the poll.
+    pub time_ms: u32,
+    /// What the strategy's mind did.
+    pub mind: &'a [MindEvent],
+    /// What the link logged.
+    pub log: &'a [String],
 }
 
 /// Drives `robot` with `contender`, playing for `team`, for `steps` polls (at most a match),
-/// `cycles` reasoning cycles each; the strategy draws its randomness from `seed`. Ends early
-/// when the robot says no match time is left.
+/// `cycles` reasoning cycles each; the strategy draws its randomness from `seed`. Each poll is
+/// handed to `polled` as it ends. Ends early when the robot says no match time is left, or
+/// when the host gives up on a robot whose link stays down.
 pub fn drive(
     contender: &mut Contender,
     robot: &mut LinkRobot,
     team: Team,
     (steps, cycles, seed): (u32, u32, u64),
+    mut polled: impl FnMut(Polled<'_>),
 ) -> Drive {
     contender.agent.seed(strategy_seed(seed, team));
     // Every step's mind is kept for the report: within the strategy's `record-bytes`.
@@ -51,18 +67,26 @@ pub fn drive(
     let (mut minds, mut log) = (Vec::new(), Vec::new());
     for _ in 0..steps.min(MATCH_STEPS) {
         let report = robot.poll();
-        log.extend(robot.take_log());
+        let mut logged = robot.take_log();
+        if robot.is_gone() {
+            polled(Polled { time_ms: report.sensors.time_ms, mind: &[], log: &logged });
+            log.extend(logged);
+            break;
+        }
         let moment = Moment {
             time_ms: report.sensors.time_ms,
             score: robot.score(),
             signals: robot.signals(),
         };
         super::think(&mut side, robot, &report, moment, cycles);
-        log.extend(robot.take_log());
-        minds.push(std::mem::take(&mut side.mind));
+        logged.extend(robot.take_log());
+        let mind = std::mem::take(&mut side.mind);
+        polled(Polled { time_ms: report.sensors.time_ms, mind: &mind, log: &logged });
+        minds.push(mind);
+        log.extend(logged);
         if report.sensors.time_left_ms == 0 {
             break;
         }
     }
-    Drive { minds, fault: side.fault, log }
+    Drive { minds, fault: side.fault, log, score: robot.score(), gone: robot.is_gone() }
 }

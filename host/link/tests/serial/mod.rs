@@ -41,7 +41,7 @@ fn the_serial_transport_runs_like_tcp_over_a_pseudo_terminal() {
             let mut t = Transport::from_device(controller).unwrap();
             let _ = ended.send(Emulator::new(table(), Team::Blue).serve(&mut t));
         });
-        let connect = Box::new(move || Transport::serial(&device));
+        let connect = Box::new(move |_| Transport::serial(&device));
         let mut link = LinkRobot::connect(connect, PATIENT).expect("the handshake");
         let serial = scripted_run(&mut link);
         assert_eq!(link.take_log(), Vec::<String>::new());
@@ -76,7 +76,7 @@ fn a_serial_device_that_hangs_up_is_a_dropped_link() {
             }
             told.recv_timeout(Duration::from_secs(10)).expect("told to hang up");
         });
-        let connect = Box::new(move || Transport::serial(&device));
+        let connect = Box::new(move |_| Transport::serial(&device));
         let mut link = LinkRobot::connect(connect, PATIENT).expect("the handshake");
         let id = link.go_to(400.0, 1378.0);
         for _ in 0..50 {
@@ -130,7 +130,7 @@ fn a_stalled_serial_link_reconnects_on_the_same_device() {
             until_poll(&mut second, true);
             second // kept open until the host has read the answer
         });
-        let connect = Box::new(move || Transport::serial(&device));
+        let connect = Box::new(move |_| Transport::serial(&device));
         let mut link = LinkRobot::connect(connect, LinkOptions::default()).expect("the handshake");
         link.poll();
         assert_eq!(
