@@ -150,6 +150,10 @@ impl Reading {
         if !(re.is_finite() && im.is_finite() && ((re * re + im * im) - 1.0).abs() < 1e-6) {
             return Some(format!("heading {:?} is not a unit vector", self.heading));
         }
+        let count = profeta_sim::field::ELEMENT_COUNT;
+        if let Some(seen) = self.seen.iter().find(|s| usize::from(s.element.0) >= count) {
+            return Some(format!("element {} is seen, and there are {count}", seen.element.0));
+        }
         if let Some(seen) = self.seen.iter().find(|s| !plausible(&s.position)) {
             let at = [seen.position.x, seen.position.y];
             return Some(format!("element {} is seen at {at:?}, off the table", seen.element.0));
