@@ -2,6 +2,7 @@
 //! the real `profeta` command line in-process.
 
 pub mod browser;
+pub mod fuzz;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -55,9 +56,10 @@ pub fn root() -> &'static Path {
 /// nested cargo never waits on the lock of the cargo running the tests.
 fn guest_target_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    // target/<profile>/deps/<test binary>
-    let target = exe.ancestors().nth(3).expect("test binary inside a target dir");
-    target.join("guests")
+    // target/<profile>/deps/<test binary>, or target/<profile>/<binary of this package>.
+    let in_deps = exe.parent().is_some_and(|dir| dir.ends_with("deps"));
+    let target = exe.ancestors().nth(if in_deps { 3 } else { 2 });
+    target.expect("a binary inside a target dir").join("guests")
 }
 
 /// The path of strategy `package`'s component, building every guest on first use (debug
@@ -162,10 +164,12 @@ impl Outcome {
 /// in-process runs compile their components with, as the real binary does with itself.
 pub fn compile_worker() -> profeta_host::sandbox::Compiler {
     let exe = std::env::current_exe().expect("test executable path");
-    // target/<profile>/deps/<test binary>, and the package's binary in target/<profile>.
-    let profile = exe.ancestors().nth(2).expect("test binary inside a target dir");
-    let worker = profile.join(format!("profeta-for-tests{}", std::env::consts::EXE_SUFFIX));
-    assert!(worker.exists(), "{} was not built (cargo builds it for the tests)", worker.display());
+    // Beside a binary of this package in target/<profile>, or above a test binary in
+    // target/<profile>/deps.
+    let name = format!("profeta-for-tests{}", std::env::consts::EXE_SUFFIX);
+    let beside = |n: usize| exe.ancestors().nth(n).map(|dir| dir.join(&name));
+    let worker = [beside(1), beside(2)].into_iter().flatten().find(|p| p.exists());
+    let worker = worker.unwrap_or_else(|| panic!("{name} was not built beside {}", exe.display()));
     profeta_host::sandbox::Compiler::Worker(worker)
 }
 
