@@ -212,6 +212,11 @@ enum Command {
         /// 2). Meanwhile no step passes: the host reconnects after 0.5, 1, 2, 4, 8, 8 ... s.
         #[arg(long, default_value_t = 60, value_name = "SECONDS")]
         give_up_s: u64,
+        /// Write a replay (JSON, docs/replay.md): our robot's pose and mind step by step, and
+        /// the opponent where the beacon saw it (the link tells nothing of the elements).
+        /// `profeta replay` makes it a page.
+        #[arg(long, value_name = "FILE")]
+        replay: Option<PathBuf>,
     },
     /// Print a strategy's program (initial beliefs, rules, goals and plans) in AgentSpeak
     /// syntax, as `parse_agent` and `include_asl!` read it back.
@@ -391,11 +396,21 @@ fn command(
                 .map(|()| OK)
                 .map_err(|e| format!("emulate: {e}"))
         }
-        Command::Drive { strategy, link, team, steps, cycles_per_step, timeout_ms, give_up_s } => {
+        Command::Drive {
+            strategy,
+            link,
+            team,
+            steps,
+            cycles_per_step,
+            timeout_ms,
+            give_up_s,
+            replay,
+        } => {
             let timeout = std::time::Duration::from_millis(timeout_ms);
             let give_up = std::time::Duration::from_secs(give_up_s);
             let how = crate::drive::How { team, steps, cycles: cycles_per_step, timeout, give_up };
-            crate::drive::drive_command(&strategy, &link, how, limits_with(&[]), out, err)
+            let limits = limits_with(&[]);
+            crate::drive::drive_command(&strategy, &link, how, limits, replay.as_deref(), out, err)
         }
         Command::Replay { replay, output } => crate::matches::replay_command(&replay, &output, out),
         Command::Plans { strategy } => plans_command(&strategy, limits_with(&[]), out),

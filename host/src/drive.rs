@@ -47,6 +47,7 @@ pub fn drive_command(
     link: &str,
     how: How,
     limits: Limits,
+    replay: Option<&Path>,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<u8, String> {
@@ -77,13 +78,22 @@ pub fn drive_command(
             }
         }
     };
-    let how_far = (how.steps, how.cycles, 0);
-    let drive = linked::drive(&mut contender, &mut robot, how.team, how_far, print);
+    let course = linked::Course {
+        team: how.team,
+        steps: how.steps,
+        cycles: how.cycles,
+        seed: 0,
+        replay: replay.is_some(),
+    };
+    let drive = linked::drive(&mut contender, &mut robot, course, print);
     let io = |e: std::io::Error| e.to_string();
     written.map_err(io)?;
     let team = how.team.name();
     writeln!(out, "-- {name} for {team}: our bin holds {} g, as the robot counts", drive.score)
         .map_err(io)?;
+    if let (Some(path), Some(recorded)) = (replay, &drive.replay) {
+        crate::matches::write(path, &recorded.to_json())?;
+    }
     if let Some((time_ms, fault)) = &drive.fault {
         writeln!(err, "strategy `{name}` faulted at {time_ms} ms: {fault}").map_err(io)?;
         return Ok(FAULT);

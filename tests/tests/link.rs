@@ -49,7 +49,9 @@ fn through_the_link(runtime: &Runtime, blue: &str, config: &str) -> linked::Driv
     let connect = Box::new(move |timeout| Transport::tcp(addr, timeout));
     let mut link = LinkRobot::connect(connect, options).unwrap();
     let mut contender = enter(runtime, blue, Team::Blue);
-    let drive = linked::drive(&mut contender, &mut link, Team::Blue, (STEPS, 4, 0), |_| {});
+    let course =
+        linked::Course { team: Team::Blue, steps: STEPS, cycles: 4, seed: 0, replay: false };
+    let drive = linked::drive(&mut contender, &mut link, course, |_| {});
     drop(link);
     robot.join().unwrap().unwrap();
     drive
@@ -110,6 +112,7 @@ fn robot_that_hangs_up(polls: u32) -> (String, thread::JoinHandle<()>) {
 fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
     let (link, robot) = robot_that_hangs_up(100);
     let corn = component("corn2010");
+    let replay = std::env::temp_dir().join(format!("profeta-drive-{}.json", std::process::id()));
     let args = [
         "drive",
         corn.to_str().unwrap(),
@@ -121,6 +124,8 @@ fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
         "200",
         "--give-up-s",
         "1",
+        "--replay",
+        replay.to_str().unwrap(),
     ];
     let out = profeta(&args);
     robot.join().unwrap();

@@ -29,6 +29,9 @@ pub struct Drive {
     pub score: u32,
     /// The host gave up on the robot: the link stayed down too long.
     pub gone: bool,
+    /// The replay, when one was asked for: our robot's pose and mind, step by step, and the
+    /// opponent where the beacon saw it.
+    pub replay: Option<profeta_replay::Replay>,
 }
 
 /// One poll's worth of a drive, handed out as it happens.
@@ -41,18 +44,35 @@ pub struct Polled<'a> {
     pub log: &'a [String],
 }
 
-/// Drives `robot` with `contender`, playing for `team`, for `steps` polls (at most a match),
-/// `cycles` reasoning cycles each; the strategy draws its randomness from `seed`. Each poll is
-/// handed to `polled` as it ends. Ends early when the robot says no match time is left, or
-/// when the host gives up on a robot whose link stays down.
+/// How to drive.
+#[derive(Clone, Copy, Debug)]
+pub struct Course {
+    /// The side the robot plays.
+    pub team: Team,
+    /// Polls, at most a match's.
+    pub steps: u32,
+    /// Reasoning cycles per poll.
+    pub cycles: u32,
+    /// The strategy's randomness.
+    pub seed: u64,
+    /// Record a replay.
+    pub replay: bool,
+}
+
+/// Drives `robot` with `contender` as `course` says. Each poll is handed to `polled` as it
+/// ends. Ends early when the robot says no match time is left, or when the host gives up on
+/// a robot whose link stays down.
 pub fn drive(
     contender: &mut Contender,
     robot: &mut LinkRobot,
-    team: Team,
-    (steps, cycles, seed): (u32, u32, u64),
+    course: Course,
     mut polled: impl FnMut(Polled<'_>),
 ) -> Drive {
+    let Course { team, steps, cycles, seed, replay } = course;
     contender.agent.seed(strategy_seed(seed, team));
+    let header = super::record::link_header(contender.guest.name(), team);
+    let mut recorder = replay.then(|| super::record::Recorder::new(header)).transpose();
+    let mut opponent = profeta_sim::field::start_area(team.other()).centre();
     // Every step's mind is kept for the report: within the strategy's `record-bytes`.
     let record_left = Some(contender.guest.limits().record_bytes);
     let mut side = Side {
@@ -82,11 +102,27 @@ pub fn drive(
         logged.extend(robot.take_log());
         let mind = std::mem::take(&mut side.mind);
         polled(Polled { time_ms: report.sensors.time_ms, mind: &mind, log: &logged });
+        opponent = report.sensors.opponent.unwrap_or(opponent);
+        if let Ok(Some(r)) = &mut recorder {
+            let agent = (&side.contender.agent, team);
+            let recorded = r.step_link(agent, mind.clone(), &report.sensors, opponent);
+            if let Err(e) = recorded {
+                recorder = Err(e);
+            }
+        }
         minds.push(mind);
         log.extend(logged);
         if report.sensors.time_left_ms == 0 {
             break;
         }
     }
-    Drive { minds, fault: side.fault, log, score: robot.score(), gone: robot.is_gone() }
+    let replay = match recorder {
+        Ok(recorder) => recorder.map(super::record::Recorder::finish),
+        Err(e) => {
+            log.push(format!("replay: not recorded past the step that failed: {e}"));
+            None
+        }
+    };
+    let (score, gone) = (robot.score(), robot.is_gone());
+    Drive { minds, fault: side.fault, log, score, gone, replay }
 }

@@ -51,6 +51,18 @@ pub fn header(config: &str, seed: u64, names: [&str; 2]) -> replay::Header {
     }
 }
 
+/// The replay's header for a drive over the link: `name` plays `team`'s robot; the other
+/// side is the opponent the beacon sees. No elements and no configuration: the link tells the
+/// host only what the robot's camera sees.
+pub fn link_header(name: &str, team: Team) -> replay::Header {
+    let mut names = ["opponent (beacon)"; 2];
+    names[team.index()] = name;
+    let mut header = header("1:1", 0, names);
+    header.config = "unknown (a robot over the link)".into();
+    header.elements.clear();
+    header
+}
+
 fn kind(kind: ElementKind) -> replay::ElementKind {
     match kind {
         ElementKind::WhiteCorn => replay::ElementKind::CornWhite,
@@ -149,7 +161,10 @@ impl Recorder {
         let mut robots = Vec::with_capacity(2);
         for (team, mind) in Team::ALL.into_iter().zip(minds) {
             let agent = agents[team.index()];
-            let mut input = robot(agent, team, snapshot, keyframe);
+            let pose = &snapshot.robots[team.index()].pose;
+            let at = pose.translation.vector;
+            let pose = replay::Pose { x: at.x, y: at.y, theta: pose.rotation.angle() };
+            let mut input = robot(agent, team, pose, keyframe);
             let listed = &mut self.listed[team.index()];
             if *listed != Some(agent.changes()) {
                 input.intentions = Some(intentions(agent));
@@ -163,20 +178,46 @@ impl Recorder {
         self.writer.record(input).map_err(|e| e.to_string())
     }
 
+    /// Records one step of a drive over the link: `agent` drives `team`'s robot, whose
+    /// reading is `sensors` (field frame); the opponent stands where the beacon last saw it.
+    pub fn step_link(
+        &mut self,
+        (agent, team): (&Agent, Team),
+        mind: Vec<MindEvent>,
+        sensors: &profeta_sim::Sensors,
+        opponent: nalgebra::Point2<f64>,
+    ) -> Result<(), String> {
+        let keyframe = self.writer.is_keyframe();
+        let at = sensors.pose.translation.vector;
+        let pose = replay::Pose { x: at.x, y: at.y, theta: sensors.pose.rotation.angle() };
+        let mut ours = robot(agent, team, pose, keyframe);
+        let listed = &mut self.listed[team.index()];
+        if *listed != Some(agent.changes()) {
+            ours.intentions = Some(intentions(agent));
+            *listed = Some(agent.changes());
+        }
+        ours.mind = mind;
+        let seen = replay::Pose { x: opponent.x, y: opponent.y, theta: 0.0 };
+        let mut theirs = RobotInput::new(team.other().name(), seen);
+        theirs.intentions = None;
+        theirs.beliefs = keyframe.then(Vec::new);
+        let mut robots = vec![ours, theirs];
+        if team == Team::Yellow {
+            robots.reverse();
+        }
+        self.writer.record(StepInput { robots, elements: Vec::new() }).map_err(|e| e.to_string())
+    }
+
     /// The replay of the steps recorded.
     pub fn finish(self) -> Replay {
         self.writer.finish()
     }
 }
 
-/// One robot's part of a step, its intentions left out (the same as the last step's).
-fn robot(agent: &Agent, team: Team, snapshot: &Snapshot, keyframe: bool) -> RobotInput {
-    let pose = &snapshot.robots[team.index()].pose;
-    let at = pose.translation.vector;
-    let mut input = RobotInput::new(
-        team.name(),
-        replay::Pose { x: at.x, y: at.y, theta: pose.rotation.angle() },
-    );
+/// One robot's part of a step at `pose`, its intentions left out (the same as the last
+/// step's).
+fn robot(agent: &Agent, team: Team, pose: replay::Pose, keyframe: bool) -> RobotInput {
+    let mut input = RobotInput::new(team.name(), pose);
     input.intentions = None;
     if keyframe {
         let mut beliefs = agent.knowledge.beliefs.to_strings(&agent.knowledge.symbols);
