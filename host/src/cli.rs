@@ -129,8 +129,8 @@ enum Command {
     /// byte for byte, however many threads play. `--shard I/N --json FILE` plays one slice on
     /// one machine; `profeta tournament merge SHARD.json...` combines the slices into the
     /// table and JSON of the whole tournament (docs/tournament.md). Exit code 0, or 1 if a
-    /// strategy faulted in any match, 2 on bad input (nothing is played if a strategy does
-    /// not load).
+    /// strategy faulted in any match, 2 on bad input (no result is written if a strategy
+    /// does not load; a file that is not a component is refused before anything is played).
     Tournament(TournamentArgs),
     /// Turn a match replay (JSON) into a self-contained HTML page that plays it: the table on
     /// a canvas, a timeline to scrub, and each robot's beliefs and intentions at that time.

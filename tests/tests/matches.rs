@@ -327,3 +327,21 @@ fn a_mind_over_its_record_budget_faults_and_the_match_goes_on() {
         assert!(text < 200_000, "{team} kept {text} bytes of mind");
     }
 }
+
+/// Without a replay, a match keeps no mind at all: a record budget of 100 bytes, which the
+/// first step of either strategy would pass, changes nothing in a match or a tournament.
+#[test]
+fn a_match_or_tournament_without_a_replay_keeps_no_mind() {
+    let (b, y) = (component("corn2010"), component("tomato2010"));
+    let (b, y) = (b.to_str().unwrap(), y.to_str().unwrap());
+    let tiny = ["--limit", "record-bytes=100"];
+    let plain = profeta(&["match", "--blue", b, "--yellow", y, "--config", "4:2"]);
+    let mut args = vec!["match", "--blue", b, "--yellow", y, "--config", "4:2"];
+    args.extend(tiny);
+    let bounded = profeta(&args);
+    assert_eq!((bounded.code, &bounded.stdout), (0, &plain.stdout), "{}", bounded.stderr);
+    let mut args = vec!["tournament", b, y, "--configs", "4:2", "--steps", "2000"];
+    args.extend(tiny);
+    let out = profeta(&args);
+    assert_eq!(out.code, 0, "no fault: {}\n{}", out.stdout, out.stderr);
+}

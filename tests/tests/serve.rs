@@ -314,8 +314,8 @@ fn a_cache_others_could_write_to_is_not_used() {
 fn a_compile_bomb_holds_up_only_its_own_strategy() {
     let temp = TempDir::new("bomb");
     let bomb = temp.join("bomb.wasm");
-    std::fs::write(&bomb, compile_bomb(100, 100)).expect("write the bomb");
-    let limits = Limits { compiler: compile_worker(), compile_seconds: 2, ..Limits::default() };
+    std::fs::write(&bomb, compile_bomb(100, 150)).expect("write the bomb");
+    let limits = Limits { compiler: compile_worker(), compile_seconds: 3, ..Limits::default() };
     let mut server = Server::start_with_limits(None, None, limits);
     server.send(&format!("load bomb {}", path(&bomb)));
     let status = server.ask_until("status", "ok   bomb compiling");
@@ -330,7 +330,7 @@ fn a_compile_bomb_holds_up_only_its_own_strategy() {
     let end = server.wait("the bomb's end", |l| l.starts_with("error load bomb"));
     assert_eq!(
         end.last().unwrap(),
-        "error load bomb: compiling bomb stopped: it used more than its 2 s of CPU time \
+        "error load bomb: compiling bomb stopped: it used more than its 3 s of CPU time \
          (`--limit compile-seconds`)"
     );
     let status = server.ask_until("status", "ok   corn ");

@@ -285,3 +285,40 @@ fn help_explains_shards_and_the_merge() {
     let merge = profeta(&["tournament", "merge", "--help"]);
     assert!(merge.stdout.contains("missing or duplicate matches"), "{}", merge.stdout);
 }
+
+/// A component that takes long to compile (about 9 s of CPU) holds up only its own matches:
+/// the others are played meanwhile (corn2010 and idle compile in about 1 s, even in a debug
+/// worker), then its compile stops at the CPU limit and the tournament ends with one line
+/// naming it and the limit, writing no results.
+#[test]
+fn a_compile_bomb_is_stopped_at_its_limit_and_named() {
+    let dir = scratch("bomb");
+    let (bomb, json) = (dir.join("bomb.wasm"), dir.join("results.json"));
+    std::fs::write(&bomb, profeta_tests::compile_bomb(100, 150)).unwrap();
+    let (corn, idle) = (component("corn2010"), component("idle"));
+    let args = [
+        "tournament",
+        corn.to_str().unwrap(),
+        idle.to_str().unwrap(),
+        bomb.to_str().unwrap(),
+        "--configs",
+        "4:2",
+        "--steps",
+        "300",
+        "--limit",
+        "compile-seconds=3",
+        "--json",
+        json.to_str().unwrap(),
+    ];
+    let out = profeta(&args);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    assert_eq!(
+        out.stderr,
+        format!(
+            "profeta: error: {}: compiling bomb stopped: it used more than its 3 s of CPU time \
+             (`--limit compile-seconds`)\n",
+            bomb.display()
+        )
+    );
+    assert!(out.stdout.is_empty() && !json.exists(), "no results written");
+}

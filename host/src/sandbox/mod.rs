@@ -290,19 +290,23 @@ impl Runtime {
         cache.get_or_compile(&self.engine, bytes, || self.compile(name, bytes))
     }
 
-    /// Compiles a component with Cranelift, refusing files that are not components.
-    pub fn compile(&self, name: &str, bytes: &[u8]) -> Result<Component, LoadError> {
+    /// What can be told of `bytes` without compiling them: within `component-bytes`, and a
+    /// component's header (not a core module, not something else).
+    pub fn check_component(&self, name: &str, bytes: &[u8]) -> Result<(), LoadError> {
         let (size, limit) = (bytes.len() as u64, self.limits.component_bytes);
         if size > limit {
             return Err(LoadError::TooLarge { name: name.into(), bytes: size, limit });
         }
         match bytes.get(..8) {
-            Some([0, b'a', b's', b'm', 1, 0, 0, 0]) => {
-                return Err(LoadError::CoreModule(name.into()));
-            }
-            Some([0, b'a', b's', b'm', ..]) => {}
-            _ => return Err(LoadError::NotWasm(name.into())),
+            Some([0, b'a', b's', b'm', 1, 0, 0, 0]) => Err(LoadError::CoreModule(name.into())),
+            Some([0, b'a', b's', b'm', ..]) => Ok(()),
+            _ => Err(LoadError::NotWasm(name.into())),
         }
+    }
+
+    /// Compiles a component with Cranelift, refusing files that are not components.
+    pub fn compile(&self, name: &str, bytes: &[u8]) -> Result<Component, LoadError> {
+        self.check_component(name, bytes)?;
         match &self.limits.compiler {
             Compiler::InProcess => Component::new(&self.engine, bytes)
                 .map_err(|e| LoadError::Invalid { name: name.into(), message: format!("{e:#}") }),

@@ -136,7 +136,7 @@ pub fn tournament_command(request: &Request, out: &mut dyn Write) -> Result<u8, 
     if let Some(path) = &request.json {
         crate::matches::writable(path)?;
     }
-    let entrants = play::load(&request.strategies, &request.limits, request.jobs)?;
+    let entrants = play::load(&request.strategies, &request.limits)?;
     let tournament = Tournament {
         strategies: entrants.entrants(),
         configs: request.configs.clone(),

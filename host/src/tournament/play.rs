@@ -1,12 +1,15 @@
-//! Playing a tournament: each component compiled once, checked before any match, then the
-//! matches shared out to worker threads, each with fresh instances of both strategies.
+//! Playing a tournament: every file read and checked first, then each component compiled on
+//! a thread of its own (in a bounded worker process) while the matches of the strategies
+//! already compiled are played, each with fresh instances of both strategies.
 //!
-//! Workers take the next match from a shared counter, so which thread plays a match and when
-//! it finishes vary from run to run; the results are put back by schedule position, so the
-//! outcome does not.
+//! Workers take the first match in schedule order whose two strategies are compiled, so a
+//! slow compile holds up only its own strategy's matches; which thread plays a match and when
+//! it finishes vary from run to run, but the results are put back by schedule position, so the
+//! outcome does not. A strategy that does not compile or cannot play stops the tournament
+//! with one line naming the first such file in the order given, and no result is written.
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::path::PathBuf;
+use std::sync::{Condvar, Mutex};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use profeta_sim::Team;
@@ -18,75 +21,129 @@ use crate::arena::{self, Contender};
 use crate::sandbox::{Limits, Runtime};
 use crate::terminal::one_line;
 
-/// A strategy ready to play: compiled once, instantiated afresh for every match.
-pub struct Loaded {
-    /// Its name and hash.
-    pub entrant: Entrant,
-    /// The compiled component.
-    pub component: Component,
+/// A strategy's file, read and checked, not yet compiled.
+struct Source {
+    path: PathBuf,
+    name: String,
+    bytes: Vec<u8>,
 }
 
-/// Everything the workers share.
+/// Everything the workers share: the strategies, read, and the runtime that compiles them.
 pub struct Entrants {
-    /// The runtime the components were compiled by.
+    /// The runtime the components are compiled by.
     pub runtime: Runtime,
-    /// The strategies, in the order given.
-    pub loaded: Vec<Loaded>,
+    sources: Vec<Source>,
+    entrants: Vec<Entrant>,
 }
 
 impl Entrants {
-    /// The entrants' names and hashes.
+    /// The entrants' names and hashes, in the order given.
     pub fn entrants(&self) -> Vec<Entrant> {
-        self.loaded.iter().map(|l| l.entrant.clone()).collect()
+        self.entrants.clone()
     }
 }
 
-/// Compiles every strategy (on up to `jobs` threads, each compile in its own bounded worker
-/// process) and checks that it starts and can play, before any match: the first one, in the
-/// order given, that does not is a one-line error naming its file.
-pub fn load(paths: &[PathBuf], limits: &Limits, jobs: usize) -> Result<Entrants, String> {
+/// Reads every strategy's file and checks what can be checked without compiling (a regular
+/// file, its size, a component's header, distinct names): the first that fails is a one-line
+/// error naming its file, before anything is compiled or played.
+pub fn load(paths: &[PathBuf], limits: &Limits) -> Result<Entrants, String> {
     if paths.len() < 2 {
         return Err("a tournament needs at least two strategies".into());
     }
     let runtime = Runtime::new(limits.clone()).map_err(|e| e.to_string())?;
-    let next = AtomicUsize::new(0);
-    let compile_next = || {
-        let mut done = Vec::new();
-        while let Some(path) = paths.get(next.fetch_add(1, Ordering::Relaxed)) {
-            done.push((path, compile_one(&runtime, limits, path)));
-        }
-        done
-    };
-    let mut compiled: Vec<(&PathBuf, Result<Loaded, String>)> = std::thread::scope(|scope| {
-        let threads: Vec<_> =
-            (0..jobs.clamp(1, paths.len())).map(|_| scope.spawn(compile_next)).collect();
-        threads.into_iter().flat_map(|t| t.join().expect("a compile thread panicked")).collect()
-    });
-    compiled.sort_by_key(|(path, _)| paths.iter().position(|p| p == *path));
-    let mut loaded: Vec<Loaded> = Vec::new();
-    for (path, result) in compiled {
-        let one = result?;
-        if let Some(first) = loaded.iter().position(|l| l.entrant.name == one.entrant.name) {
-            let (first, second, name) = (paths[first].display(), path.display(), &one.entrant.name);
+    let mut sources: Vec<Source> = Vec::new();
+    for path in paths {
+        let failed = |e: String| format!("{}: {}", path.display(), one_line(&e));
+        let bytes = runtime.read_component(path).map_err(|e| failed(e.to_string()))?;
+        let shown = path.display().to_string();
+        runtime.check_component(&shown, &bytes).map_err(|e| failed(e.to_string()))?;
+        let name: String =
+            path.file_stem().map_or("strategy".into(), |s| s.to_string_lossy().into());
+        if let Some(i) = sources.iter().position(|s| s.name == name) {
+            let (first, second) = (paths[i].display(), path.display());
             return Err(format!("{first} and {second} are both named `{name}`: rename one"));
         }
-        loaded.push(one);
+        sources.push(Source { path: path.clone(), name, bytes });
     }
-    Ok(Entrants { runtime, loaded })
+    let entrants = (sources.iter())
+        .map(|s| Entrant {
+            name: s.name.clone(),
+            blake3: blake3::hash(&s.bytes).to_hex().to_string(),
+        })
+        .collect();
+    Ok(Entrants { runtime, sources, entrants })
 }
 
-/// Reads, compiles and tries the strategy at `path` once.
-fn compile_one(runtime: &Runtime, limits: &Limits, path: &Path) -> Result<Loaded, String> {
-    let failed = |e: String| format!("{}: {}", path.display(), one_line(&e));
-    let read = runtime.read_and_compile(path).map_err(|e| failed(e.to_string()))?;
-    let (name, bytes, component) = read;
-    let guest = runtime.instantiate(&name, &component).map_err(|e| failed(e.to_string()))?;
-    Contender::new(guest, limits.quotas.clone()).map_err(failed)?;
-    let blake3 = blake3::hash(&bytes).to_hex().to_string();
-    Ok(Loaded { entrant: Entrant { name, blake3 }, component })
+/// Where each strategy's compile stands.
+enum Compile {
+    Waiting,
+    Running,
+    Ready(Component),
+    Failed(String),
 }
 
-/// Plays `pairings` on `jobs` threads and returns their results in the order given.
+/// The shared state of a tournament being played.
+struct Board {
+    compiles: Vec<Compile>,
+    /// Whether each pairing has been taken by a worker.
+    taken: Vec<bool>,
+}
+
+impl Board {
+    /// The first strategy, in the order given, that failed.
+    fn failure(&self) -> Option<&str> {
+        self.compiles
+            .iter()
+            .find_map(|c| if let Compile::Failed(e) = c { Some(e.as_str()) } else { None })
+    }
+
+    /// The next strategy to compile: none once one has failed (the tournament stops).
+    fn next_compile(&mut self) -> Option<usize> {
+        if self.failure().is_some() {
+            return None;
+        }
+        let next = self.compiles.iter().position(|c| matches!(c, Compile::Waiting))?;
+        self.compiles[next] = Compile::Running;
+        Some(next)
+    }
+
+    /// The first pairing not taken whose strategies are both compiled, with their components;
+    /// `Err(true)` to wait for a compile, `Err(false)` when no match is left to play.
+    fn next_match(&mut self, pairings: &[Pairing]) -> Result<(usize, [Component; 2]), bool> {
+        if self.failure().is_some() {
+            return Err(false);
+        }
+        let ready = |i: usize| match &self.compiles[i] {
+            Compile::Ready(c) => Some(c.clone()),
+            _ => None,
+        };
+        let mut left = false;
+        for (position, pairing) in pairings.iter().enumerate() {
+            if self.taken[position] {
+                continue;
+            }
+            left = true;
+            if let (Some(blue), Some(yellow)) = (ready(pairing.blue), ready(pairing.yellow)) {
+                self.taken[position] = true;
+                return Ok((position, [blue, yellow]));
+            }
+        }
+        Err(left)
+    }
+}
+
+/// Compiles `source` and checks that it starts and can play.
+fn compile_one(runtime: &Runtime, source: &Source) -> Result<Component, String> {
+    let failed = |e: String| format!("{}: {}", source.path.display(), one_line(&e));
+    let component =
+        runtime.compile(&source.name, &source.bytes).map_err(|e| failed(e.to_string()))?;
+    let guest = runtime.instantiate(&source.name, &component).map_err(|e| failed(e.to_string()))?;
+    Contender::new(guest, runtime.limits().quotas.clone()).map_err(failed)?;
+    Ok(component)
+}
+
+/// Compiles the strategies and plays `pairings` on `jobs` threads; returns their results in
+/// the order given.
 pub fn play_all(
     entrants: &Entrants,
     rules: &Rules,
@@ -94,29 +151,52 @@ pub fn play_all(
     jobs: usize,
 ) -> Result<Vec<MatchResult>, String> {
     let progress = progress_bar(pairings.len());
-    let next = AtomicUsize::new(0);
-    let failed = AtomicBool::new(false);
-    let worker = || {
+    let compiles = entrants.sources.iter().map(|_| Compile::Waiting).collect();
+    let board = Mutex::new(Board { compiles, taken: vec![false; pairings.len()] });
+    let changed = Condvar::new();
+    let lock = || board.lock().expect("the board lock");
+    let compiler = || {
+        loop {
+            // Not `while let`: its guard would be held through the compile.
+            let next = lock().next_compile();
+            let Some(i) = next else { break };
+            let compiled = compile_one(&entrants.runtime, &entrants.sources[i]);
+            lock().compiles[i] = match compiled {
+                Ok(component) => Compile::Ready(component),
+                Err(e) => Compile::Failed(e),
+            };
+            changed.notify_all();
+        }
+    };
+    let player = || {
         let mut done = Vec::new();
-        while !failed.load(Ordering::Relaxed) {
-            let position = next.fetch_add(1, Ordering::Relaxed);
-            let Some(pairing) = pairings.get(position) else { break };
-            let result = play_one(entrants, rules, pairing);
-            failed.fetch_or(result.is_err(), Ordering::Relaxed);
+        loop {
+            let mut state = lock();
+            let (position, components) = loop {
+                match state.next_match(pairings) {
+                    Ok(next) => break next,
+                    Err(true) => state = changed.wait(state).expect("the board lock"),
+                    Err(false) => return done,
+                }
+            };
+            drop(state);
+            let result = play_one(entrants, components, rules, &pairings[position]);
             done.push((position, result));
             progress.inc(1);
         }
-        done
     };
     let mut slots: Vec<Option<Result<MatchResult, String>>> = vec![None; pairings.len()];
     std::thread::scope(|scope| -> Result<(), String> {
         let mut handles = Vec::new();
+        for _ in 0..jobs.clamp(1, entrants.sources.len()) {
+            scope.spawn(compiler);
+        }
         for _ in 0..jobs.clamp(1, pairings.len().max(1)) {
             // A big stack: the engine walks terms recursively (their depth is bounded by quota).
             let thread = std::thread::Builder::new().stack_size(64 << 20);
             handles.push(
                 thread
-                    .spawn_scoped(scope, worker)
+                    .spawn_scoped(scope, player)
                     .map_err(|e| format!("cannot start a thread: {e}"))?,
             );
         }
@@ -129,6 +209,9 @@ pub fn play_all(
         Ok(())
     })?;
     progress.finish_and_clear();
+    if let Some(failure) = board.into_inner().expect("the board lock").failure() {
+        return Err(failure.to_string());
+    }
     // The first error in schedule order, so even a failure reads the same every run.
     slots
         .into_iter()
@@ -145,19 +228,25 @@ fn progress_bar(matches: usize) -> ProgressBar {
     bar
 }
 
-/// Plays one match with fresh instances of both strategies.
-fn play_one(entrants: &Entrants, rules: &Rules, pairing: &Pairing) -> Result<MatchResult, String> {
+/// Plays one match with fresh instances of both strategies, from `components` (blue's, then
+/// yellow's).
+fn play_one(
+    entrants: &Entrants,
+    components: [Component; 2],
+    rules: &Rules,
+    pairing: &Pairing,
+) -> Result<MatchResult, String> {
     let settings = rules.settings(pairing.config, pairing.seed);
-    let enter = |strategy: usize, team: Team| -> Result<Contender, String> {
-        let Loaded { entrant, component } = &entrants.loaded[strategy];
+    let names = [pairing.blue, pairing.yellow].map(|i| entrants.entrants[i].name.clone());
+    let enter = |team: Team| -> Result<Contender, String> {
         let seed = arena::strategy_seed(pairing.seed, team);
+        let (name, component) = (&names[team.index()], &components[team.index()]);
         let guest = entrants
             .runtime
-            .instantiate_seeded(&entrant.name, component, seed)
+            .instantiate_seeded(name, component, seed)
             .map_err(|e| e.to_string())?;
         Contender::new(guest, entrants.runtime.limits().quotas.clone())
     };
-    let names = [pairing.blue, pairing.yellow].map(|i| entrants.loaded[i].entrant.name.clone());
     let mut result = MatchResult {
         index: pairing.index,
         blue: names[0].clone(),
@@ -170,15 +259,14 @@ fn play_one(entrants: &Entrants, rules: &Rules, pairing: &Pairing) -> Result<Mat
     // A strategy that fails to start with this match's seed (it started with seed 0 in
     // `load`) faults at time 0; the match is not played and scores nothing.
     let not_started = |e: String| FaultRecord { at_ms: 0, message: one_line(&e) };
-    let (mut blue, mut yellow) =
-        match (enter(pairing.blue, Team::Blue), enter(pairing.yellow, Team::Yellow)) {
-            (Ok(blue), Ok(yellow)) => (blue, yellow),
-            (blue, yellow) => {
-                result.faults.blue = blue.err().map(not_started);
-                result.faults.yellow = yellow.err().map(not_started);
-                return Ok(result);
-            }
-        };
+    let (mut blue, mut yellow) = match (enter(Team::Blue), enter(Team::Yellow)) {
+        (Ok(blue), Ok(yellow)) => (blue, yellow),
+        (blue, yellow) => {
+            result.faults.blue = blue.err().map(not_started);
+            result.faults.yellow = yellow.err().map(not_started);
+            return Ok(result);
+        }
+    };
     let outcomes = arena::play(&mut blue, &mut yellow, &settings)
         .map_err(|e| format!("match {}: {e}", pairing.index))?;
     let [b, y] = outcomes
