@@ -670,3 +670,19 @@ fn a_term_that_nests_deeper_every_step_hits_the_depth_quota() {
     };
     assert!(fault.0.contains("exceeded its limit of 100 levels of nesting in one term"), "{fault}");
 }
+
+/// Found by the `asl` fuzz target: an arithmetic operand whose arguments are numbers with no
+/// result (`mod 0`, `div 0`) panicked the host. Such a term stays unevaluated, as a division
+/// by zero does everywhere else (docs/agentspeak.md).
+#[test]
+fn a_division_by_zero_in_an_operand_stays_a_term() {
+    let source = "!g(2).\n+!g(K) <- +v((7 * K) mod 0); ?v(X); .print(X); Y = K div 0; .print(Y).\n";
+    let program = profeta_syntax::parse_agent(source).expect("parses");
+    let mut agent = Agent::new(&program).expect("valid program");
+    let mut world = World::default();
+    while agent.cycle(&mut world).expect("no fault") {}
+    let printed: Vec<String> = (agent.take_trace().into_iter())
+        .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None })
+        .collect();
+    assert_eq!(printed, ["14 mod 0", "2 div 0"]);
+}

@@ -112,8 +112,13 @@ impl Operand {
                 {
                     return value;
                 }
-                if number(&x).is_some() && number(&y).is_some() {
-                    return arithmetic(*op, &[x, y]).expect("numbers");
+                // Numbers with no value (`mod 0`, `div 0`) stay an unevaluated term, as
+                // everywhere else a division by zero is met.
+                if number(&x).is_some()
+                    && number(&y).is_some()
+                    && let Some(value) = arithmetic(*op, &[x, y])
+                {
+                    return value;
                 }
                 instantiate_at(term, base, cells, work)
             }
