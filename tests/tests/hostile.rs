@@ -21,6 +21,13 @@ fn hostile_scenario(file: &str) -> String {
     scenario("hostile", file)
 }
 
+/// A fresh scratch directory for one test's files.
+fn scratch(test: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("profeta-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 /// `profeta run` of hostile strategy `package` on `scenario_file` with `--limit` `limits`.
 fn run_with(package: &str, scenario_file: &str, limits: &[&str]) -> Outcome {
     let wasm = component(package);
@@ -692,8 +699,7 @@ fn doubling_a_list_and_a_string_hits_the_term_size() {
 /// branch on it); only `profeta run --wall-clock` reads the real clock.
 #[test]
 fn the_wall_clock_never_reaches_a_strategy() {
-    let dir = std::env::temp_dir().join(format!("profeta-clock-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("clock");
     let program = dir.join("clock.asl");
     std::fs::write(
         &program,
@@ -724,8 +730,7 @@ fn the_wall_clock_never_reaches_a_strategy() {
 /// with a fake line, and nothing reaches the terminal that moves the cursor or retitles it.
 #[test]
 fn text_from_a_strategy_cannot_spoof_the_report() {
-    let dir = std::env::temp_dir().join(format!("profeta-spoof-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("spoof");
     let program = dir.join("spoof.asl");
     let text = "!go.\n+!go <- +note(\"a\rb\x1b[2J\"); .print(\"p\u{2028}-- fake\u{202e}\"); \
                 act(\"q\x1b]0;title\x07\", 'z\u{85}').\n";
@@ -755,8 +760,7 @@ fn text_from_a_strategy_cannot_spoof_the_report() {
 /// cycles it went through as if each had run.
 #[test]
 fn a_far_off_perception_is_reached_at_once() {
-    let dir = std::env::temp_dir().join(format!("profeta-far-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("far");
     let far = dir.join("far.json");
     let json = r#"{"name": "far", "max_cycles": 18446744073709551615, "perceptions": [
         {"cycle": 3, "add": ["object_seen(ball, 1, 1)"]},
@@ -787,8 +791,7 @@ fn a_far_off_perception_is_reached_at_once() {
 /// it faults there, and the report up to it is kept (`profeta run`, and `serve` alike).
 #[test]
 fn a_report_over_its_byte_budget_faults() {
-    let dir = std::env::temp_dir().join(format!("profeta-report-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("report");
     let program = dir.join("chatty.asl");
     let text = "!talk(0).\n+!talk(N) <- .print(N, \" is a line of text\"); act(N); !talk(N + 1).\n";
     std::fs::write(&program, text).unwrap();
@@ -816,8 +819,7 @@ fn a_report_over_its_byte_budget_faults() {
 /// limit, and the host goes on (exit code 2, as for any component that does not load).
 #[test]
 fn a_compile_bomb_stops_at_its_limits() {
-    let dir = std::env::temp_dir().join(format!("profeta-bomb-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("bomb");
     let bomb = dir.join("bomb.wasm");
     std::fs::write(&bomb, profeta_tests::compile_bomb(100, 100)).unwrap();
     let (bomb, nothing) = (bomb.to_str().unwrap(), hostile_scenario("nothing.json"));

@@ -86,6 +86,16 @@ fn scripted_with(
     (robot.join().unwrap(), script, listener)
 }
 
+/// The robot's side of the next connection to `listener`, after the handshake.
+fn shake_hands(listener: &TcpListener) -> Scripted {
+    let (stream, _) = listener.accept().unwrap();
+    let mut script =
+        Scripted { reader: BufReader::new(stream.try_clone().unwrap()), writer: stream };
+    assert_eq!(script.expect(), ToRobot::Hello { version: VERSION, team: Team::Blue });
+    script.send(&hello(VERSION));
+    script
+}
+
 /// A connected link with one `go_to` under way, the robot having seen it and the first poll.
 fn going() -> (LinkRobot, Scripted, TcpListener) {
     going_with(OPTIONS)
@@ -212,11 +222,7 @@ fn a_dropped_link_stops_fails_the_pending_command_and_reconnects() {
     // The next poll reconnects, shakes hands and asks for a reading.
     let mut again = thread::scope(|s| {
         let polled = s.spawn(|| link.poll());
-        let (stream, _) = listener.accept().unwrap();
-        let mut again =
-            Scripted { reader: BufReader::new(stream.try_clone().unwrap()), writer: stream };
-        assert_eq!(again.expect(), ToRobot::Hello { version: VERSION, team: Team::Blue });
-        again.send(&hello(VERSION));
+        let mut again = shake_hands(&listener);
         assert_eq!(again.expect(), ToRobot::Poll);
         again.sensors(20);
         assert_eq!(polled.join().unwrap().sensors.time_ms, 20);
@@ -263,12 +269,7 @@ fn a_robot_that_reboots_is_reconnected_to() {
     link.take_log();
     let robot = thread::spawn(move || {
         thread::sleep(Duration::from_millis(300));
-        let listener = TcpListener::bind(addr).unwrap();
-        let (stream, _) = listener.accept().unwrap();
-        let mut again =
-            Scripted { reader: BufReader::new(stream.try_clone().unwrap()), writer: stream };
-        assert_eq!(again.expect(), ToRobot::Hello { version: VERSION, team: Team::Blue });
-        again.send(&hello(VERSION));
+        let mut again = shake_hands(&TcpListener::bind(addr).unwrap());
         assert_eq!(again.expect(), ToRobot::Poll);
         again.sensors(2_500);
     });
