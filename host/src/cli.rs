@@ -152,10 +152,12 @@ enum Command {
     /// Keep one host running and swap strategies between matches, driven by commands on
     /// stdin: `load NAME PATH`, `unload NAME`, `start NAME SCENARIO`, `stop`, `status`, `help`,
     /// `quit` (a PATH or SCENARIO is the rest of the line, spaces and all; a line that is not
-    /// UTF-8 or is over 64 KiB gets an error). Each strategy is compiled once; the compiled
-    /// form is cached on disk (keyed by
-    /// content and engine settings, and only ever read back if this host wrote it), so loading
-    /// a known strategy and starting a match takes about a millisecond.
+    /// UTF-8 or is over 64 KiB gets an error). Each strategy is compiled once, in the
+    /// background (in a worker process under `compile-seconds` and `compile-memory`): `ok load`
+    /// or `error load` comes when it is done, and other commands are answered meanwhile. The
+    /// compiled form is cached on disk (keyed by content and engine settings, and only ever
+    /// read back if this host wrote it), so loading a known strategy and starting a match
+    /// takes about a millisecond.
     Serve {
         /// Load every `*.wasm` in DIR under its file stem, and reload a file when it changes
         /// (between matches).
