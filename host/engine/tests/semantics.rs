@@ -70,6 +70,17 @@ fn execute(strategy: Strategy) -> (Agent, World) {
     (agent, world)
 }
 
+/// What the AgentSpeak program `source` prints, run until it is idle.
+fn printed(source: &str) -> Vec<String> {
+    let program = profeta_syntax::parse_agent(source).expect("parses");
+    let mut agent = Agent::new(&program).expect("valid program");
+    let mut world = World::default();
+    while agent.cycle(&mut world).expect("no fault") {}
+    (agent.take_trace().into_iter())
+        .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None })
+        .collect()
+}
+
 fn warnings(agent: &mut Agent) -> Vec<String> {
     let trace = agent.take_trace();
     trace
@@ -677,12 +688,12 @@ fn a_term_that_nests_deeper_every_step_hits_the_depth_quota() {
 #[test]
 fn a_division_by_zero_in_an_operand_stays_a_term() {
     let source = "!g(2).\n+!g(K) <- +v((7 * K) mod 0); ?v(X); .print(X); Y = K div 0; .print(Y).\n";
-    let program = profeta_syntax::parse_agent(source).expect("parses");
-    let mut agent = Agent::new(&program).expect("valid program");
-    let mut world = World::default();
-    while agent.cycle(&mut world).expect("no fault") {}
-    let printed: Vec<String> = (agent.take_trace().into_iter())
-        .filter_map(|t| if let Trace::Print(p) = t { Some(p) } else { None })
-        .collect();
-    assert_eq!(printed, ["14 mod 0", "2 div 0"]);
+    assert_eq!(printed(source), ["14 mod 0", "2 div 0"]);
+}
+
+/// Found by the `asl` fuzz target: `.sort` of the empty list took the logarithm of 0 for its
+/// work estimate and panicked the host. Jason gives `[]`.
+#[test]
+fn sorting_the_empty_list_gives_the_empty_list() {
+    assert_eq!(printed("!g.\n+!g <- .sort([], L); .print(L).\n"), ["[]"]);
 }

@@ -72,7 +72,9 @@ impl Agent {
             },
             (Ia::Sort, [list, sorted]) => match list.proper_list() {
                 Some(mut items) => {
-                    self.work.add(items.len() as u64 * (1 + items.len().ilog2() as u64));
+                    self.work.add(
+                        items.len() as u64 * (1 + items.len().checked_ilog2().unwrap_or(0) as u64),
+                    );
                     items.sort_by(|a, b| order(a, b, &self.knowledge.symbols));
                     one(sorted, Term::list(items))
                 }
