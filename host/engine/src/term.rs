@@ -1064,6 +1064,55 @@ fn write_symbol(out: &mut String, sym: Sym, symbols: &Symbols) {
 }
 
 /// Appends `i` in decimal, without the formatting machinery (traces print many numbers).
+/// `x` as Java's `Double.toString` writes it, which is how Jason shows a number: plain from
+/// 10^-3 up to 10^7 (with at least one digit after the point), `d.dddE±n` outside, and
+/// `Infinity`, `-Infinity`, `NaN`. The digits are the shortest that read back to `x` (JDK 17,
+/// which Jason 3.2.2 runs on, can give one more for a few subnormal numbers).
+fn write_double(out: &mut String, x: f64) {
+    if x.is_nan() {
+        return out.push_str("NaN");
+    }
+    if x.is_infinite() {
+        return out.push_str(if x > 0.0 { "Infinity" } else { "-Infinity" });
+    }
+    if x.is_sign_negative() {
+        out.push('-');
+    }
+    if x == 0.0 {
+        return out.push_str("0.0");
+    }
+    let scientific = format!("{:e}", x.abs());
+    let (mantissa, exponent) = scientific.split_once('e').expect("`{:e}` writes an exponent");
+    let exponent: i32 = exponent.parse().expect("a decimal exponent");
+    let digits: String = mantissa.chars().filter(|c| *c != '.').collect();
+    match exponent {
+        0..7 => {
+            let whole = exponent as usize + 1;
+            if digits.len() <= whole {
+                out.push_str(&digits);
+                (digits.len()..whole).for_each(|_| out.push('0'));
+                out.push_str(".0");
+            } else {
+                out.push_str(&digits[..whole]);
+                out.push('.');
+                out.push_str(&digits[whole..]);
+            }
+        }
+        -3..0 => {
+            out.push_str("0.");
+            (1..-exponent).for_each(|_| out.push('0'));
+            out.push_str(&digits);
+        }
+        _ => {
+            out.push_str(&digits[..1]);
+            out.push('.');
+            out.push_str(if digits.len() > 1 { &digits[1..] } else { "0" });
+            out.push('E');
+            write_int(out, i64::from(exponent));
+        }
+    }
+}
+
 fn write_int(out: &mut String, i: i64) {
     let mut digits = [0u8; 20];
     let mut at = digits.len();
@@ -1143,9 +1192,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
         match t {
             Term::Atom(a) => write_symbol(out, *a, symbols),
             Term::Int(i) => write_int(out, *i),
-            Term::Float(x) => {
-                let _ = write!(out, "{x:?}");
-            }
+            Term::Float(x) => write_double(out, *x),
             Term::Str(s) => write_quoted(out, s, '"'),
             Term::Var(v) => {
                 let _ = write!(out, "_{v}");

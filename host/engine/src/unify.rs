@@ -674,10 +674,13 @@ pub(crate) fn int_arithmetic(functor: Sym, x: i64, y: i64) -> Option<Term> {
         op::MUL => x.checked_mul(y),
         op::POW => u32::try_from(y).ok().and_then(|y| x.checked_pow(y)),
         op::DIV => x.checked_rem(y).filter(|r| *r == 0).and_then(|_| x.checked_div(y)),
-        // `div` and `mod` by zero have no value: the expression stays unevaluated.
+        // `div` by zero has no value (Jason's integer division throws): the expression stays
+        // unevaluated.
         op::INT_DIV => return x.checked_div(y).map(Term::Int),
-        // Truncated remainder, like Java's `%` that Jason uses: -7 mod 3 is -1.
-        op::MOD => return x.checked_rem(y).map(Term::Int),
+        // Truncated remainder, like Java's `%` that Jason uses: -7 mod 3 is -1; Jason takes it
+        // in doubles, so `mod 0` is NaN.
+        op::MOD if y == 0 => return Some(Term::Float(f64::NAN)),
+        op::MOD => return Some(Term::Int(x.wrapping_rem(y))),
         _ => return None,
     };
     exact
@@ -933,11 +936,11 @@ mod tests {
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(1)]));
         let env = vec![Some(Term::Int(4)), Some(Term::Var(2)), None];
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![Term::Int(5), Term::Var(2)]));
-        // `mod` by zero has no value: the expression stays.
-        let by_zero = Term::structure(op::MOD, vec![Term::Var(0), Term::Int(0)]);
+        // `div` by zero has no value: the expression stays.
+        let by_zero = Term::structure(op::INT_DIV, vec![Term::Var(0), Term::Int(0)]);
         let goal = f(&mut s, "g", vec![by_zero]);
         let env = vec![Some(Term::Int(4))];
-        let kept = Term::structure(op::MOD, vec![Term::Int(4), Term::Int(0)]);
+        let kept = Term::structure(op::INT_DIV, vec![Term::Int(4), Term::Int(0)]);
         assert_eq!(instantiate(&goal, &env), f(&mut s, "g", vec![kept]));
         // A ground formula is shared, not copied.
         let a = f(&mut s, "a", vec![]);

@@ -683,12 +683,13 @@ fn a_term_that_nests_deeper_every_step_hits_the_depth_quota() {
 }
 
 /// Found by the `asl` fuzz target: an arithmetic operand whose arguments are numbers with no
-/// result (`mod 0`, `div 0`) panicked the host. Such a term stays unevaluated, as a division
-/// by zero does everywhere else (docs/agentspeak.md).
+/// integer result (`mod 0`, `div 0`) panicked the host. `mod 0` is NaN, as in Jason (which
+/// takes it in doubles); `div 0`, which throws in Jason, stays an unevaluated term
+/// (docs/agentspeak.md).
 #[test]
-fn a_division_by_zero_in_an_operand_stays_a_term() {
+fn a_division_by_zero_in_an_operand_does_not_panic() {
     let source = "!g(2).\n+!g(K) <- +v((7 * K) mod 0); ?v(X); .print(X); Y = K div 0; .print(Y).\n";
-    assert_eq!(printed(source), ["14 mod 0", "2 div 0"]);
+    assert_eq!(printed(source), ["NaN", "2 div 0"]);
 }
 
 /// Found by the `asl` fuzz target: `.sort` of the empty list took the logarithm of 0 for its

@@ -372,10 +372,14 @@ fn concat(parts: &[Term]) -> Option<Term> {
     Some(Term::string(text))
 }
 
-/// `term` with every whole float as an integer.
+/// `term` with every float that Jason shows as an integer turned into one: Jason rounds a
+/// number to the nearest `long` (saturating) and shows that when it equals the number, so
+/// `3.0` is `3`, `1e16` is `10000000000000000` and `2^63` is `9223372036854775807`.
 fn whole_numbers(term: &Term) -> Term {
     crate::term::rebuild(term, &mut |t| match t {
-        Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Some(Term::Int(*x as i64)),
+        Term::Float(x) if x.fract() == 0.0 && (*x as i64) as f64 == *x => {
+            Some(Term::Int(*x as i64))
+        }
         t if t.is_constant() || matches!(t, Term::Var(_)) => Some(t.clone()),
         _ => None,
     })

@@ -1372,7 +1372,7 @@ fn own_variables(term: &Term) -> (Term, u32) {
 fn print_text(agent: &Agent, args: &[Term]) -> String {
     fn whole(term: &Term) -> Term {
         match term {
-            Term::Float(x) if x.fract() == 0.0 && x.abs() < 1e15 => Term::Int(*x as i64),
+            Term::Float(x) if x.fract() == 0.0 && (*x as i64) as f64 == *x => Term::Int(*x as i64),
             Term::Struct(s) => Term::structure(s.functor, s.args().iter().map(whole).collect()),
             Term::List { .. } => match term.proper_list() {
                 Some(items) => Term::list(items.iter().map(whole).collect()),
