@@ -1166,7 +1166,7 @@ pub(crate) fn write_formula(out: &mut String, functor: Sym, args: &[Term], symbo
 pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
     use std::fmt::Write;
     enum Task<'a> {
-        Term(&'a Term, bool),
+        Term(&'a Term),
         Text(&'static str),
         Owned(String),
     }
@@ -1176,9 +1176,9 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
         Term::Int(i) => return write_int(out, *i),
         _ => {}
     }
-    let mut todo: smallvec::SmallVec<[Task<'_>; 16]> = smallvec::smallvec![Task::Term(term, false)];
+    let mut todo: smallvec::SmallVec<[Task<'_>; 16]> = smallvec::smallvec![Task::Term(term)];
     while let Some(task) = todo.pop() {
-        let (t, nested) = match task {
+        let t = match task {
             Task::Text(s) => {
                 out.push_str(s);
                 continue;
@@ -1187,7 +1187,7 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
                 out.push_str(&s);
                 continue;
             }
-            Task::Term(t, nested) => (t, nested),
+            Task::Term(t) => t,
         };
         match t {
             Term::Atom(a) => write_symbol(out, *a, symbols),
@@ -1200,31 +1200,35 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
             Term::Struct(s) => {
                 let name = symbols.name(s.functor);
                 let args = &s.args[..];
+                // As Jason shows expressions: each in parentheses, symbolic arithmetic without
+                // spaces (`(X+1)`), word operators and relations with them (`(X div 2)`,
+                // `(1 < 2)`), `(-X)`, `not (X)`.
                 if args.len() == 2 && INFIX.contains(&name) {
-                    if nested {
-                        todo.push(Task::Text(")"));
+                    todo.push(Task::Text(")"));
+                    todo.push(Task::Term(&args[1]));
+                    match name {
+                        "+" | "-" | "*" | "/" | "**" => todo.push(Task::Owned(name.to_string())),
+                        _ => todo.push(Task::Owned(format!(" {name} "))),
                     }
-                    todo.push(Task::Term(&args[1], true));
-                    todo.push(Task::Owned(format!(" {name} ")));
-                    todo.push(Task::Term(&args[0], true));
-                    if nested {
-                        todo.push(Task::Text("("));
-                    }
+                    todo.push(Task::Term(&args[0]));
+                    todo.push(Task::Text("("));
                 } else if args.len() == 1 && name == "-" {
-                    todo.push(Task::Term(&args[0], true));
-                    todo.push(Task::Text("-"));
+                    todo.push(Task::Text(")"));
+                    todo.push(Task::Term(&args[0]));
+                    todo.push(Task::Text("(-"));
                 } else if args.len() == 1 && name == "not" {
-                    todo.push(Task::Term(&args[0], true));
-                    todo.push(Task::Text("not "));
+                    todo.push(Task::Text(")"));
+                    todo.push(Task::Term(&args[0]));
+                    todo.push(Task::Text("not ("));
                 } else if args.len() == 1 && syntax::trigger_functor(name).is_some() {
                     // `{+!g}`: the functor is the prefix in braces.
                     todo.push(Task::Text("}"));
-                    todo.push(Task::Term(&args[0], false));
+                    todo.push(Task::Term(&args[0]));
                     todo.push(Task::Owned(name[..name.len() - 1].to_string()));
                 } else {
                     todo.push(Task::Text(")"));
                     for (i, arg) in args.iter().enumerate().rev() {
-                        todo.push(Task::Term(arg, false));
+                        todo.push(Task::Term(arg));
                         if i > 0 {
                             todo.push(Task::Text(","));
                         }
@@ -1238,11 +1242,11 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
                 let items: Vec<&Term> = walk.by_ref().collect();
                 todo.push(Task::Text("]"));
                 if let Some(tail) = walk.open_tail {
-                    todo.push(Task::Term(tail, false));
+                    todo.push(Task::Term(tail));
                     todo.push(Task::Text("|"));
                 }
                 for (i, item) in items.iter().enumerate().rev() {
-                    todo.push(Task::Term(item, false));
+                    todo.push(Task::Term(item));
                     if i > 0 {
                         todo.push(Task::Text(","));
                     }
@@ -1252,13 +1256,13 @@ pub fn write_term(out: &mut String, term: &Term, symbols: &Symbols) {
             Term::Annotated(a) => {
                 todo.push(Task::Text("]"));
                 for (i, annot) in a.annots.iter().enumerate().rev() {
-                    todo.push(Task::Term(annot, false));
+                    todo.push(Task::Term(annot));
                     if i > 0 {
                         todo.push(Task::Text(","));
                     }
                 }
                 todo.push(Task::Text("["));
-                todo.push(Task::Term(&a.term, false));
+                todo.push(Task::Term(&a.term));
             }
         }
     }

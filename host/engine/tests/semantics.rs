@@ -689,7 +689,7 @@ fn a_term_that_nests_deeper_every_step_hits_the_depth_quota() {
 #[test]
 fn a_division_by_zero_in_an_operand_does_not_panic() {
     let source = "!g(2).\n+!g(K) <- +v((7 * K) mod 0); ?v(X); .print(X); Y = K div 0; .print(Y).\n";
-    assert_eq!(printed(source), ["NaN", "2 div 0"]);
+    assert_eq!(printed(source), ["NaN", "(2 div 0)"]);
 }
 
 /// Found by the `asl` fuzz target: `.sort` of the empty list took the logarithm of 0 for its
