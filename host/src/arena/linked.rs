@@ -70,8 +70,8 @@ pub fn drive(
 ) -> Drive {
     let Course { team, steps, cycles, seed, replay } = course;
     contender.agent.seed(strategy_seed(seed, team));
-    let header = super::record::link_header(contender.guest.name(), team);
-    let mut recorder = replay.then(|| super::record::Recorder::new(header)).transpose();
+    let header = || super::record::link_header(contender.guest.name(), team);
+    let mut recorder = replay.then(|| super::record::Recorder::new(header())).transpose();
     let mut opponent = profeta_sim::field::start_area(team.other()).centre();
     // Every step's mind is kept for the report: within the strategy's `record-bytes`.
     let record_left = Some(contender.guest.limits().record_bytes);

@@ -57,7 +57,7 @@ pub(crate) fn engine_config(limits: &Limits) -> Config {
 
 /// The worker's arguments after `compile-worker`: what the engine settings depend on, and
 /// the limits it puts on itself.
-pub fn worker_args(limits: &Limits) -> Vec<String> {
+fn worker_args(limits: &Limits) -> Vec<String> {
     vec![
         format!("--metered={}", limits.metered),
         format!("--stack-bytes={}", limits.stack_bytes),

@@ -28,7 +28,7 @@ use wasmtime_wasi::WasiCtx;
 use wasmtime_wasi::p2::pipe::MemoryOutputPipe;
 
 pub use cache::{ComponentCache, Source};
-pub use compile::{Compiler, WorkerSettings, worker, worker_args};
+pub use compile::{Compiler, WorkerSettings, worker};
 pub use convert::MAX_TERM_DEPTH;
 pub use guest::Guest;
 pub use robot::{Readings, Sighting};
@@ -253,12 +253,6 @@ impl Runtime {
 
     /// Compiles the component at `path`, named after its file stem.
     pub fn compile_file(&self, path: &Path) -> Result<(String, Component), LoadError> {
-        self.read_and_compile(path).map(|(name, _, component)| (name, component))
-    }
-
-    /// [`Runtime::compile_file`], also giving the bytes read (read once: what was compiled
-    /// is what they are).
-    pub fn read_and_compile(&self, path: &Path) -> Result<(String, Vec<u8>, Component), LoadError> {
         let shown = path.display().to_string();
         let bytes = self.read_component(path)?;
         let name: String =
@@ -269,7 +263,7 @@ impl Runtime {
             LoadError::CoreModule(_) => LoadError::CoreModule(shown),
             e => e,
         })?;
-        Ok((name, bytes, component))
+        Ok((name, component))
     }
 
     /// Compiles and loads a strategy component (see [`Runtime::compile`] and
