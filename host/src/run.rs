@@ -374,8 +374,7 @@ pub fn run(
             perceive(agent, p);
         }
         let ms = cycle.saturating_mul(scenario.ms_per_cycle).saturating_add(skipped);
-        let nanos = i64::try_from(ms).unwrap_or(i64::MAX).saturating_mul(1_000_000);
-        agent.set_clock(Clock { ms, nanos });
+        agent.set_clock(Clock { ms });
         world.guest.start_cycle(ms, cycle);
         let mut result = agent.cycle(&mut world).map(drop);
         passed = cycle + 1;

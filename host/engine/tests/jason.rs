@@ -116,7 +116,7 @@ fn run(agent: &syntax::Agent) -> (Vec<String>, Agent) {
     let mut world = World::default();
     let mut printed = Vec::new();
     for cycle in 0..10_000u64 {
-        agent.set_clock(Clock { ms: cycle * 10, nanos: 0 });
+        agent.set_clock(Clock { ms: cycle * 10 });
         agent.cycle(&mut world).expect("no fault");
         for entry in agent.take_trace() {
             if let Trace::Print(line) = entry {

@@ -160,7 +160,7 @@ fn lockstep(
             match (ours.is_idle(), ours.next_wake()) {
                 (true, Some(wake)) if wake > now => {
                     now = wake;
-                    let clock = Clock { ms: now, nanos: now as i64 * 1_000_000 };
+                    let clock = Clock { ms: now };
                     ours.set_clock(clock);
                     theirs.set_clock(clock);
                 }

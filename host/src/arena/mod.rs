@@ -275,8 +275,7 @@ fn think(
         let reading = perception::Reading { sensors: &report.sensors, score, signals };
         side.perception.perceive(agent, &reading, side.frame);
         // The engine's clock is the match clock: `.wait`, `.time` and `.nano_time` read it.
-        let nanos = i64::from(time_ms) * 1_000_000;
-        agent.set_clock(profeta_engine::Clock { ms: u64::from(time_ms), nanos });
+        agent.set_clock(profeta_engine::Clock { ms: u64::from(time_ms) });
         for _ in 0..cycles {
             body.guest.start_cycle(u64::from(time_ms), agent.cycles());
             agent.cycle(&mut body)?;

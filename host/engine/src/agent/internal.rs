@@ -98,7 +98,9 @@ impl Agent {
                 pairs.extend(rest.first().map(|x| (x.clone(), Term::Int(ms % 1_000))));
                 Ok(vec![pairs])
             }
-            (Ia::NanoTime, [t]) => one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos))),
+            (Ia::NanoTime, [t]) => {
+                one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos())))
+            }
             (Ia::Intend, [goal]) => Ok(self.intended(p, goal, false, current, stack)),
             (Ia::Desire, [goal]) => Ok(self.intended(p, goal, true, current, stack)),
             _ => Err(format!("no internal action .{} with {} argument(s)", ia.name(), args.len())),

@@ -76,11 +76,17 @@ impl Event {
 /// What the engine knows of time: set by the host before each cycle.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Clock {
-    /// Match (or run) time in milliseconds: `.wait`, `.time`.
+    /// Match (or run) time in milliseconds: `.wait`, `.time`, and `.nano_time` in
+    /// nanoseconds (only `profeta run --wall-clock` answers the real clock instead, through
+    /// the environment).
     pub ms: u64,
-    /// What `.nano_time` answers: match or run time, in nanoseconds (only `profeta run
-    /// --wall-clock` answers the real clock instead, through the environment).
-    pub nanos: i64,
+}
+
+impl Clock {
+    /// What `.nano_time` answers: the same time in nanoseconds.
+    pub fn nanos(&self) -> i64 {
+        i64::try_from(self.ms).unwrap_or(i64::MAX).saturating_mul(1_000_000)
+    }
 }
 
 /// An AgentSpeak agent: knowledge, plan library, events and intentions.

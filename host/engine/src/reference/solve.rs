@@ -365,7 +365,9 @@ impl Agent {
                 pairs.extend(rest.first().map(|x| (x.clone(), Term::Int(ms % 1_000))));
                 Ok(vec![pairs])
             }
-            ("nano_time", [t]) => one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos))),
+            ("nano_time", [t]) => {
+                one(t, Term::Int(world.nano_time().unwrap_or(self.clock.nanos())))
+            }
             ("intend", [goal]) => Ok(self.intended(goal, false, env)),
             ("desire", [goal]) => Ok(self.intended(goal, true, env)),
             _ => Err(format!("no internal action .{name} with {} argument(s)", args.len())),
