@@ -261,22 +261,17 @@ pub fn worker(settings: &WorkerSettings) -> u8 {
 fn limit_self(settings: &WorkerSettings) {
     #[cfg(unix)]
     {
-        let set = |resource, value: u64| {
+        let set = |resource, soft: u64, hard: u64| {
             let limit =
-                libc::rlimit { rlim_cur: value as libc::rlim_t, rlim_max: value as libc::rlim_t };
+                libc::rlimit { rlim_cur: soft as libc::rlim_t, rlim_max: hard as libc::rlim_t };
             // SAFETY: setrlimit reads the struct it is given and nothing else.
             unsafe { libc::setrlimit(resource, &limit) };
         };
-        set(libc::RLIMIT_CORE, 0);
-        let seconds = settings.cpu_seconds.max(1);
+        set(libc::RLIMIT_CORE, 0, 0);
         // The soft limit sends SIGXCPU; the hard one, a second later, SIGKILL.
-        let limit = libc::rlimit {
-            rlim_cur: seconds as libc::rlim_t,
-            rlim_max: (seconds + 1) as libc::rlim_t,
-        };
-        // SAFETY: as above.
-        unsafe { libc::setrlimit(libc::RLIMIT_CPU, &limit) };
-        set(libc::RLIMIT_DATA, settings.memory_bytes);
+        let seconds = settings.cpu_seconds.max(1);
+        set(libc::RLIMIT_CPU, seconds, seconds + 1);
+        set(libc::RLIMIT_DATA, settings.memory_bytes, settings.memory_bytes);
     }
     #[cfg(not(unix))]
     let _ = settings;
