@@ -10,7 +10,7 @@ use profeta_host::sandbox::{Limits, Runtime};
 use profeta_link::{Emulator, LinkOptions, LinkRobot, Transport};
 use profeta_replay::MindEvent;
 use profeta_sim::{Table, Team};
-use profeta_tests::{component, profeta};
+use profeta_tests::{Outcome, component, profeta};
 
 const STEPS: u32 = 600;
 
@@ -108,26 +108,21 @@ fn robot_that_hangs_up(polls: u32) -> (String, thread::JoinHandle<()>) {
     (format!("tcp:{addr}"), robot)
 }
 
+/// `profeta drive` of strategy `package` on `link` for `steps` polls, with an answer deadline
+/// of `timeout_ms`, giving up on the robot after 1 s, and `extra` arguments.
+fn drive(package: &str, link: &str, steps: &str, timeout_ms: &str, extra: &[&str]) -> Outcome {
+    let strategy = component(package);
+    let mut args = vec!["drive", strategy.to_str().unwrap(), "--link", link, "--steps", steps];
+    args.extend(["--timeout-ms", timeout_ms, "--give-up-s", "1"]);
+    args.extend(extra);
+    profeta(&args)
+}
+
 #[test]
 fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
     let (link, robot) = robot_that_hangs_up(100);
-    let corn = component("corn2010");
     let replay = std::env::temp_dir().join(format!("profeta-drive-{}.json", std::process::id()));
-    let args = [
-        "drive",
-        corn.to_str().unwrap(),
-        "--link",
-        &link,
-        "--steps",
-        "120",
-        "--timeout-ms",
-        "200",
-        "--give-up-s",
-        "1",
-        "--replay",
-        replay.to_str().unwrap(),
-    ];
-    let out = profeta(&args);
+    let out = drive("corn2010", &link, "120", "200", &["--replay", replay.to_str().unwrap()]);
     robot.join().unwrap();
     let issued = "    20 ms  issued #2 go_to(375,1450)";
     assert!(out.stdout.contains(issued), "{}", out.stdout);
@@ -158,20 +153,7 @@ fn profeta_drive_prints_the_actions_and_logs_a_dropped_link() {
 fn a_dropped_link_fails_the_action_and_the_strategys_failure_plan_runs() {
     // probe-wall drives at the back wall; its -!explore plan backs off to (250, 1700).
     let (link, robot) = robot_that_hangs_up(30);
-    let wall = component("probe-wall");
-    let args = [
-        "drive",
-        wall.to_str().unwrap(),
-        "--link",
-        &link,
-        "--steps",
-        "60",
-        "--timeout-ms",
-        "200",
-        "--give-up-s",
-        "1",
-    ];
-    let out = profeta(&args);
+    let out = drive("probe-wall", &link, "60", "200", &[]);
     robot.join().unwrap();
     assert_eq!(out.code, 2, "the robot is gone: {}", out.stderr);
     let lines: Vec<&str> = out.stdout.lines().collect();
@@ -214,27 +196,14 @@ fn robot_with_a_flood_of_a_fault(size: usize) -> (String, thread::JoinHandle<()>
 
 #[test]
 fn what_a_robot_says_is_cut_short_and_escaped() {
-    let drive = |size| {
+    let flood = |size| {
         let (link, robot) = robot_with_a_flood_of_a_fault(size);
-        let idle = component("idle");
-        let args = [
-            "drive",
-            idle.to_str().unwrap(),
-            "--link",
-            &link,
-            "--steps",
-            "2",
-            "--timeout-ms",
-            "20000",
-            "--give-up-s",
-            "1",
-        ];
-        let out = profeta(&args);
+        let out = drive("idle", &link, "2", "20000", &[]);
         robot.join().unwrap();
         assert!(!out.stderr.contains('\x1b') && !out.stdout.contains('\x1b'));
         out
     };
-    let out = drive(2 << 20);
+    let out = flood(2 << 20);
     let fault = out.stderr.lines().find(|l| l.contains("actuator fault")).expect("logged");
     assert!(
         fault.starts_with(
@@ -246,7 +215,7 @@ fn what_a_robot_says_is_cut_short_and_escaped() {
     assert!(fault.contains(&format!("x... ({} more characters)", (2 << 20) - 177)), "{fault}");
     assert!(fault.len() < 400, "{} characters", fault.len());
     // A line over the link's cap is not read whole: the link is dropped.
-    let out = drive(8 << 20);
+    let out = flood(8 << 20);
     let first = out.stderr.lines().next().unwrap_or_default();
     assert!(first.contains("the robot sent a line of more than 4194304 bytes"), "{first}");
 }
